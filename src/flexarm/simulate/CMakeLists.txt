@@ -1,4 +1,4 @@
 # Time integration of the closed loop (SUNDIALS CVODE).
-flexarm_add_concern(simulate SOURCES simulator.cpp DEPENDS flexarm_control
+flexarm_add_concern(simulate SOURCES simulator.cpp vector_operations.cpp DEPENDS flexarm_control
                     PRIVATE_DEPENDS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
                                     SUNDIALS::sunmatrixdense)

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "flexarm/dynamics/dynamics.hpp"
+#include "flexarm/simulate/vector_operations.hpp"
 
 namespace flexarm {
 namespace {
@@ -308,6 +309,7 @@ SimulationOutcome simulate(const Model& model, JointController& controller,
   Integrator integrator;
   SUNContext_Create(nullptr, &integrator.context);
   integrator.state = N_VNew_Serial(2 * n, integrator.context);
+  detail::useLeanVectorOperations(integrator.state);
   double* y = N_VGetArrayPointer(integrator.state);
   Eigen::Map<Eigen::VectorXd>(y, n) = q0;
   Eigen::Map<Eigen::VectorXd>(y + n, n) = v0;

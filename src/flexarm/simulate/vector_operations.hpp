@@ -1,0 +1,21 @@
+#pragma once
+// Leaner arithmetic for SUNDIALS' serial vectors of the simulator.
+//
+// CVODE spends most of its own time in vector operations on the state (2n = 12 numbers for the
+// paper's arm): some thirty per step (the Nordsieck predictor alone adds q(q + 1)/2 linear sums).
+// Debian's serial N_Vector does each with a run of special-case branches around loops that the
+// library's build does not vectorise, some 280 instructions for a 12-element linear sum
+// (callgrind, docs/performance.md). These replacements compute the same element-wise formulas,
+// in plain loops that GCC vectorises; CVODE clones its work vectors from the state and the
+// clones inherit the operations table.
+
+#include <nvector/nvector_serial.h>
+
+namespace flexarm::detail {
+
+/// Replaces the arithmetic operations of a serial vector (and so of every vector CVODE clones from
+/// it) with the leaner ones; enables the fused operations. The results are those of the serial
+/// implementation up to the order of floating-point summation in the norms and dot products.
+void useLeanVectorOperations(N_Vector vector);
+
+}  // namespace flexarm::detail

@@ -220,6 +220,35 @@ TEST(RigidArmKinematics, MinimumNormMotionIsTheDerivativeOfTheMinimumNormRates) 
   }
 }
 
+// Two links take a closed form of their own in minimumNormMotion (J⁻¹ from the two absolute
+// angles); it must give what the general pseudo-inverse route (jointRates, jointAccelerations:
+// J⁺ = Jᵀ (J Jᵀ)⁻¹) gives, on arms with unequal links and on both sides of the stretched pose.
+TEST(RigidArmKinematics, TwoLinkClosedFormMotionAgreesWithThePseudoInverse) {
+  std::mt19937 random(29);
+  std::uniform_real_distribution<double> component(-1.0, 1.0);
+  for (const auto& lengths : {std::vector<double>{0.62, 0.31}, std::vector<double>{0.2, 0.45},
+                              std::vector<double>{0.5, 0.5}}) {
+    const RigidArmKinematics arm(lengths);
+    for (int trial = 0; trial < 40; ++trial) {
+      const Eigen::VectorXd theta = randomAngles(random, 2);
+      const double measure = arm.singularityMeasure(theta);
+      if (measure < 0.05) {
+        continue;
+      }
+      const Eigen::Vector2d velocity(component(random), component(random));
+      const Eigen::Vector2d acceleration(component(random), component(random));
+      Eigen::VectorXd rate(2), closed_acceleration(2), general_rate(2), general_acceleration(2);
+      arm.minimumNormMotion(theta, velocity, acceleration, rate, closed_acceleration);
+      arm.jointRates(theta, velocity, general_rate);
+      arm.jointAccelerations(theta, general_rate, acceleration, general_acceleration);
+      const double rate_scale = 1.0 + general_rate.norm();
+      EXPECT_LT((rate - general_rate).norm(), 1e-13 * rate_scale / measure);
+      EXPECT_LT((closed_acceleration - general_acceleration).norm(),
+                1e-13 * rate_scale * rate_scale / (measure * measure));
+    }
+  }
+}
+
 TEST(RigidArmKinematics, DampedLeastSquaresConvergesNearTheSeed) {
   std::mt19937 random(13);
   std::normal_distribution<double> nudge(0.0, 0.05);

@@ -224,6 +224,27 @@ void RigidArmKinematics::minimumNormMotion(const Eigen::Ref<const Eigen::VectorX
                                            const Eigen::Vector2d& tip_acceleration,
                                            Eigen::Ref<Eigen::VectorXd> theta_rate,
                                            Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
+  if (lengths_.size() == 2) {
+    // Two links: J is square, so θ̇ = J⁻¹ ṗ and θ̈ = J⁻¹ (p̈ − J̇ θ̇) in closed form, from the
+    // sines and cosines of the two absolute angles alone (the general path below evaluates them
+    // four times over). With a = (l1 c1, l1 s1), b = (l2 c12, l2 s12): J = [a⊥ + b⊥, b⊥],
+    // det J = a × b = l1 l2 sin θ2, and J̇ θ̇ = −θ̇1² a − (θ̇1 + θ̇2)² b.
+    const double absolute = theta(0) + theta(1);
+    const Eigen::Vector2d a = lengths_[0] * direction(theta(0));
+    const Eigen::Vector2d b = lengths_[1] * direction(absolute);
+    const double determinant = a.x() * b.y() - a.y() * b.x();
+    // J⁻¹ v = (b · v, −(a + b) · v) / det J.
+    const auto inverseTimes = [&](const Eigen::Vector2d& v, Eigen::Ref<Eigen::VectorXd> out) {
+      out(0) = b.dot(v) / determinant;
+      out(1) = -(a + b).dot(v) / determinant;
+    };
+    inverseTimes(tip_velocity, theta_rate);
+    const double rate_1 = theta_rate(0);
+    const double rate_12 = theta_rate(0) + theta_rate(1);
+    inverseTimes(tip_acceleration + rate_1 * rate_1 * a + rate_12 * rate_12 * b,
+                 theta_acceleration);
+    return;
+  }
   jointRates(theta, tip_velocity, theta_rate);
   if (lengths_.size() <= 2) {
     // J⁺ J = I: no nullspace, so the flow's acceleration is the unique one.

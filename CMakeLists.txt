@@ -21,6 +21,7 @@ find_package(SUNDIALS 6.4 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Warnings are part of the build contract: every target is compiled with them.
 add_library(flexarm_warnings INTERFACE)

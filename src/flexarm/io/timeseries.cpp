@@ -1,10 +1,106 @@
 #include "flexarm/io/timeseries.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <utility>
 
 #include "flexarm/dynamics/dynamics.hpp"
 
 namespace flexarm::io {
+
+namespace {
+constexpr std::size_t kRowsPerBlock = 128;
+}  // namespace
+
+// Formats blocks of rows on its own thread and writes them to the stream in the order given.
+// Blocks travel between the threads by move; emptied ones come back to be refilled, so that a
+// run allocates only its first few blocks.
+class BackgroundWriter {
+ public:
+  BackgroundWriter(std::ostream& out, std::size_t columns) : out_(out), columns_(columns) {
+    thread_ = std::thread([this] { work(); });
+  }
+  BackgroundWriter(const BackgroundWriter&) = delete;
+  BackgroundWriter& operator=(const BackgroundWriter&) = delete;
+  ~BackgroundWriter() { stop(); }
+
+  // Queues a block for writing and hands back an empty one (with its capacity) to refill.
+  std::vector<double> submit(std::vector<double>&& block) {
+    std::vector<double> empty;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      queue_.push_back(std::move(block));
+      if (!spare_.empty()) {
+        empty = std::move(spare_.back());
+        spare_.pop_back();
+      }
+    }
+    wake_.notify_one();
+    return empty;
+  }
+
+  // Writes everything queued and ends the thread.
+  void stop() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_one();
+    if (thread_.joinable()) {
+      thread_.join();
+    }
+  }
+
+ private:
+  void work() {
+    std::string text;
+    for (;;) {
+      std::vector<double> block;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+        if (queue_.empty()) {
+          return;  // stopping, and all written
+        }
+        block = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      text.clear();
+      for (std::size_t start = 0; start + columns_ <= block.size(); start += columns_) {
+        append(text, block[start]);
+        for (std::size_t k = 1; k < columns_; ++k) {
+          text.push_back(',');
+          append(text, block[start + k]);
+        }
+        text.push_back('\n');
+      }
+      out_.write(text.data(), static_cast<std::streamsize>(text.size()));
+      block.clear();
+      const std::lock_guard<std::mutex> lock(mutex_);
+      spare_.push_back(std::move(block));
+    }
+  }
+
+  static void append(std::string& text, double value) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    text.append(buffer, result.ptr);
+  }
+
+  std::ostream& out_;
+  std::size_t columns_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::vector<double>> queue_;
+  std::vector<std::vector<double>> spare_;
+  bool stopping_ = false;
+  std::thread thread_;
+};
 
 TimeseriesRecorder::TimeseriesRecorder(const Model& model, JointController& controller,
                                        std::ostream* out, TipReference tip_reference)
@@ -41,17 +137,24 @@ TimeseriesRecorder::TimeseriesRecorder(const Model& model, JointController& cont
       header += ",d_" + std::to_string(i + 1) + "_" + std::to_string(j);
     }
   }
+  columns_ = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
   if (out_ != nullptr) {
     *out_ << header << '\n';
+    block_.reserve(kRowsPerBlock * columns_);
   }
-  line_.reserve(512);
 }
 
-void TimeseriesRecorder::number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  line_.push_back(',');
-  line_.append(buffer, result.ptr);
+TimeseriesRecorder::~TimeseriesRecorder() = default;
+
+void TimeseriesRecorder::finish() {
+  if (!block_.empty()) {
+    if (!writer_) {
+      writer_ = std::make_unique<BackgroundWriter>(*out_, columns_);
+    }
+    block_ = writer_->submit(std::move(block_));
+  }
+  writer_.reset();  // writes what is queued and joins the thread
+  block_.clear();
 }
 
 void TimeseriesRecorder::gather(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& torques,
@@ -79,41 +182,43 @@ void TimeseriesRecorder::record(double t, const Eigen::VectorXd& q, const Eigen:
     gather(t, q, torques, tip, tip_reference_ ? tip_reference_(t) : tip);
     return;
   }
-  line_.clear();
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), t);
-  line_.append(buffer, result.ptr);
+  block_.push_back(t);
   for (int i = 0; i < links; ++i) {
-    number(q(joints[static_cast<std::size_t>(i)]));
+    block_.push_back(q(joints[static_cast<std::size_t>(i)]));
   }
   for (int i = 0; i < links; ++i) {
-    number(v(joints[static_cast<std::size_t>(i)]));
+    block_.push_back(v(joints[static_cast<std::size_t>(i)]));
   }
   for (int i = 0; i < links; ++i) {
-    number(deflections_(i));
+    block_.push_back(deflections_(i));
   }
-  number(tip.x());
-  number(tip.y());
+  block_.push_back(tip.x());
+  block_.push_back(tip.y());
   for (int i = 0; i < links; ++i) {
-    number(torques(i));
+    block_.push_back(torques(i));
   }
   Eigen::Vector2d desired = tip;
   if (tip_reference_) {
     desired = tip_reference_(t);
-    number(desired.x());
-    number(desired.y());
+    block_.push_back(desired.x());
+    block_.push_back(desired.y());
     controller_.reference(t, reference_angles_, reference_rates_);
     for (int i = 0; i < links; ++i) {
-      number(reference_angles_(i));
+      block_.push_back(reference_angles_(i));
     }
   }
   for (const LinkModel& link : model_.links()) {
     for (int j = 1; j <= link.modes; ++j) {
-      number(q(link.coordinate_offset + j));
+      block_.push_back(q(link.coordinate_offset + j));
     }
   }
-  line_.push_back('\n');
-  out_->write(line_.data(), static_cast<std::streamsize>(line_.size()));
+  if (block_.size() >= kRowsPerBlock * columns_) {
+    if (!writer_) {
+      writer_ = std::make_unique<BackgroundWriter>(*out_, columns_);
+    }
+    block_ = writer_->submit(std::move(block_));
+    block_.reserve(kRowsPerBlock * columns_);
+  }
   gather(t, q, torques, tip, desired);
 }
 

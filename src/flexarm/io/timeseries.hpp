@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -25,14 +26,26 @@ struct RunFigures {
   Eigen::Vector2d final_tip = Eigen::Vector2d::Zero();
 };
 
+class BackgroundWriter;
+
+/// Gathers the figures of each row as the simulator records it and writes the rows as CSV. The
+/// numbers are formatted (shortest round-trip decimal, std::to_chars) on a thread of their own,
+/// while the simulation goes on: formatting costs about as much as the integration itself
+/// (docs/performance.md). Rows reach the stream in order, in blocks; finish() writes the last.
 class TimeseriesRecorder final : public SampleSink {
  public:
   /// Writes the header at once. With a tip reference, x_ref, y_ref and theta_ref_i are added.
   /// With no stream (nullptr) nothing is formatted: only the figures are gathered.
   TimeseriesRecorder(const Model& model, JointController& controller, std::ostream* out,
                      TipReference tip_reference = {});
+  ~TimeseriesRecorder() override;
+  TimeseriesRecorder(const TimeseriesRecorder&) = delete;
+  TimeseriesRecorder& operator=(const TimeseriesRecorder&) = delete;
   void record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
               const Eigen::VectorXd& torques) override;
+  /// Writes every row recorded so far to the stream and waits for it; call before the stream is
+  /// closed. Recording after finish() starts the writer again.
+  void finish();
   [[nodiscard]] const RunFigures& figures() const { return figures_; }
 
   /// Optional observer of each row (figures of merit computed elsewhere): time, tip position,
@@ -42,7 +55,6 @@ class TimeseriesRecorder final : public SampleSink {
       observer;
 
  private:
-  void number(double value);
   void gather(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& torques,
               const Eigen::Vector2d& tip, const Eigen::Vector2d& desired);
   const Model& model_;
@@ -52,7 +64,9 @@ class TimeseriesRecorder final : public SampleSink {
   Workspace workspace_;
   Eigen::VectorXd deflections_, reference_angles_, reference_rates_;
   RunFigures figures_;
-  std::string line_;
+  std::vector<double> block_;  // rows not yet handed to the writer, one value per column
+  std::size_t columns_ = 0;
+  std::unique_ptr<BackgroundWriter> writer_;
 };
 
 }  // namespace flexarm::io

@@ -161,6 +161,7 @@ RunReport executeScenario(const Scenario& scenario, const std::filesystem::path*
                    const Eigen::Vector2d& desired) { metrics->add(t, tip, deflections, desired); };
   }
   report.outcome = simulate(model, *controlled, q0, v0, scenario.simulation, recorder);
+  recorder.finish();
   if (timeseries) {
     timeseries->commit();
   }

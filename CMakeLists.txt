@@ -23,6 +23,40 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
+# SUNDIALS and yaml-cpp from their static archives (Debian's -dev packages ship them), and
+# libstdc++ statically in the flexarm executable: the process then loads no shared library beyond
+# libc and libm, which takes about 2 ms off every `flexarm run` (docs/performance.md,
+# docs/dependencies.md). A shared object (the Python module) cannot take Debian's yaml-cpp archive
+# (not position-independent), so the choice is made per final target: one that sets the property
+# FLEXARM_SHARED_THIRD_PARTY links the shared libraries. Off for the sanitizer and fuzzer builds.
+option(FLEXARM_STATIC_THIRD_PARTY "Link SUNDIALS, yaml-cpp and the executable's libstdc++ statically" ON)
+set(FLEXARM_SHARED_SUNDIALS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
+                            SUNDIALS::sunmatrixdense)
+set(FLEXARM_SUNDIALS ${FLEXARM_SHARED_SUNDIALS})
+set(FLEXARM_YAML_CPP yaml-cpp)
+set(FLEXARM_LINK_STATICALLY OFF)
+if(FLEXARM_STATIC_THIRD_PARTY AND NOT FLEXARM_SANITIZE AND NOT FLEXARM_BUILD_FUZZERS)
+  find_library(FLEXARM_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+  if(TARGET SUNDIALS::cvode_static AND TARGET SUNDIALS::nvecserial_static AND FLEXARM_YAML_CPP_ARCHIVE)
+    set(FLEXARM_LINK_STATICALLY ON)
+    add_library(flexarm_yaml_cpp_archive STATIC IMPORTED)
+    set_target_properties(flexarm_yaml_cpp_archive PROPERTIES
+      IMPORTED_LOCATION ${FLEXARM_YAML_CPP_ARCHIVE}
+      INTERFACE_INCLUDE_DIRECTORIES "$<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>")
+    set(shared "$<BOOL:$<TARGET_PROPERTY:FLEXARM_SHARED_THIRD_PARTY>>")
+    add_library(flexarm_third_party_sundials INTERFACE)
+    foreach(library cvode nvecserial sunlinsoldense sunmatrixdense)
+      target_link_libraries(flexarm_third_party_sundials INTERFACE
+        "$<IF:${shared},SUNDIALS::${library},SUNDIALS::${library}_static>")
+    endforeach()
+    add_library(flexarm_third_party_yaml_cpp INTERFACE)
+    target_link_libraries(flexarm_third_party_yaml_cpp INTERFACE
+      "$<IF:${shared},yaml-cpp,flexarm_yaml_cpp_archive>")
+    set(FLEXARM_SUNDIALS flexarm_third_party_sundials)
+    set(FLEXARM_YAML_CPP flexarm_third_party_yaml_cpp)
+  endif()
+endif()
+
 # Warnings are part of the build contract: every target is compiled with them.
 add_library(flexarm_warnings INTERFACE)
 target_compile_options(flexarm_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -61,6 +95,9 @@ add_executable(flexarm)
 add_subdirectory(src/flexarm/cli)
 target_link_libraries(flexarm PRIVATE flexarm_lib flexarm_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json)
+if(FLEXARM_LINK_STATICALLY)
+  target_link_options(flexarm PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 if(FLEXARM_BUILD_TESTS)
   enable_testing()

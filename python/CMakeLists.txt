@@ -18,7 +18,9 @@ pybind11_add_module(_flexarm NO_EXTRAS src/module.cpp src/bind_arm.cpp src/bind_
 target_link_libraries(_flexarm PRIVATE flexarm_pipeline flexarm_modal flexarm_shaping
                       flexarm_trajectory flexarm_warnings)
 target_compile_definitions(_flexarm PRIVATE FLEXARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(_flexarm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLEXARM_PYTHON_PACKAGE_DIR})
+# A shared object: SUNDIALS and yaml-cpp as shared libraries (see FLEXARM_STATIC_THIRD_PARTY).
+set_target_properties(_flexarm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLEXARM_PYTHON_PACKAGE_DIR}
+                                          FLEXARM_SHARED_THIRD_PARTY ON)
 
 # The pure-Python modules, copied beside the extension (re-copied when they change).
 file(GLOB FLEXARM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flexarm/*.py)

@@ -1,4 +1,3 @@
 # Time integration of the closed loop (SUNDIALS CVODE).
 flexarm_add_concern(simulate SOURCES simulator.cpp vector_operations.cpp DEPENDS flexarm_control
-                    PRIVATE_DEPENDS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
-                                    SUNDIALS::sunmatrixdense)
+                    PRIVATE_DEPENDS ${FLEXARM_SUNDIALS})

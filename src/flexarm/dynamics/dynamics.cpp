@@ -1,5 +1,7 @@
 #include "flexarm/dynamics/dynamics.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 #include <type_traits>
 
@@ -473,6 +475,26 @@ namespace {
 // The articulated-body recursion of forward dynamics, tip to base, for link i: the articulated
 // inertia and bias I^A = M_i + A^T I^a_child A, p^A = gamma_i + A^T p^a_child; the link's own
 // coordinates eliminated through D = P^T I^A P (Cholesky); what the parent sees of the rest.
+// x := (L Lᵀ)⁻¹ x for the lower Cholesky factor L of a fixed N × N matrix: forward then back
+// substitution, loops the compiler unrolls.
+template <int N, class Vector>
+void substituteCholesky(const Eigen::Matrix<double, N, N>& lower, Vector&& x) {
+  for (int i = 0; i < N; ++i) {
+    double sum = x(i);
+    for (int k = 0; k < i; ++k) {
+      sum -= lower(i, k) * x(k);
+    }
+    x(i) = sum / lower(i, i);
+  }
+  for (int i = N - 1; i >= 0; --i) {
+    double sum = x(i);
+    for (int k = i + 1; k < N; ++k) {
+      sum -= lower(k, i) * x(k);
+    }
+    x(i) = sum / lower(i, i);
+  }
+}
+
 template <int M>
 void articulatedInward(const Model& model, Workspace& workspace, int i, const ConstVectorRef& q,
                        const ConstVectorRef& v, const ConstVectorRef& applied_forces) {
@@ -512,11 +534,24 @@ void articulatedInward(const Model& model, Workspace& workspace, int i, const Co
   typename S::Coupling coupling(3, nj);
   coupling.col(0) = inertia.col(0).template head<3>();
   coupling.template block<3, M>(0, 1, 3, m) = inertia.template block<3, M>(0, 3, 3, m);
-  const Eigen::LLT<typename S::JointMat> factor(joint);
   typename S::SolvedCouplingMap solved_coupling(state.solved_coupling.data(), nj, 3);
   typename S::JointVecMap solved_force(state.solved_force.data(), nj);
-  solved_coupling = factor.solve(coupling.transpose());
-  solved_force = factor.solve(force);
+  const Eigen::LLT<typename S::JointMat> factor(joint);
+  if constexpr (S::kFixed) {
+    // Fixed sizes: substitution through the Cholesky factor written out, column by column. Eigen
+    // solves a triangular system with several right-hand sides through its general blocked
+    // kernel whatever the size, which made these solves a fifth of the forward dynamics.
+    const typename S::JointMat lower = factor.matrixL();
+    solved_coupling = coupling.transpose();
+    for (int column = 0; column < 3; ++column) {
+      substituteCholesky<S::kJoint>(lower, solved_coupling.col(column));
+    }
+    solved_force = force;
+    substituteCholesky<S::kJoint>(lower, solved_force);
+  } else {
+    solved_coupling = factor.solve(coupling.transpose());
+    solved_force = factor.solve(force);
+  }
   if (i > 0) {
     // The rigid block of the articulated inertia with the link's coordinates free, seen by the
     // parent: I^a = I^A - U D^-1 U^T and p^a = p^A + I^a c + U D^-1 u (only the rigid rows

@@ -141,6 +141,16 @@ TEST(RigidArmKinematics, SingularityMeasure) {
     EXPECT_NEAR(two.singularityMeasure(Eigen::Vector2d(0.3, bend)), std::abs(std::sin(bend)),
                 1e-15);
   }
+  // Unequal links: the measure is √det(J Jᵀ) / (l1 l2), here from the Jacobian itself.
+  const RigidArmKinematics unequal({0.62, 0.31});
+  std::mt19937 angles(11);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd theta = randomAngles(angles, 2);
+    const Eigen::Matrix2Xd jacobian = unequal.jacobian(theta);
+    const double gram_determinant = (jacobian * jacobian.transpose()).determinant();
+    EXPECT_NEAR(unequal.singularityMeasure(theta),
+                std::sqrt(std::max(0.0, gram_determinant)) / (0.62 * 0.31), 1e-12);
+  }
   const RigidArmKinematics three({0.4, 0.3, 0.2});
   EXPECT_NEAR(three.singularityMeasure(Eigen::Vector3d(0.7, 0.0, 0.0)), 0.0, 1e-15);
   EXPECT_NEAR(three.singularityMeasure(Eigen::Vector3d(0.7, kPi, 0.0)), 0.0, 1e-7);

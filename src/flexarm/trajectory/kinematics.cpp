@@ -157,6 +157,10 @@ double RigidArmKinematics::singularityMeasure(
   if (lengths_.size() == 1) {
     return 1.0;
   }
+  if (lengths_.size() == 2) {
+    // The sum below has the one term (l1 l2 sin θ2)², and the normaliser is l1 l2.
+    return std::abs(std::sin(theta(1)));
+  }
   // det J Jᵀ = Σ_{i<j} (r_i × r_j)² (Cauchy–Binet) with r_i × r_j = (joint_j − joint_i) ×
   // (tip − joint_j). Summing the squared cross products keeps the measure accurate to round-off
   // near a singularity, where a 2 × 2 determinant of J Jᵀ would cancel to about √ε. O(N²)

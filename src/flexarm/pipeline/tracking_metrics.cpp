@@ -7,17 +7,20 @@
 namespace flexarm {
 namespace {
 
-// Points per segment of the polyline standing in for the path: 0.1 mm spacing on the paper's
-// semicircle, far below the tracking errors it measures.
-constexpr int kPolylinePointsPerSegment = 4000;
-// How far along the polyline the tip may move between output rows.
-constexpr std::size_t kSearchWindow = 400;
+// Chords per segment of the polyline that locates the closest point: 4.7 mm on the paper's
+// semicircle. The polyline only finds the neighbourhood; the distance itself is the path's own
+// (refinedDistance), so this sets the cost, not the accuracy.
+constexpr int kChordsPerSegment = 100;
+// How far along the path (m) the closest point may move between output rows: the search covers
+// the chords within this path length either side of the last closest one.
+constexpr double kSearchWindowLength = 0.05;
 
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b) {
+// Distance from p to the chord ab, and where along it (0 at a, 1 at b) the closest point lies.
+double distanceToChord(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                       double& fraction) {
   const Eigen::Vector2d ab = b - a;
   const double squared = ab.squaredNorm();
-  const double fraction = squared > 0.0 ? std::clamp((p - a).dot(ab) / squared, 0.0, 1.0) : 0.0;
+  fraction = squared > 0.0 ? std::clamp((p - a).dot(ab) / squared, 0.0, 1.0) : 0.0;
   return (p - (a + fraction * ab)).norm();
 }
 
@@ -31,45 +34,80 @@ TrackingMetrics::TrackingMetrics(const trajectory::Trajectory& trajectory, doubl
   for (std::size_t k = 0; k < count; ++k) {
     const trajectory::Path& path = trajectory.path(k);
     const double length = trajectory::pathLength(path);
-    for (int j = k == 0 ? 0 : 1; j <= kPolylinePointsPerSegment; ++j) {
-      polyline_.push_back(
-          trajectory::pathAt(path, length * j / kPolylinePointsPerSegment).position);
+    for (int j = k == 0 ? 0 : 1; j <= kChordsPerSegment; ++j) {
+      const double s = length * j / kChordsPerSegment;
+      polyline_.push_back(trajectory::pathAt(path, s).position);
+      // A segment's first vertex is the previous one's last: the chord from it lies on segment
+      // k, starting at s = 0.
+      vertex_s_.push_back(j == kChordsPerSegment && k + 1 < count ? 0.0 : s);
+      chord_segment_.push_back(j == kChordsPerSegment && k + 1 < count ? k + 1 : k);
     }
   }
-  // The longest segment of the polyline, kept after its last point (see distanceToPath).
-  double spacing = 0.0;
+  double shortest = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k + 1 < polyline_.size(); ++k) {
-    spacing = std::max(spacing, (polyline_[k + 1] - polyline_[k]).norm());
+    const double chord = (polyline_[k + 1] - polyline_[k]).norm();
+    spacing_ = std::max(spacing_, chord);
+    shortest = std::min(shortest, chord);
   }
-  polyline_.emplace_back(spacing, 0.0);
+  // Chords are shorter than the path between their ends, so this many cover the window's length.
+  window_ = static_cast<std::size_t>(
+                std::min(1e9, std::ceil(kSearchWindowLength / std::max(shortest, 1e-12)))) +
+            1;
   residual_.from_time = settle_time;
   residual_.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);
 }
 
+double TrackingMetrics::refinedDistance(const Eigen::Vector2d& point, std::size_t segment,
+                                        double s) const {
+  // Stationary points of |p(s) − x|² / 2: g(s) = (p − x) · p'(s) = 0, with
+  // g'(s) = |p'|² + (p − x) · p''(s) = 1 + (p − x) · p'' (p' is the unit tangent). g' > 0 is a
+  // minimum; a point beyond a centre of curvature (g' ≤ 0) is left to the polyline's distance.
+  const trajectory::Path& path = trajectory_.path(segment);
+  const double length = trajectory::pathLength(path);
+  constexpr int kIterations = 12;
+  for (int iteration = 0; iteration < kIterations; ++iteration) {
+    const trajectory::PathPoint here = trajectory::pathAt(path, s);
+    const Eigen::Vector2d offset = here.position - point;
+    const double slope = offset.dot(here.tangent);
+    const double curvature = 1.0 + offset.dot(here.curvature);
+    if (!(curvature > 0.1)) {
+      return -1.0;
+    }
+    const double next = std::clamp(s - slope / curvature, 0.0, length);
+    if (std::abs(next - s) <= 1e-13 * std::max(1.0, length)) {
+      return (trajectory::pathAt(path, next).position - point).norm();
+    }
+    s = next;
+  }
+  return -1.0;
+}
+
 double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
-  // polyline_ holds the points, then one entry whose x is the longest segment s. The result is
-  // that of measuring every segment of the window (the smallest distance, the first segment
-  // reaching it as the closest), without measuring most of them: segment i lies within s of its
-  // first point, and |a_i - a_k| <= (i - k) s, so dist(p, segment i) >= |p - a_k| - (i - k + 1) s,
-  // and the segments for which that bound exceeds the best distance found are skipped.
-  const std::size_t points = polyline_.size() - 1;
-  const double spacing = polyline_.back().x() * (1.0 + 1e-12);
+  // The closest chord of the window, without measuring most of them: chord i lies within s (the
+  // longest chord) of its first vertex, and |a_i − a_k| ≤ (i − k) s, so
+  // dist(p, chord i) ≥ |p − a_k| − (i − k + 1) s, and the chords for which that bound exceeds the
+  // best distance found are skipped.
+  const std::size_t points = polyline_.size();
+  const double spacing = spacing_ * (1.0 + 1e-12);
   std::size_t first = 0;
   std::size_t last = points - 1;
   if (searched_) {
-    first = closest_ > kSearchWindow ? closest_ - kSearchWindow : 0;
-    last = std::min(points - 1, closest_ + kSearchWindow);
+    first = closest_ > window_ ? closest_ - window_ : 0;
+    last = std::min(points - 1, closest_ + window_);
   }
   double best = std::numeric_limits<double>::infinity();
+  double best_fraction = 0.0;
   std::size_t best_index = closest_;
   auto measure = [&](std::size_t k) {
-    const double distance = distanceToSegment(point, polyline_[k], polyline_[k + 1]);
+    double fraction = 0.0;
+    const double distance = distanceToChord(point, polyline_[k], polyline_[k + 1], fraction);
     if (distance < best || (distance == best && k < best_index)) {
       best = distance;
       best_index = k;
+      best_fraction = fraction;
     }
   };
-  // A first estimate from the segments around the last closest one.
+  // A first estimate from the chords around the last closest one.
   if (searched_) {
     for (std::size_t k = closest_ > first + 2 ? closest_ - 2 : first;
          k < std::min(last, closest_ + 3); ++k) {
@@ -78,12 +116,10 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
   }
   for (std::size_t k = first; k < last;) {
     if (spacing > 0.0 && std::isfinite(best)) {
-      // (With margins far above the rounding of the distances, so that no segment that could
-      // tie with the best is skipped.)
       const double reach =
           ((point - polyline_[k]).norm() - best * (1.0 + 1e-12) - 1e-9 * spacing) / spacing;
       if (reach >= 2.0) {
-        // Segments k .. k + floor(reach) - 2 are all farther than the best.
+        // Chords k .. k + floor(reach) - 2 are all farther than the best.
         k += static_cast<std::size_t>(std::min(reach, 1e15)) - 1;
         continue;
       }
@@ -93,7 +129,34 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
   }
   closest_ = best_index;
   searched_ = true;
-  return best;
+
+  // The path's own closest point near the chord's. A chord that ends a segment also gets the
+  // next segment's start looked at, and one that starts a segment the previous one's end, since
+  // the closest point may lie across the junction.
+  const std::size_t segment = chord_segment_[best_index];
+  const double s_start = vertex_s_[best_index];
+  const double s_end = chord_segment_[best_index + 1] == segment && best_index + 1 < points - 1
+                           ? vertex_s_[best_index + 1]
+                           : trajectory::pathLength(trajectory_.path(segment));
+  double distance = refinedDistance(point, segment, s_start + best_fraction * (s_end - s_start));
+  if (best_index + 1 < points - 1 && chord_segment_[best_index + 1] != segment) {
+    const double across = refinedDistance(point, segment + 1, 0.0);
+    if (across >= 0.0 && (distance < 0.0 || across < distance)) {
+      distance = across;
+    }
+  }
+  if (best_index > 0 && chord_segment_[best_index - 1] != segment) {
+    const double across =
+        refinedDistance(point, segment - 1, trajectory::pathLength(trajectory_.path(segment - 1)));
+    if (across >= 0.0 && (distance < 0.0 || across < distance)) {
+      distance = across;
+    }
+  }
+  // The polyline's vertices lie on the path, so the path is never farther than the nearest vertex;
+  // a refinement that failed, or settled farther than that, gives way to the chord's distance.
+  const double vertex =
+      std::min((point - polyline_[best_index]).norm(), (point - polyline_[best_index + 1]).norm());
+  return distance >= 0.0 && distance <= vertex ? distance : best;
 }
 
 void TrackingMetrics::add(double t, const Eigen::Vector2d& tip, const Eigen::VectorXd& deflections,

@@ -36,13 +36,22 @@ class TrackingMetrics {
   [[nodiscard]] const ResidualVibration& residual() const { return residual_; }
 
  private:
-  // Distance from a point to the path, searched near the last closest vertex (the tip moves along
-  // the path), with a full search on the first call.
+  // Distance from a point to the path: the closest chord of a polyline through the path, searched
+  // near the last closest one (the tip moves along the path; a full search on the first call),
+  // then the exact closest point of the path itself by Newton's method from that chord.
   double distanceToPath(const Eigen::Vector2d& point);
+  // The closest point's distance on path segment `segment`, from arc length `s` on; negative if
+  // Newton's method does not settle on a minimum.
+  [[nodiscard]] double refinedDistance(const Eigen::Vector2d& point, std::size_t segment,
+                                       double s) const;
 
   const trajectory::Trajectory& trajectory_;
   double settle_time_;
-  std::vector<Eigen::Vector2d> polyline_;  // the whole path, densely sampled
+  std::vector<Eigen::Vector2d> polyline_;   // vertices along the whole path
+  std::vector<double> vertex_s_;            // each vertex's arc length on its chord's segment
+  std::vector<std::size_t> chord_segment_;  // the path segment of chord k (vertices k, k + 1)
+  double spacing_ = 0.0;                    // the longest chord
+  std::size_t window_ = 0;                  // chords searched either side of the last closest
   std::size_t closest_ = 0;
   bool searched_ = false;
   std::vector<SegmentTracking> segments_;

@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "flexarm/dynamics/dynamics.hpp"
-#include "flexarm/simulate/vector_operations.hpp"
+#include "flexarm/simulate/sundials_operations.hpp"
 
 namespace flexarm {
 namespace {
@@ -315,6 +315,7 @@ SimulationOutcome simulate(const Model& model, JointController& controller,
   Eigen::Map<Eigen::VectorXd>(y + n, n) = v0;
 
   integrator.jacobian = SUNDenseMatrix(2 * n, 2 * n, integrator.context);
+  detail::useLeanDenseMatrixOperations(integrator.jacobian);
   SchurSolver schur(n);
   integrator.solver = makeSchurSolver(schur, integrator.context);
   integrator.memory = CVodeCreate(settings.method == IntegrationMethod::kBdf ? CV_BDF : CV_ADAMS,

@@ -1,5 +1,5 @@
 #pragma once
-// Leaner arithmetic for SUNDIALS' serial vectors of the simulator.
+// Leaner arithmetic for SUNDIALS' serial vectors and dense matrices of the simulator.
 //
 // CVODE spends most of its own time in vector operations on the state (2n = 12 numbers for the
 // paper's arm): some thirty per step (the Nordsieck predictor alone adds q(q + 1)/2 linear sums).
@@ -10,6 +10,7 @@
 // clones inherit the operations table.
 
 #include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 namespace flexarm::detail {
 
@@ -17,5 +18,11 @@ namespace flexarm::detail {
 /// it) with the leaner ones; enables the fused operations. The results are those of the serial
 /// implementation up to the order of floating-point summation in the norms and dot products.
 void useLeanVectorOperations(N_Vector vector);
+
+/// Replaces the copy and the I + c A update of a dense matrix (those CVODE's linear-solver setup
+/// applies to its Newton matrix: both are element-wise loops over the 4n² entries, at about fifty
+/// instructions an entry in Debian's build). Clones do not inherit them (SUNMatClone_Dense makes
+/// a fresh matrix); CVODE's copy back from its saved Jacobian keeps the serial one.
+void useLeanDenseMatrixOperations(SUNMatrix matrix);
 
 }  // namespace flexarm::detail

@@ -1,4 +1,4 @@
-#include "flexarm/simulate/vector_operations.hpp"
+#include "flexarm/simulate/sundials_operations.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -148,7 +148,38 @@ int scaleAddMulti(int count, sunrealtype* a, N_Vector x, N_Vector* y, N_Vector* 
   return 0;
 }
 
+// B = A, for dense matrices of the same shape (SUNMatCopy's contract).
+int copyDense(SUNMatrix a, SUNMatrix b) {
+  if (SM_ROWS_D(a) != SM_ROWS_D(b) || SM_COLUMNS_D(a) != SM_COLUMNS_D(b)) {
+    return SUNMAT_ILL_INPUT;
+  }
+  std::copy_n(SM_DATA_D(a), SM_LDATA_D(a), SM_DATA_D(b));
+  return SUNMAT_SUCCESS;
+}
+
+// A = c A + I, for a square dense matrix.
+int scaleAddIdentityDense(sunrealtype c, SUNMatrix a) {
+  const sunindextype rows = SM_ROWS_D(a);
+  if (rows != SM_COLUMNS_D(a)) {
+    return SUNMAT_ILL_INPUT;
+  }
+  sunrealtype* entries = SM_DATA_D(a);
+  const sunindextype count = SM_LDATA_D(a);
+  for (sunindextype k = 0; k < count; ++k) {
+    entries[k] *= c;
+  }
+  for (sunindextype j = 0; j < rows; ++j) {
+    entries[j * rows + j] += 1.0;  // column-major
+  }
+  return SUNMAT_SUCCESS;
+}
+
 }  // namespace
+
+void useLeanDenseMatrixOperations(SUNMatrix matrix) {
+  matrix->ops->copy = copyDense;
+  matrix->ops->scaleaddi = scaleAddIdentityDense;
+}
 
 void useLeanVectorOperations(N_Vector vector) {
   N_VEnableFusedOps_Serial(vector, SUNTRUE);

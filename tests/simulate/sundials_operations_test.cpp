@@ -1,7 +1,7 @@
 // The simulator's lean vector operations against SUNDIALS' own serial implementation, which they
 // replace: the same results on random vectors, including every aliasing CVODE uses (a result
 // written over one of its operands).
-#include "flexarm/simulate/vector_operations.hpp"
+#include "flexarm/simulate/sundials_operations.hpp"
 
 #include <gtest/gtest.h>
 #include <sundials/sundials_context.h>
@@ -170,6 +170,43 @@ TEST_P(LeanVectorOperations, FusedOperationsMatchTheSerialOnes) {
 
 // 12: the paper's arm (2n); 7 and 33: lengths that are no multiple of a SIMD width.
 INSTANTIATE_TEST_SUITE_P(Lengths, LeanVectorOperations, ::testing::Values(1, 7, 12, 33));
+
+}  // namespace
+}  // namespace flexarm
+
+namespace flexarm {
+namespace {
+
+TEST(LeanDenseMatrixOperations, CopyAndScaleAddIdentityMatchTheDenseOnes) {
+  SUNContext context = nullptr;
+  SUNContext_Create(nullptr, &context);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> value(-2.0, 2.0);
+  for (sunindextype size : {1, 5, 12}) {
+    SUNMatrix lean = SUNDenseMatrix(size, size, context);
+    detail::useLeanDenseMatrixOperations(lean);
+    SUNMatrix plain = SUNDenseMatrix(size, size, context);
+    for (sunindextype k = 0; k < size * size; ++k) {
+      SM_DATA_D(lean)[k] = SM_DATA_D(plain)[k] = value(random);
+    }
+    SUNMatrix lean_copy = SUNDenseMatrix(size, size, context);
+    SUNMatrix plain_copy = SUNDenseMatrix(size, size, context);
+    EXPECT_EQ(SUNMatCopy(lean, lean_copy), SUNMAT_SUCCESS);
+    SUNMatCopy_Dense(plain, plain_copy);
+    EXPECT_EQ(SUNMatScaleAddI(-0.37, lean), SUNMAT_SUCCESS);
+    SUNMatScaleAddI_Dense(-0.37, plain);
+    for (sunindextype k = 0; k < size * size; ++k) {
+      EXPECT_EQ(SM_DATA_D(lean_copy)[k], SM_DATA_D(plain_copy)[k]);
+      EXPECT_EQ(SM_DATA_D(lean)[k], SM_DATA_D(plain)[k]);
+    }
+    SUNMatrix wrong_shape = SUNDenseMatrix(size + 1, size, context);
+    EXPECT_NE(SUNMatCopy(lean, wrong_shape), SUNMAT_SUCCESS);
+    for (SUNMatrix m : {lean, plain, lean_copy, plain_copy, wrong_shape}) {
+      SUNMatDestroy(m);
+    }
+  }
+  SUNContext_Free(&context);
+}
 
 }  // namespace
 }  // namespace flexarm

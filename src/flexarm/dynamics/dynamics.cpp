@@ -388,14 +388,30 @@ void gravityForces(const Model& model, Workspace& workspace, const ConstVectorRe
   recursiveNewtonEuler(model, workspace, workspace.zero_velocity, true, false);
 }
 
+namespace {
+
+// forces(o + 1 ..) += K_i q_i + D_i q̇_i over link i's modes (eq. 7). Plain loops: Eigen's product
+// of the model's dynamic m × m matrices goes through its general matrix-vector kernel, a call
+// costlier than the few multiplications of two modes.
+void addModalForces(const LinkModel& link, const ConstVectorRef& q, const ConstVectorRef& v,
+                    Eigen::Ref<Eigen::VectorXd> forces) {
+  const int o = link.coordinate_offset + 1;
+  for (int r = 0; r < link.modes; ++r) {
+    double sum = 0.0;
+    for (int k = 0; k < link.modes; ++k) {
+      sum += link.modal_stiffness(r, k) * q(o + k) + link.modal_damping(r, k) * v(o + k);
+    }
+    forces(o + r) += sum;
+  }
+}
+
+}  // namespace
+
 void elasticForces(const Model& model, const ConstVectorRef& q, const ConstVectorRef& v,
                    Eigen::Ref<Eigen::VectorXd> forces) {
   for (const LinkModel& link : model.links()) {
-    const int o = link.coordinate_offset;
-    const int m = link.modes;
-    forces(o) = 0.0;
-    forces.segment(o + 1, m).noalias() = link.modal_stiffness * q.segment(o + 1, m);
-    forces.segment(o + 1, m).noalias() += link.modal_damping * v.segment(o + 1, m);
+    forces.segment(link.coordinate_offset, 1 + link.modes).setZero();
+    addModalForces(link, q, v, forces);
   }
 }
 
@@ -404,12 +420,7 @@ void inverseDynamics(const Model& model, Workspace& workspace, const ConstVector
   updateVelocities(model, workspace, q, v);
   recursiveNewtonEuler(model, workspace, a, true, true);
   for (const LinkModel& link : model.links()) {
-    const int o = link.coordinate_offset;
-    const int m = link.modes;
-    workspace.generalized_forces.segment(o + 1, m).noalias() +=
-        link.modal_stiffness * q.segment(o + 1, m);
-    workspace.generalized_forces.segment(o + 1, m).noalias() +=
-        link.modal_damping * v.segment(o + 1, m);
+    addModalForces(link, q, v, workspace.generalized_forces);
   }
 }
 

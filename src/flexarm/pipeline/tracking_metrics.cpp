@@ -75,7 +75,8 @@ double TrackingMetrics::refinedDistance(const Eigen::Vector2d& point, std::size_
     }
     const double next = std::clamp(s - slope / curvature, 0.0, length);
     if (std::abs(next - s) <= 1e-13 * std::max(1.0, length)) {
-      return (trajectory::pathAt(path, next).position - point).norm();
+      // |p(s) − x| differs from |p(next) − x| by less than |next − s| (p' is a unit vector).
+      return offset.norm();
     }
     s = next;
   }

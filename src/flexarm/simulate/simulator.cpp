@@ -153,7 +153,7 @@ int jacobianFunction(sunrealtype t, N_Vector y, N_Vector ydot, SUNMatrix jac, vo
 // x_q = b_q + gamma x_v. It relies on the exact [0, I] top rows that jacobianFunction writes.
 struct SchurSolver {
   int n = 0;
-  Eigen::MatrixXd complement;
+  Eigen::MatrixXd complement, complement_inverse, lower_left;
   Eigen::PartialPivLU<Eigen::MatrixXd> factor;
   Eigen::VectorXd rhs;
   double gamma = 0.0;
@@ -161,26 +161,45 @@ struct SchurSolver {
   explicit SchurSolver(int coordinates)
       : n(coordinates),
         complement(Eigen::MatrixXd::Zero(n, n)),
+        complement_inverse(Eigen::MatrixXd::Zero(n, n)),
+        lower_left(Eigen::MatrixXd::Zero(n, n)),
         factor(n),
         rhs(Eigen::VectorXd::Zero(n)) {}
 
+  // Once per Newton matrix (every ten steps or so): the complement's inverse, so that each of the
+  // solves in between (one or two per step) is two small matrix-vector products in plain loops
+  // rather than Eigen's general kernels for dynamic sizes.
   int setup(SUNMatrix a) {
     const Eigen::Map<const Eigen::MatrixXd> system(SUNDenseMatrix_Data(a), 2 * n, 2 * n);
     gamma = -system(0, n);
-    complement = system.bottomRightCorner(n, n) + gamma * system.bottomLeftCorner(n, n);
+    lower_left = system.bottomLeftCorner(n, n);
+    complement = system.bottomRightCorner(n, n) + gamma * lower_left;
     factor.compute(complement);
+    complement_inverse = factor.inverse();
     return SUNLS_SUCCESS;  // a singular complement shows as a non-finite solution below
   }
 
-  int solve(SUNMatrix a, N_Vector x, N_Vector b) {
-    const Eigen::Map<const Eigen::MatrixXd> system(SUNDenseMatrix_Data(a), 2 * n, 2 * n);
-    const Eigen::Map<const Eigen::VectorXd> right(N_VGetArrayPointer(b), 2 * n);
-    Eigen::Map<Eigen::VectorXd> solution(N_VGetArrayPointer(x), 2 * n);
-    rhs = right.tail(n);
-    rhs.noalias() -= system.bottomLeftCorner(n, n) * right.head(n);
-    solution.tail(n) = factor.solve(rhs);
-    solution.head(n) = right.head(n) + gamma * solution.tail(n);
-    return solution.allFinite() ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_REC;
+  int solve(N_Vector x, N_Vector b) {
+    const double* right = N_VGetArrayPointer(b);
+    double* solution = N_VGetArrayPointer(x);
+    for (int r = 0; r < n; ++r) {
+      double sum = right[n + r];
+      for (int k = 0; k < n; ++k) {
+        sum -= lower_left(r, k) * right[k];
+      }
+      rhs(r) = sum;
+    }
+    bool finite = true;
+    for (int r = 0; r < n; ++r) {
+      double sum = 0.0;
+      for (int k = 0; k < n; ++k) {
+        sum += complement_inverse(r, k) * rhs(k);
+      }
+      solution[n + r] = sum;
+      solution[r] = right[r] + gamma * sum;
+      finite = finite && std::isfinite(sum) && std::isfinite(solution[r]);
+    }
+    return finite ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_REC;
   }
 };
 
@@ -193,8 +212,8 @@ SUNLinearSolver makeSchurSolver(SchurSolver& schur, SUNContext context) {
   solver->ops->setup = [](SUNLinearSolver self, SUNMatrix a) {
     return static_cast<SchurSolver*>(self->content)->setup(a);
   };
-  solver->ops->solve = [](SUNLinearSolver self, SUNMatrix a, N_Vector x, N_Vector b, sunrealtype) {
-    return static_cast<SchurSolver*>(self->content)->solve(a, x, b);
+  solver->ops->solve = [](SUNLinearSolver self, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+    return static_cast<SchurSolver*>(self->content)->solve(x, b);
   };
   solver->ops->free = [](SUNLinearSolver self) {
     self->content = nullptr;  // owned by simulate()

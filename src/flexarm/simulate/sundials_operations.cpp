@@ -21,6 +21,8 @@ void binary(N_Vector x, N_Vector y, N_Vector z, Operation operation) {
   const sunrealtype* yd = data(y);
   sunrealtype* zd = data(z);
   const sunindextype n = length(x);
+  // z_i depends on x_i and y_i alone, so the loop vectorises even when z is x or y.
+#pragma GCC ivdep
   for (sunindextype i = 0; i < n; ++i) {
     zd[i] = operation(xd[i], yd[i]);
   }
@@ -31,6 +33,7 @@ void unary(N_Vector x, N_Vector z, Operation operation) {
   const sunrealtype* xd = data(x);
   sunrealtype* zd = data(z);
   const sunindextype n = length(x);
+#pragma GCC ivdep
   for (sunindextype i = 0; i < n; ++i) {
     zd[i] = operation(xd[i]);
   }

@@ -59,28 +59,7 @@ TrackingMetrics::TrackingMetrics(const trajectory::Trajectory& trajectory, doubl
 
 double TrackingMetrics::refinedDistance(const Eigen::Vector2d& point, std::size_t segment,
                                         double s) const {
-  // Stationary points of |p(s) − x|² / 2: g(s) = (p − x) · p'(s) = 0, with
-  // g'(s) = |p'|² + (p − x) · p''(s) = 1 + (p − x) · p'' (p' is the unit tangent). g' > 0 is a
-  // minimum; a point beyond a centre of curvature (g' ≤ 0) is left to the polyline's distance.
-  const trajectory::Path& path = trajectory_.path(segment);
-  const double length = trajectory::pathLength(path);
-  constexpr int kIterations = 12;
-  for (int iteration = 0; iteration < kIterations; ++iteration) {
-    const trajectory::PathPoint here = trajectory::pathAt(path, s);
-    const Eigen::Vector2d offset = here.position - point;
-    const double slope = offset.dot(here.tangent);
-    const double curvature = 1.0 + offset.dot(here.curvature);
-    if (!(curvature > 0.1)) {
-      return -1.0;
-    }
-    const double next = std::clamp(s - slope / curvature, 0.0, length);
-    if (std::abs(next - s) <= 1e-13 * std::max(1.0, length)) {
-      // |p(s) − x| differs from |p(next) − x| by less than |next − s| (p' is a unit vector).
-      return offset.norm();
-    }
-    s = next;
-  }
-  return -1.0;
+  return trajectory::distanceNear(trajectory_.path(segment), point, s).value_or(-1.0);
 }
 
 double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
@@ -153,11 +132,28 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
       distance = across;
     }
   }
-  // The polyline's vertices lie on the path, so the path is never farther than the nearest vertex;
-  // a refinement that failed, or settled farther than that, gives way to the chord's distance.
+  // The polyline's vertices lie on the path, so the path is never farther than the nearest vertex
+  // (to round-off). A refinement that failed (a B-spline, the point beyond its centre of
+  // curvature) or settled farther than that gives way to the smallest distance to the path at
+  // finely spaced points around the chord. The chord's own distance is no answer: a chord cuts
+  // inside a curve, by up to its sagitta (a tenth of a millimetre for these chords).
   const double vertex =
       std::min((point - polyline_[best_index]).norm(), (point - polyline_[best_index + 1]).norm());
-  return distance >= 0.0 && distance <= vertex ? distance : best;
+  if (distance >= 0.0 && distance <= vertex * (1.0 + 1e-12)) {
+    return distance;
+  }
+  const trajectory::Path& path = trajectory_.path(segment);
+  const double length = trajectory::pathLength(path);
+  const double chord = s_end - s_start;
+  const double from = std::max(0.0, s_start - chord);
+  const double to = std::min(length, s_end + chord);
+  constexpr int kSamples = 96;
+  double sampled = vertex;
+  for (int k = 0; k <= kSamples; ++k) {
+    const double s = from + (to - from) * k / kSamples;
+    sampled = std::min(sampled, (trajectory::pathAt(path, s).position - point).norm());
+  }
+  return sampled;
 }
 
 void TrackingMetrics::add(double t, const Eigen::Vector2d& tip, const Eigen::VectorXd& deflections,

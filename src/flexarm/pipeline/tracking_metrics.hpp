@@ -38,10 +38,10 @@ class TrackingMetrics {
  private:
   // Distance from a point to the path: the closest chord of a polyline through the path, searched
   // near the last closest one (the tip moves along the path; a full search on the first call),
-  // then the exact closest point of the path itself by Newton's method from that chord.
+  // then the path's own distance near that chord (trajectory::distanceNear: exact for lines and
+  // arcs, Newton's method on a B-spline).
   double distanceToPath(const Eigen::Vector2d& point);
-  // The closest point's distance on path segment `segment`, from arc length `s` on; negative if
-  // Newton's method does not settle on a minimum.
+  // The distance to path segment `segment` near arc length `s`; negative if none was found.
   [[nodiscard]] double refinedDistance(const Eigen::Vector2d& point, std::size_t segment,
                                        double s) const;
 

@@ -98,9 +98,10 @@ const GaussRule& gaussLegendre() {
 }
 
 // Sub-intervals per knot span for the arc-length table. The speed |C_u| is smooth inside a span
-// (it is the square root of a polynomial), so 12-point Gauss–Legendre on an eighth of a span is
-// accurate to round-off for any curve that does not nearly stop.
-constexpr int kSubintervalsPerSpan = 8;
+// (it is the square root of a polynomial), so 12-point Gauss–Legendre on a 32nd of a span is
+// accurate to round-off for any curve that does not nearly stop, and the table is dense enough
+// for parameterAt's Hermite first guess to land within about 1e-10 of u(s).
+constexpr int kSubintervalsPerSpan = 32;
 
 // A curve whose speed falls below this fraction of its length (per unit u) nearly stops, and its
 // tangent direction is then ill-defined.
@@ -216,6 +217,9 @@ BSplinePath::BSplinePath(BSplineCurve curve) : curve_(std::move(curve)) {
     }
   }
   length_ = table_arc_length_.back();
+  for (const double u : table_parameter_) {
+    table_speed_.push_back(curve_.firstDerivative(u).norm());
+  }
   if (!(length_ >= kPointTolerance)) {
     throw std::invalid_argument("the B-spline has zero length (all control points coincide)");
   }
@@ -290,11 +294,33 @@ double BSplinePath::parameterAt(double s) const {
   const double base_arc_length = table_arc_length_[entry];
   double lower = base_parameter;
   double upper = table_parameter_[entry + 1];
-  // The speed varies little over a table interval, so linear interpolation is a good first
-  // guess and Newton's method converges in a few steps; the bracket catches any overshoot.
-  double u = lower + (upper - lower) * (s - base_arc_length) /
-                         (table_arc_length_[entry + 1] - base_arc_length);
-  const double tolerance = 1e-14 * std::max(1.0, length_);
+  // The first guess: the cubic Hermite interpolant of u(s) over the table interval, from u and
+  // du/ds = 1/|C_u| at its ends (for degree 1 the speed is constant on a span but jumps at its
+  // knots, and the linear interpolant is exact). It is close enough that Newton's method usually
+  // converges in one or two steps; the bracket catches any overshoot.
+  const double width = table_arc_length_[entry + 1] - base_arc_length;
+  const double fraction = (s - base_arc_length) / width;
+  double u = lower + (upper - lower) * fraction;
+  if (curve_.degree() >= 2 && table_speed_[entry] > 0.0 && table_speed_[entry + 1] > 0.0) {
+    const double f = fraction;
+    const double f2 = f * f;
+    const double f3 = f2 * f;
+    u = (2.0 * f3 - 3.0 * f2 + 1.0) * lower + (f3 - 2.0 * f2 + f) * width / table_speed_[entry] +
+        (-2.0 * f3 + 3.0 * f2) * upper + (f3 - f2) * width / table_speed_[entry + 1];
+    u = std::clamp(u, lower, upper);
+  }
+  const double scale = std::max(1.0, length_);
+  const double tolerance = 1e-14 * scale;
+  // A point on a table entry (every knot is one) is that entry's parameter exactly, so that at a
+  // knot the span to its right is evaluated, whatever the round-off in the summed table.
+  if (table_arc_length_[entry + 1] - s <= tolerance) {
+    return upper;
+  }
+  // Newton's error after a step from an excess e is about e² |d²u/ds²| / 2 in arc length
+  // (|d²u/ds²| = |C_u · C_uu| / |C_u|⁴): from below 1e-10 the step lands below 1e-15 unless the
+  // parameterisation is wildly uneven, and is taken without another quadrature to confirm it.
+  // The table's first guess is usually that close.
+  const double last_step = 1e-10 * scale;
   for (int iteration = 0; iteration < 100; ++iteration) {
     const double excess = base_arc_length + integrateSpeed(base_parameter, u) - s;
     if (std::abs(excess) <= tolerance) {
@@ -303,6 +329,9 @@ double BSplinePath::parameterAt(double s) const {
     (excess > 0.0 ? upper : lower) = u;
     const double newton = u - excess / curve_.firstDerivative(u).norm();
     u = (newton > lower && newton < upper) ? newton : 0.5 * (lower + upper);
+    if (std::abs(excess) <= last_step && u == newton) {
+      break;
+    }
     if (upper - lower <= 4.0 * std::numeric_limits<double>::epsilon()) {
       break;
     }
@@ -319,6 +348,30 @@ PathPoint BSplinePath::at(double s) const {
   const Eigen::Vector2d curvature =
       (point.second - point.second.dot(tangent) * tangent) / (speed * speed);
   return {point.position, tangent, curvature};
+}
+
+std::optional<double> BSplinePath::localDistance(const Eigen::Vector2d& point,
+                                                 double s_hint) const {
+  // Stationary points of |C(u) − x|² / 2: g(u) = (C − x) · C_u = 0, with
+  // g'(u) = |C_u|² + (C − x) · C_uu, positive at a minimum.
+  double u = parameterAt(std::clamp(s_hint, 0.0, length_));
+  constexpr int kIterations = 16;
+  for (int iteration = 0; iteration < kIterations; ++iteration) {
+    const CurvePoint here = curve_.evaluate(u);
+    const Eigen::Vector2d offset = here.position - point;
+    const double slope = offset.dot(here.first);
+    const double curvature = here.first.squaredNorm() + offset.dot(here.second);
+    if (!(curvature > 0.1 * here.first.squaredNorm())) {
+      return std::nullopt;
+    }
+    const double next = std::clamp(u - slope / curvature, 0.0, 1.0);
+    if (std::abs(next - u) <= 1e-14) {
+      // |C(next) − x| differs from |C(u) − x| by at most |C_u| |next − u|: below 1e-13 m.
+      return offset.norm();
+    }
+    u = next;
+  }
+  return std::nullopt;
 }
 
 std::vector<double> BSplinePath::interiorKnotArcLengths() const {

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
+#include <type_traits>
 
 #include "flexarm/trajectory/path.hpp"
 
@@ -35,6 +37,11 @@ PathPoint LinePath::at(double s) const {
   return {(1.0 - fraction) * start_ + fraction * end_, direction_, Eigen::Vector2d::Zero()};
 }
 
+double LinePath::distanceTo(const Eigen::Vector2d& point) const {
+  const double along = std::clamp((point - start_).dot(direction_), 0.0, length_);
+  return (point - (start_ + along * direction_)).norm();
+}
+
 ArcPath::ArcPath(const Eigen::Vector2d& start, const Eigen::Vector2d& center, double sweep_rad)
     : start_(start), center_(center), sweep_rad_(sweep_rad) {
   if (!isFinite(start) || !isFinite(center) || !std::isfinite(sweep_rad)) {
@@ -51,6 +58,31 @@ ArcPath::ArcPath(const Eigen::Vector2d& start, const Eigen::Vector2d& center, do
   start_angle_ = std::atan2(radial.y(), radial.x());
   const double end_angle = start_angle_ + sweep_rad_;
   end_ = center_ + radius_ * Eigen::Vector2d(std::cos(end_angle), std::sin(end_angle));
+}
+
+double ArcPath::distanceTo(const Eigen::Vector2d& point) const {
+  const Eigen::Vector2d radial = point - center_;
+  const double to_circle = std::abs(radial.norm() - radius_);
+  constexpr double kTurn = 2.0 * std::numbers::pi;
+  if (std::abs(sweep_rad_) >= kTurn) {
+    return to_circle;  // the whole circle
+  }
+  // The point's direction from the centre, turned from the start's in the arc's sense, in
+  // [0, 2π). Within the sweep the nearest point is the circle's; outside it the distance grows
+  // with the angle away from the point's direction, so the nearer end is the nearest point. (The
+  // centre itself is at the radius from every point: the first case.)
+  const Eigen::Vector2d from = start_ - center_;
+  double turned = std::atan2(from.x() * radial.y() - from.y() * radial.x(), from.dot(radial));
+  if (sweep_rad_ < 0.0) {
+    turned = -turned;
+  }
+  if (turned < 0.0) {
+    turned += kTurn;
+  }
+  if (turned <= std::abs(sweep_rad_)) {
+    return to_circle;
+  }
+  return std::min((point - start_).norm(), (point - end_).norm());
 }
 
 PathPoint ArcPath::at(double s) const {
@@ -86,6 +118,18 @@ Eigen::Vector2d pathEnd(const Path& path) {
 
 PathPoint pathAt(const Path& path, double s) {
   return std::visit([s](const auto& segment) { return segment.at(s); }, path);
+}
+
+std::optional<double> distanceNear(const Path& path, const Eigen::Vector2d& point, double s_hint) {
+  return std::visit(
+      [&point, s_hint](const auto& segment) -> std::optional<double> {
+        if constexpr (std::is_same_v<std::decay_t<decltype(segment)>, BSplinePath>) {
+          return segment.localDistance(point, s_hint);
+        } else {
+          return segment.distanceTo(point);
+        }
+      },
+      path);
 }
 
 }  // namespace flexarm::trajectory

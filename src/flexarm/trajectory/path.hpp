@@ -10,6 +10,7 @@
 // into an InputError that names the scenario key.
 
 #include <cmath>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -39,6 +40,8 @@ class LinePath {
   Eigen::Vector2d end() const { return end_; }
   /// s is clamped to [0, length()].
   PathPoint at(double s) const;
+  /// The distance from `point` to the segment (exact).
+  double distanceTo(const Eigen::Vector2d& point) const;
 
  private:
   Eigen::Vector2d start_;
@@ -63,6 +66,9 @@ class ArcPath {
   Eigen::Vector2d end() const { return end_; }
   /// s is clamped to [0, length()].
   PathPoint at(double s) const;
+  /// The distance from `point` to the arc (exact): to the circle where the point's direction from
+  /// the centre lies within the sweep, else to the nearer end.
+  double distanceTo(const Eigen::Vector2d& point) const;
 
  private:
   Eigen::Vector2d start_;
@@ -146,13 +152,18 @@ class BSplinePath {
   /// The arc lengths of the interior knots: where p''(s) may jump for degree 2 (and p'(s) for
   /// degree 1).
   std::vector<double> interiorKnotArcLengths() const;
+  /// The distance from `point` to the curve at the local minimum of the distance that Newton's
+  /// method reaches from arc length `s_hint`, in the curve's own parameter; nothing if it does
+  /// not settle on a minimum (the point beyond a centre of curvature, say).
+  std::optional<double> localDistance(const Eigen::Vector2d& point, double s_hint) const;
 
  private:
   BSplineCurve curve_;
   // Quadrature table: s(table_parameter_[j]) = table_arc_length_[j], j = 0 … J; every knot is in
-  // it.
+  // it. table_speed_[j] = |dC/du| there, the slope ds/du that parameterAt's first guess uses.
   std::vector<double> table_parameter_;
   std::vector<double> table_arc_length_;
+  std::vector<double> table_speed_;
   double length_;
 
   double integrateSpeed(double u_from, double u_to) const;
@@ -166,5 +177,9 @@ Eigen::Vector2d pathStart(const Path& path);
 Eigen::Vector2d pathEnd(const Path& path);
 /// The point at arc length s (clamped to [0, length]) and its derivatives; does not allocate.
 PathPoint pathAt(const Path& path, double s);
+/// The distance from `point` to the path: exact for a line or an arc; for a B-spline the local
+/// minimum near arc length `s_hint` (BSplinePath::localDistance), nothing if none is found.
+/// Does not allocate.
+std::optional<double> distanceNear(const Path& path, const Eigen::Vector2d& point, double s_hint);
 
 }  // namespace flexarm::trajectory

@@ -79,6 +79,37 @@ TEST(RigidArmKinematics, TwoLinkInverseRoundTripsOnBothBranches) {
   }
 }
 
+// twoLinkPose's link vectors are those of its angles, its θ1 is the textbook
+// atan2(y, x) − atan2(L2 sin θ2, L1 + L2 cos θ2) up to a turn, and they add up to the tip.
+TEST(RigidArmKinematics, TwoLinkPoseGivesTheLinkVectorsOfItsAngles) {
+  std::mt19937 random(41);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  std::uniform_real_distribution<double> radius(0.1, 0.9);
+  const RigidArmKinematics arm({0.6, 0.35});
+  for (int trial = 0; trial < 200; ++trial) {
+    const double r = 0.25 + radius(random) * 0.7;  // within 0.25 … 0.95 m, reachable
+    const double phi = angle(random);
+    const Eigen::Vector2d tip = r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    for (const Elbow elbow : {Elbow::up, Elbow::down}) {
+      RigidArmKinematics::TwoLinkPose pose;
+      ASSERT_TRUE(arm.twoLinkPose(tip, elbow, pose));
+      const double textbook =
+          std::atan2(tip.y(), tip.x()) -
+          std::atan2(0.35 * std::sin(pose.theta2), 0.6 + 0.35 * std::cos(pose.theta2));
+      EXPECT_NEAR(std::remainder(pose.theta1 - textbook, 2.0 * kPi), 0.0, 1e-14);
+      EXPECT_LT(
+          (pose.first_link - 0.6 * Eigen::Vector2d(std::cos(pose.theta1), std::sin(pose.theta1)))
+              .norm(),
+          1e-15);
+      EXPECT_LT((pose.second_link - 0.35 * Eigen::Vector2d(std::cos(pose.theta1 + pose.theta2),
+                                                           std::sin(pose.theta1 + pose.theta2)))
+                    .norm(),
+                1e-14);
+      EXPECT_LT((pose.first_link + pose.second_link - tip).norm(), 1e-15);
+    }
+  }
+}
+
 TEST(RigidArmKinematics, TwoLinkInverseRefusesUnreachablePoints) {
   const RigidArmKinematics arm({0.6, 0.3});
   Eigen::VectorXd theta = Eigen::Vector2d(0.1, 0.2);

@@ -154,6 +154,18 @@ void JointReference::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta,
   const std::size_t sample_index =
       after == sample_times_.begin() ? 0
                                      : static_cast<std::size_t>(after - sample_times_.begin()) - 1;
+  if (arm_.linkCount() == 2) {
+    // The closed form gives the link vectors with the angles: the rates need no trigonometry.
+    RigidArmKinematics::TwoLinkPose pose;
+    if (arm_.twoLinkPose(tip.position, trajectory_.elbow(), pose)) {
+      theta(0) = unwrapNear(pose.theta1,
+                            sample_configurations_(0, static_cast<Eigen::Index>(sample_index)));
+      theta(1) = pose.theta2;
+      RigidArmKinematics::twoLinkMotion(pose.first_link, pose.second_link, tip.velocity,
+                                        tip.acceleration, theta_rate, theta_acceleration);
+      return;
+    }
+  }
   configurationAt(tip.position, sample_index, theta);
   arm_.minimumNormMotion(theta, tip.velocity, tip.acceleration, theta_rate, theta_acceleration);
 }

@@ -229,24 +229,9 @@ void RigidArmKinematics::minimumNormMotion(const Eigen::Ref<const Eigen::VectorX
                                            Eigen::Ref<Eigen::VectorXd> theta_rate,
                                            Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
   if (lengths_.size() == 2) {
-    // Two links: J is square, so θ̇ = J⁻¹ ṗ and θ̈ = J⁻¹ (p̈ − J̇ θ̇) in closed form, from the
-    // sines and cosines of the two absolute angles alone (the general path below evaluates them
-    // four times over). With a = (l1 c1, l1 s1), b = (l2 c12, l2 s12): J = [a⊥ + b⊥, b⊥],
-    // det J = a × b = l1 l2 sin θ2, and J̇ θ̇ = −θ̇1² a − (θ̇1 + θ̇2)² b.
-    const double absolute = theta(0) + theta(1);
-    const Eigen::Vector2d a = lengths_[0] * direction(theta(0));
-    const Eigen::Vector2d b = lengths_[1] * direction(absolute);
-    const double determinant = a.x() * b.y() - a.y() * b.x();
-    // J⁻¹ v = (b · v, −(a + b) · v) / det J.
-    const auto inverseTimes = [&](const Eigen::Vector2d& v, Eigen::Ref<Eigen::VectorXd> out) {
-      out(0) = b.dot(v) / determinant;
-      out(1) = -(a + b).dot(v) / determinant;
-    };
-    inverseTimes(tip_velocity, theta_rate);
-    const double rate_1 = theta_rate(0);
-    const double rate_12 = theta_rate(0) + theta_rate(1);
-    inverseTimes(tip_acceleration + rate_1 * rate_1 * a + rate_12 * rate_12 * b,
-                 theta_acceleration);
+    // Two links: J is square, so the closed form of twoLinkMotion, from the two link vectors.
+    twoLinkMotion(lengths_[0] * direction(theta(0)), lengths_[1] * direction(theta(0) + theta(1)),
+                  tip_velocity, tip_acceleration, theta_rate, theta_acceleration);
     return;
   }
   jointRates(theta, tip_velocity, theta_rate);
@@ -291,6 +276,17 @@ void RigidArmKinematics::minimumNormMotion(const Eigen::Ref<const Eigen::VectorX
 
 bool RigidArmKinematics::twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
                                         Eigen::Ref<Eigen::VectorXd> theta) const {
+  TwoLinkPose pose;
+  if (!twoLinkPose(tip, elbow, pose)) {
+    return false;
+  }
+  theta(0) = pose.theta1;
+  theta(1) = pose.theta2;
+  return true;
+}
+
+bool RigidArmKinematics::twoLinkPose(const Eigen::Vector2d& tip, Elbow elbow,
+                                     TwoLinkPose& pose) const {
   const double l1 = lengths_.at(0);
   const double l2 = lengths_.at(1);
   double cosine = (tip.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
@@ -303,9 +299,41 @@ bool RigidArmKinematics::twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
   // (1 − c)(1 + c) keeps the digits of 1 − c² when c is near ±1.
   const double sine_magnitude = std::sqrt((1.0 - cosine) * (1.0 + cosine));
   const double sine = elbow == Elbow::up ? -sine_magnitude : sine_magnitude;
-  theta(0) = std::atan2(tip.y(), tip.x()) - std::atan2(l2 * sine, l1 + l2 * cosine);
-  theta(1) = std::atan2(sine, cosine);
+  // tip = K (cos θ1, sin θ1) with K = [[k, −m], [m, k]], k = L1 + L2 cos θ2, m = L2 sin θ2: a
+  // rotation scaled by |tip|, so the first link's direction is Kᵀ tip / (k² + m²), and θ1 =
+  // atan2(y, x) − atan2(m, k) is the angle of Kᵀ tip.
+  const double k = l1 + l2 * cosine;
+  const double m = l2 * sine;
+  const double scale = k * k + m * m;   // |tip|²
+  Eigen::Vector2d direction(1.0, 0.0);  // the folded arm at the base: any direction
+  if (scale > 0.0) {
+    direction = Eigen::Vector2d(tip.x() * k + tip.y() * m, tip.y() * k - tip.x() * m) / scale;
+  }
+  pose.theta1 = std::atan2(direction.y(), direction.x());
+  pose.theta2 = std::atan2(sine, cosine);
+  pose.first_link = l1 * direction;
+  pose.second_link = tip - pose.first_link;
   return true;
+}
+
+void RigidArmKinematics::twoLinkMotion(const Eigen::Vector2d& first_link,
+                                       const Eigen::Vector2d& second_link,
+                                       const Eigen::Vector2d& tip_velocity,
+                                       const Eigen::Vector2d& tip_acceleration,
+                                       Eigen::Ref<Eigen::VectorXd> theta_rate,
+                                       Eigen::Ref<Eigen::VectorXd> theta_acceleration) {
+  const Eigen::Vector2d& a = first_link;
+  const Eigen::Vector2d& b = second_link;
+  const double determinant = a.x() * b.y() - a.y() * b.x();
+  // J⁻¹ v = (b · v, −(a + b) · v) / det J.
+  const auto inverseTimes = [&](const Eigen::Vector2d& v, Eigen::Ref<Eigen::VectorXd> out) {
+    out(0) = b.dot(v) / determinant;
+    out(1) = -(a + b).dot(v) / determinant;
+  };
+  inverseTimes(tip_velocity, theta_rate);
+  const double rate_1 = theta_rate(0);
+  const double rate_12 = theta_rate(0) + theta_rate(1);
+  inverseTimes(tip_acceleration + rate_1 * rate_1 * a + rate_12 * rate_12 * b, theta_acceleration);
 }
 
 DlsResult RigidArmKinematics::solveFromSeed(const Eigen::Vector2d& tip,

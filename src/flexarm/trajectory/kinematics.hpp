@@ -104,11 +104,29 @@ class RigidArmKinematics {
 
   /// Closed-form inverse kinematics of a two-link arm (precondition linkCount() == 2): θ2 =
   /// atan2(∓√(1 − c²), c) with c = (|p|² − L1² − L2²) / (2 L1 L2), the minus sign for Elbow::up,
-  /// and θ1 = atan2(y, x) − atan2(L2 sin θ2, L1 + L2 cos θ2) in (−π, π] + a multiple of 2π.
+  /// and θ1 = atan2(y, x) − atan2(L2 sin θ2, L1 + L2 cos θ2), evaluated as one atan2, in (−π, π].
   /// Returns false, leaving `theta` unchanged, if the point is out of reach (|c| > 1 beyond
   /// round-off); a point on the boundary gets the stretched or folded arm.
   bool twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
                       Eigen::Ref<Eigen::VectorXd> theta) const;
+
+  /// twoLinkInverse's configuration with the two link vectors it implies: a = L1 (cos θ1, sin θ1)
+  /// and b = tip − a, found without trigonometry (θ1 from a single atan2, in (−π, π]).
+  struct TwoLinkPose {
+    double theta1 = 0.0;
+    double theta2 = 0.0;
+    Eigen::Vector2d first_link = Eigen::Vector2d::Zero();   ///< a, m
+    Eigen::Vector2d second_link = Eigen::Vector2d::Zero();  ///< b, m
+  };
+  bool twoLinkPose(const Eigen::Vector2d& tip, Elbow elbow, TwoLinkPose& pose) const;
+
+  /// A two-link arm's θ̇ = J⁻¹ ṗ and θ̈ = J⁻¹ (p̈ − J̇ θ̇) from its link vectors a and b (J = [a⊥ +
+  /// b⊥, b⊥], det J = a × b = L1 L2 sin θ2, J̇ θ̇ = −θ̇1² a − (θ̇1 + θ̇2)² b). Not at a singularity.
+  static void twoLinkMotion(const Eigen::Vector2d& first_link, const Eigen::Vector2d& second_link,
+                            const Eigen::Vector2d& tip_velocity,
+                            const Eigen::Vector2d& tip_acceleration,
+                            Eigen::Ref<Eigen::VectorXd> theta_rate,
+                            Eigen::Ref<Eigen::VectorXd> theta_acceleration);
 
   /// Damped least squares from the configuration in `theta` (the seed) to one whose tip is at
   /// `tip`, updating `theta` in place. Each step is Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e: the smallest joint

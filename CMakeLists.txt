@@ -30,7 +30,7 @@ find_package(Threads REQUIRED)
 # (not position-independent), so the choice is made per final target: one that sets the property
 # FLEXARM_SHARED_THIRD_PARTY links the shared libraries. Off for the sanitizer and fuzzer builds.
 option(FLEXARM_STATIC_THIRD_PARTY "Link SUNDIALS, yaml-cpp and the executable's libstdc++ statically" ON)
-set(FLEXARM_SHARED_SUNDIALS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
+set(FLEXARM_SHARED_SUNDIALS SUNDIALS::cvode SUNDIALS::nvecserial
                             SUNDIALS::sunmatrixdense)
 set(FLEXARM_SUNDIALS ${FLEXARM_SHARED_SUNDIALS})
 set(FLEXARM_YAML_CPP yaml-cpp)
@@ -45,7 +45,7 @@ if(FLEXARM_STATIC_THIRD_PARTY AND NOT FLEXARM_SANITIZE AND NOT FLEXARM_BUILD_FUZ
       INTERFACE_INCLUDE_DIRECTORIES "$<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>")
     set(shared "$<BOOL:$<TARGET_PROPERTY:FLEXARM_SHARED_THIRD_PARTY>>")
     add_library(flexarm_third_party_sundials INTERFACE)
-    foreach(library cvode nvecserial sunlinsoldense sunmatrixdense)
+    foreach(library cvode nvecserial sunmatrixdense)
       target_link_libraries(flexarm_third_party_sundials INTERFACE
         "$<IF:${shared},SUNDIALS::${library},SUNDIALS::${library}_static>")
     endforeach()

@@ -9,7 +9,7 @@ namespace {
 
 // Chords per segment of the polyline that locates the closest point: 4.7 mm on the paper's
 // semicircle. The polyline only finds the neighbourhood; the distance itself is the path's own
-// (refinedDistance), so this sets the cost, not the accuracy.
+// (trajectory::distanceNear), so this sets the cost, not the accuracy.
 constexpr int kChordsPerSegment = 100;
 // How far along the path (m) the closest point may move between output rows: the search covers
 // the chords within this path length either side of the last closest one.
@@ -55,11 +55,6 @@ TrackingMetrics::TrackingMetrics(const trajectory::Trajectory& trajectory, doubl
             1;
   residual_.from_time = settle_time;
   residual_.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);
-}
-
-double TrackingMetrics::refinedDistance(const Eigen::Vector2d& point, std::size_t segment,
-                                        double s) const {
-  return trajectory::distanceNear(trajectory_.path(segment), point, s).value_or(-1.0);
 }
 
 double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
@@ -115,22 +110,25 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
   // the closest point may lie across the junction.
   const std::size_t segment = chord_segment_[best_index];
   const double s_start = vertex_s_[best_index];
-  const double s_end = chord_segment_[best_index + 1] == segment && best_index + 1 < points - 1
-                           ? vertex_s_[best_index + 1]
-                           : trajectory::pathLength(trajectory_.path(segment));
-  double distance = refinedDistance(point, segment, s_start + best_fraction * (s_end - s_start));
-  if (best_index + 1 < points - 1 && chord_segment_[best_index + 1] != segment) {
-    const double across = refinedDistance(point, segment + 1, 0.0);
+  // The chord's end vertex is on the next segment's start when the chord ends a segment.
+  const bool ends_segment = chord_segment_[best_index + 1] != segment;
+  const double s_end =
+      ends_segment ? trajectory::pathLength(trajectory_.path(segment)) : vertex_s_[best_index + 1];
+  // The path's distance near s on `on`; negative when none was found.
+  const auto near = [&](std::size_t on, double s) {
+    return trajectory::distanceNear(trajectory_.path(on), point, s).value_or(-1.0);
+  };
+  double distance = near(segment, s_start + best_fraction * (s_end - s_start));
+  const auto consider = [&distance](double across) {
     if (across >= 0.0 && (distance < 0.0 || across < distance)) {
       distance = across;
     }
+  };
+  if (ends_segment) {
+    consider(near(segment + 1, 0.0));
   }
   if (best_index > 0 && chord_segment_[best_index - 1] != segment) {
-    const double across =
-        refinedDistance(point, segment - 1, trajectory::pathLength(trajectory_.path(segment - 1)));
-    if (across >= 0.0 && (distance < 0.0 || across < distance)) {
-      distance = across;
-    }
+    consider(near(segment - 1, trajectory::pathLength(trajectory_.path(segment - 1))));
   }
   // The polyline's vertices lie on the path, so the path is never farther than the nearest vertex
   // (to round-off). A refinement that failed (a B-spline, the point beyond its centre of

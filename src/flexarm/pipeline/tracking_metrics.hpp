@@ -41,9 +41,6 @@ class TrackingMetrics {
   // then the path's own distance near that chord (trajectory::distanceNear: exact for lines and
   // arcs, Newton's method on a B-spline).
   double distanceToPath(const Eigen::Vector2d& point);
-  // The distance to path segment `segment` near arc length `s`; negative if none was found.
-  [[nodiscard]] double refinedDistance(const Eigen::Vector2d& point, std::size_t segment,
-                                       double s) const;
 
   const trajectory::Trajectory& trajectory_;
   double settle_time_;

@@ -124,26 +124,34 @@ JointReference::JointReference(Trajectory trajectory, RigidArmKinematics arm,
   }
 }
 
-void JointReference::configurationAt(const Eigen::Vector2d& tip, std::size_t sample_index,
-                                     Eigen::Ref<Eigen::VectorXd> theta) const {
+bool JointReference::configurationAt(const Eigen::Vector2d& tip, std::size_t sample_index,
+                                     Eigen::Ref<Eigen::VectorXd> theta,
+                                     RigidArmKinematics::TwoLinkPose* pose) const {
   const auto column = static_cast<Eigen::Index>(sample_index);
   switch (arm_.linkCount()) {
     case 1:
       theta(0) = unwrapNear(std::atan2(tip.y(), tip.x()), sample_configurations_(0, column));
-      return;
-    case 2:
-      if (arm_.twoLinkInverse(tip, trajectory_.elbow(), theta)) {
-        theta(0) = unwrapNear(theta(0), sample_configurations_(0, column));
-        return;
+      return false;
+    case 2: {
+      RigidArmKinematics::TwoLinkPose closed_form;
+      if (arm_.twoLinkPose(tip, trajectory_.elbow(), closed_form)) {
+        theta(0) = unwrapNear(closed_form.theta1, sample_configurations_(0, column));
+        theta(1) = closed_form.theta2;
+        if (pose != nullptr) {
+          *pose = closed_form;
+        }
+        return true;
       }
       // Only a point between two samples that grazes past the boundary gets here: take the
       // closest configuration instead.
       break;
+    }
     default:
       break;
   }
   theta = sample_configurations_.col(column);
   arm_.solveFromSeed(tip, theta);
+  return false;
 }
 
 void JointReference::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta,
@@ -154,19 +162,14 @@ void JointReference::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta,
   const std::size_t sample_index =
       after == sample_times_.begin() ? 0
                                      : static_cast<std::size_t>(after - sample_times_.begin()) - 1;
-  if (arm_.linkCount() == 2) {
-    // The closed form gives the link vectors with the angles: the rates need no trigonometry.
-    RigidArmKinematics::TwoLinkPose pose;
-    if (arm_.twoLinkPose(tip.position, trajectory_.elbow(), pose)) {
-      theta(0) = unwrapNear(pose.theta1,
-                            sample_configurations_(0, static_cast<Eigen::Index>(sample_index)));
-      theta(1) = pose.theta2;
-      RigidArmKinematics::twoLinkMotion(pose.first_link, pose.second_link, tip.velocity,
-                                        tip.acceleration, theta_rate, theta_acceleration);
-      return;
-    }
+  RigidArmKinematics::TwoLinkPose pose;
+  if (configurationAt(tip.position, sample_index, theta, &pose)) {
+    // The two-link closed form gave the link vectors with the angles: no trigonometry for the
+    // rates.
+    RigidArmKinematics::twoLinkMotion(pose.first_link, pose.second_link, tip.velocity,
+                                      tip.acceleration, theta_rate, theta_acceleration);
+    return;
   }
-  configurationAt(tip.position, sample_index, theta);
   arm_.minimumNormMotion(theta, tip.velocity, tip.acceleration, theta_rate, theta_acceleration);
 }
 

@@ -86,8 +86,10 @@ class JointReference {
   double time_of_smallest_measure_ = 0.0;
 
   // The configuration with the tip at `tip`, continuous from sample `sample_index`.
-  void configurationAt(const Eigen::Vector2d& tip, std::size_t sample_index,
-                       Eigen::Ref<Eigen::VectorXd> theta) const;
+  // `pose`, when given, receives the two-link closed form's link vectors; returns whether it did.
+  bool configurationAt(const Eigen::Vector2d& tip, std::size_t sample_index,
+                       Eigen::Ref<Eigen::VectorXd> theta,
+                       RigidArmKinematics::TwoLinkPose* pose = nullptr) const;
 };
 
 /// Throws flexarm::InputError if the arm cannot follow `trajectory` (see JointReference); returns

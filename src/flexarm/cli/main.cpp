@@ -5,9 +5,11 @@
 #include <iostream>
 
 #include "flexarm/cli/commands.hpp"
+#include "flexarm/cli/process_memory.hpp"
 #include "flexarm/common/error.hpp"
 
 int main(int argc, char** argv) {
+  flexarm::cli::prefaultProcessMemory();
   CLI::App app{"flexarm: simulation and control of planar serial arms with flexible links"};
   app.require_subcommand(1);
   flexarm::cli::registerRunCommand(app);

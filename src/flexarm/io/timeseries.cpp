@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <condition_variable>
-#include <deque>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -19,10 +18,17 @@ constexpr std::size_t kRowsPerBlock = 128;
 
 // Formats blocks of rows on its own thread and writes them to the stream in the order given.
 // Blocks travel between the threads by move; emptied ones come back to be refilled, so that a
-// run allocates only its first few blocks.
+// run allocates only its first few blocks. Every buffer is reserved here, on the caller's thread,
+// so that the writer's thread allocates and frees nothing: glibc would otherwise set up a malloc
+// arena of its own for it, whose first pages cost a page fault each (docs/performance.md).
 class BackgroundWriter {
  public:
   BackgroundWriter(std::ostream& out, std::size_t columns) : out_(out), columns_(columns) {
+    queue_.reserve(kBlocksInFlight);
+    taken_.reserve(kBlocksInFlight);
+    spare_.reserve(kBlocksInFlight);
+    // Shortest round-trip doubles take at most 24 characters, with the comma.
+    text_.reserve(kRowsPerBlock * columns_ * 25);
     thread_ = std::thread([this] { work(); });
   }
   BackgroundWriter(const BackgroundWriter&) = delete;
@@ -57,47 +63,58 @@ class BackgroundWriter {
   }
 
  private:
+  // Blocks queued or spare at once before a vector of them grows (on a slow stream, say).
+  static constexpr std::size_t kBlocksInFlight = 64;
+
   void work() {
-    std::string text;
     for (;;) {
-      std::vector<double> block;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
         if (queue_.empty()) {
           return;  // stopping, and all written
         }
-        block = std::move(queue_.front());
-        queue_.pop_front();
+        taken_.swap(queue_);  // all that is queued, in order; the queue is left empty
       }
-      text.clear();
-      for (std::size_t start = 0; start + columns_ <= block.size(); start += columns_) {
-        append(text, block[start]);
-        for (std::size_t k = 1; k < columns_; ++k) {
-          text.push_back(',');
-          append(text, block[start + k]);
-        }
-        text.push_back('\n');
+      for (std::vector<double>& block : taken_) {
+        format(block);
+        out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+        block.clear();
       }
-      out_.write(text.data(), static_cast<std::streamsize>(text.size()));
-      block.clear();
       const std::lock_guard<std::mutex> lock(mutex_);
-      spare_.push_back(std::move(block));
+      for (std::vector<double>& block : taken_) {
+        spare_.push_back(std::move(block));
+      }
+      taken_.clear();
     }
   }
 
-  static void append(std::string& text, double value) {
+  void format(const std::vector<double>& block) {
+    text_.clear();
+    for (std::size_t start = 0; start + columns_ <= block.size(); start += columns_) {
+      append(block[start]);
+      for (std::size_t k = 1; k < columns_; ++k) {
+        text_.push_back(',');
+        append(block[start + k]);
+      }
+      text_.push_back('\n');
+    }
+  }
+
+  void append(double value) {
     char buffer[32];
     const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-    text.append(buffer, result.ptr);
+    text_.append(buffer, result.ptr);
   }
 
   std::ostream& out_;
   std::size_t columns_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::deque<std::vector<double>> queue_;
-  std::vector<std::vector<double>> spare_;
+  std::vector<std::vector<double>> queue_;  // blocks to write, oldest first
+  std::vector<std::vector<double>> taken_;  // the writer's: the blocks it is writing now
+  std::vector<std::vector<double>> spare_;  // emptied blocks, their capacity kept
+  std::string text_;                        // the writer's: one block as text
   bool stopping_ = false;
   std::thread thread_;
 };

@@ -23,13 +23,12 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
-# SUNDIALS and yaml-cpp from their static archives (Debian's -dev packages ship them), and
-# libstdc++ statically in the flexarm executable: the process then loads no shared library beyond
-# libc and libm, which takes about 2 ms off every `flexarm run` (docs/performance.md,
-# docs/dependencies.md). A shared object (the Python module) cannot take Debian's yaml-cpp archive
+# SUNDIALS and yaml-cpp from their static archives (Debian's -dev packages ship them), and the
+# flexarm executable linked statically: the process then loads no shared library at all, which
+# takes about 3 ms off every `flexarm run` (docs/performance.md, docs/dependencies.md). A shared object (the Python module) cannot take Debian's yaml-cpp archive
 # (not position-independent), so the choice is made per final target: one that sets the property
 # FLEXARM_SHARED_THIRD_PARTY links the shared libraries. Off for the sanitizer and fuzzer builds.
-option(FLEXARM_STATIC_THIRD_PARTY "Link SUNDIALS, yaml-cpp and the executable's libstdc++ statically" ON)
+option(FLEXARM_STATIC_THIRD_PARTY "Link SUNDIALS and yaml-cpp statically, and the executable wholly" ON)
 set(FLEXARM_SHARED_SUNDIALS SUNDIALS::cvode SUNDIALS::nvecserial
                             SUNDIALS::sunmatrixdense)
 set(FLEXARM_SUNDIALS ${FLEXARM_SHARED_SUNDIALS})
@@ -95,8 +94,14 @@ add_executable(flexarm)
 add_subdirectory(src/flexarm/cli)
 target_link_libraries(flexarm PRIVATE flexarm_lib flexarm_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json)
+# The executable fully static (glibc's libc.a and libm.a from libc6-dev as well): no dynamic loader,
+# no shared library to map and relocate at start, about 1 ms less per `flexarm run` on the virtual
+# machines measured, where each of the loader's page faults costs ~11 us (docs/performance.md,
+# "The process"). The price is a fixed load address (a static PIE cannot be made with Debian's
+# yaml-cpp archive, which is not position-independent); -DFLEXARM_STATIC_THIRD_PARTY=OFF builds
+# a position-independent executable on shared libraries instead.
 if(FLEXARM_LINK_STATICALLY)
-  target_link_options(flexarm PRIVATE -static-libstdc++ -static-libgcc)
+  target_link_options(flexarm PRIVATE -static)
 endif()
 # Drop the unreferenced sections of the archives: 4.3 -> 3.4 MB, about 0.4 ms less start-up.
 target_link_options(flexarm PRIVATE -Wl,--gc-sections)

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -23,7 +25,9 @@ constexpr std::size_t kRowsPerBlock = 128;
 // arena of its own for it, whose first pages cost a page fault each (docs/performance.md).
 class BackgroundWriter {
  public:
-  BackgroundWriter(std::ostream& out, std::size_t columns) : out_(out), columns_(columns) {
+  // `complete` fills in a row's derived columns (and gathers its figures) before it is formatted.
+  BackgroundWriter(std::ostream& out, std::size_t columns, std::function<void(double*)> complete)
+      : out_(out), columns_(columns), complete_(std::move(complete)) {
     queue_.reserve(kBlocksInFlight);
     taken_.reserve(kBlocksInFlight);
     spare_.reserve(kBlocksInFlight);
@@ -77,6 +81,9 @@ class BackgroundWriter {
         taken_.swap(queue_);  // all that is queued, in order; the queue is left empty
       }
       for (std::vector<double>& block : taken_) {
+        for (std::size_t start = 0; start + columns_ <= block.size(); start += columns_) {
+          complete_(&block[start]);
+        }
         format(block);
         out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
         block.clear();
@@ -109,6 +116,7 @@ class BackgroundWriter {
 
   std::ostream& out_;
   std::size_t columns_;
+  std::function<void(double*)> complete_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::vector<std::vector<double>> queue_;  // blocks to write, oldest first
@@ -127,6 +135,7 @@ TimeseriesRecorder::TimeseriesRecorder(const Model& model, JointController& cont
       tip_reference_(std::move(tip_reference)),
       workspace_(model) {
   const int links = model.linkCount();
+  q_ = Eigen::VectorXd::Zero(model.coordinateCount());
   deflections_ = Eigen::VectorXd::Zero(links);
   reference_angles_ = Eigen::VectorXd::Zero(links);
   reference_rates_ = Eigen::VectorXd::Zero(links);
@@ -163,10 +172,15 @@ TimeseriesRecorder::TimeseriesRecorder(const Model& model, JointController& cont
 
 TimeseriesRecorder::~TimeseriesRecorder() = default;
 
+void TimeseriesRecorder::startWriter() {
+  writer_ = std::make_unique<BackgroundWriter>(*out_, columns_,
+                                               [this](double* row) { completeRow(row); });
+}
+
 void TimeseriesRecorder::finish() {
   if (!block_.empty()) {
     if (!writer_) {
-      writer_ = std::make_unique<BackgroundWriter>(*out_, columns_);
+      startWriter();
     }
     block_ = writer_->submit(std::move(block_));
   }
@@ -174,18 +188,50 @@ void TimeseriesRecorder::finish() {
   block_.clear();
 }
 
-void TimeseriesRecorder::gather(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& torques,
-                                const Eigen::Vector2d& tip, const Eigen::Vector2d& desired) {
+// The row's layout: t, theta_i, dtheta_i, tip_deflection_i, x, y, torque_i, [x_ref, y_ref,
+// theta_ref_i,] d_i_j. record() fills in the state; this, the rest.
+void TimeseriesRecorder::completeRow(double* row) {
+  const auto links = static_cast<std::size_t>(model_.linkCount());
   const std::vector<int>& joints = model_.jointIndices();
+  // q again from the row, which holds every coordinate: the hub angles and the modal ones.
+  for (std::size_t i = 0; i < links; ++i) {
+    q_(joints[i]) = row[1 + i];
+  }
+  std::size_t column = tip_reference_ ? 5 + 5 * links : 3 + 4 * links;
+  for (const LinkModel& link : model_.links()) {
+    for (int j = 1; j <= link.modes; ++j) {
+      q_(link.coordinate_offset + j) = row[column++];
+    }
+  }
+  tipDeflections(model_, q_, deflections_);
+  const Eigen::Vector2d tip = tipPosition(model_, workspace_, q_);
+  for (std::size_t i = 0; i < links; ++i) {
+    row[1 + 2 * links + i] = deflections_(static_cast<Eigen::Index>(i));
+  }
+  row[1 + 3 * links] = tip.x();
+  row[2 + 3 * links] = tip.y();
+  Eigen::Vector2d desired = tip;
+  if (tip_reference_) {
+    desired = tip_reference_(row[0]);
+    row[3 + 4 * links] = desired.x();
+    row[4 + 4 * links] = desired.y();
+  }
+  gather(row, tip, desired);
+}
+
+void TimeseriesRecorder::gather(const double* row, const Eigen::Vector2d& tip,
+                                const Eigen::Vector2d& desired) {
+  const int links = model_.linkCount();
   figures_.max_abs_tip_deflection =
       figures_.max_abs_tip_deflection.cwiseMax(deflections_.cwiseAbs());
-  figures_.max_abs_torque = figures_.max_abs_torque.cwiseMax(torques.cwiseAbs());
-  for (int i = 0; i < model_.linkCount(); ++i) {
-    figures_.final_theta(i) = q(joints[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < links; ++i) {
+    figures_.max_abs_torque(i) =
+        std::max(figures_.max_abs_torque(i), std::abs(row[3 + 3 * links + i]));
+    figures_.final_theta(i) = row[1 + i];
   }
   figures_.final_tip = tip;
   if (observer) {
-    observer(t, tip, deflections_, desired);
+    observer(row[0], tip, deflections_, desired);
   }
 }
 
@@ -193,50 +239,45 @@ void TimeseriesRecorder::record(double t, const Eigen::VectorXd& q, const Eigen:
                                 const Eigen::VectorXd& torques) {
   const int links = model_.linkCount();
   const std::vector<int>& joints = model_.jointIndices();
-  tipDeflections(model_, q, deflections_);
-  const Eigen::Vector2d tip = tipPosition(model_, workspace_, q);
-  if (out_ == nullptr) {
-    gather(t, q, torques, tip, tip_reference_ ? tip_reference_(t) : tip);
-    return;
-  }
-  block_.push_back(t);
+  const std::size_t start = block_.size();
+  block_.resize(start + columns_);
+  double* row = &block_[start];
+  *row++ = t;
   for (int i = 0; i < links; ++i) {
-    block_.push_back(q(joints[static_cast<std::size_t>(i)]));
+    *row++ = q(joints[static_cast<std::size_t>(i)]);
   }
   for (int i = 0; i < links; ++i) {
-    block_.push_back(v(joints[static_cast<std::size_t>(i)]));
+    *row++ = v(joints[static_cast<std::size_t>(i)]);
   }
+  row += links + 2;  // tip deflections and the tip: completeRow()
   for (int i = 0; i < links; ++i) {
-    block_.push_back(deflections_(i));
+    *row++ = torques(i);
   }
-  block_.push_back(tip.x());
-  block_.push_back(tip.y());
-  for (int i = 0; i < links; ++i) {
-    block_.push_back(torques(i));
-  }
-  Eigen::Vector2d desired = tip;
   if (tip_reference_) {
-    desired = tip_reference_(t);
-    block_.push_back(desired.x());
-    block_.push_back(desired.y());
+    row += 2;  // the desired tip: completeRow()
+    // The command holds caches of its own: it is asked here, on the simulation's thread.
     controller_.reference(t, reference_angles_, reference_rates_);
     for (int i = 0; i < links; ++i) {
-      block_.push_back(reference_angles_(i));
+      *row++ = reference_angles_(i);
     }
   }
   for (const LinkModel& link : model_.links()) {
     for (int j = 1; j <= link.modes; ++j) {
-      block_.push_back(q(link.coordinate_offset + j));
+      *row++ = q(link.coordinate_offset + j);
     }
+  }
+  if (out_ == nullptr) {
+    completeRow(&block_[start]);  // nothing to write: the figures only, the row reused
+    block_.clear();
+    return;
   }
   if (block_.size() >= kRowsPerBlock * columns_) {
     if (!writer_) {
-      writer_ = std::make_unique<BackgroundWriter>(*out_, columns_);
+      startWriter();
     }
     block_ = writer_->submit(std::move(block_));
     block_.reserve(kRowsPerBlock * columns_);
   }
-  gather(t, q, torques, tip, desired);
 }
 
 }  // namespace flexarm::io

@@ -28,10 +28,14 @@ struct RunFigures {
 
 class BackgroundWriter;
 
-/// Gathers the figures of each row as the simulator records it and writes the rows as CSV. The
-/// numbers are formatted (shortest round-trip decimal, std::to_chars) on a thread of their own,
-/// while the simulation goes on: formatting costs about as much as the integration itself
-/// (docs/performance.md). Rows reach the stream in order, in blocks; finish() writes the last.
+/// Gathers the figures of each row as the simulator records it and writes the rows as CSV. With a
+/// stream, the rows' derived columns (tip deflections, tip, desired tip), the figures and the
+/// observer are computed, and the numbers formatted (shortest round-trip decimal, std::to_chars),
+/// on a thread of their own while the simulation goes on: formatting alone costs about half as
+/// much as the integration (docs/performance.md). Rows reach the stream in order, in blocks;
+/// finish() writes the last, and the figures are whole once it has returned. The model and the
+/// tip reference are read from that thread too (both are immutable); the controller is asked for
+/// its reference only on the recording thread.
 class TimeseriesRecorder final : public SampleSink {
  public:
   /// Writes the header at once. With a tip reference, x_ref, y_ref and theta_ref_i are added.
@@ -49,20 +53,25 @@ class TimeseriesRecorder final : public SampleSink {
   [[nodiscard]] const RunFigures& figures() const { return figures_; }
 
   /// Optional observer of each row (figures of merit computed elsewhere): time, tip position,
-  /// tip deflections per link, desired tip position (the tip itself without a reference).
+  /// tip deflections per link, desired tip position (the tip itself without a reference). Called
+  /// in row order, from the writer's thread when there is a stream: what it touches must be left
+  /// alone until finish() has returned.
   std::function<void(double, const Eigen::Vector2d&, const Eigen::VectorXd&,
                      const Eigen::Vector2d&)>
       observer;
 
  private:
-  void gather(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& torques,
-              const Eigen::Vector2d& tip, const Eigen::Vector2d& desired);
+  void startWriter();
+  // Fills in a row's derived columns from its state columns and gathers its figures.
+  void completeRow(double* row);
+  void gather(const double* row, const Eigen::Vector2d& tip, const Eigen::Vector2d& desired);
   const Model& model_;
   JointController& controller_;
   std::ostream* out_;
   TipReference tip_reference_;
-  Workspace workspace_;
-  Eigen::VectorXd deflections_, reference_angles_, reference_rates_;
+  Workspace workspace_;              // completeRow()'s
+  Eigen::VectorXd q_, deflections_;  // completeRow()'s
+  Eigen::VectorXd reference_angles_, reference_rates_;
   RunFigures figures_;
   std::vector<double> block_;  // rows not yet handed to the writer, one value per column
   std::size_t columns_ = 0;

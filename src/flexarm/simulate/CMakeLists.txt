@@ -1,3 +1,3 @@
 # Time integration of the closed loop (SUNDIALS CVODE).
-flexarm_add_concern(simulate SOURCES simulator.cpp sundials_operations.cpp DEPENDS flexarm_control
+flexarm_add_concern(simulate SOURCES simulator.cpp newton_jacobian.cpp sundials_operations.cpp DEPENDS flexarm_control
                     PRIVATE_DEPENDS ${FLEXARM_SUNDIALS})

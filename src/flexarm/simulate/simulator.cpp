@@ -6,7 +6,6 @@
 #include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -15,6 +14,7 @@
 #include <sstream>
 
 #include "flexarm/dynamics/dynamics.hpp"
+#include "flexarm/simulate/newton_jacobian.hpp"
 #include "flexarm/simulate/sundials_operations.hpp"
 
 namespace flexarm {
@@ -30,24 +30,11 @@ struct ClosedLoop {
   int n = 0;
 
   ClosedLoop(const Model& m, JointController& c)
-      : model(m), controller(c), workspace(m), n(m.coordinateCount()) {
+      : model(m), controller(c), workspace(m), n(m.coordinateCount()), jacobian_scratch(m) {
     q = Eigen::VectorXd::Zero(n);
     v = Eigen::VectorXd::Zero(n);
     applied = Eigen::VectorXd::Zero(n);
     torques = Eigen::VectorXd::Zero(m.linkCount());
-    perturbed = Eigen::VectorXd::Zero(2 * n);
-    base_acceleration = Eigen::VectorXd::Zero(n);
-    base_residual = Eigen::VectorXd::Zero(n);
-    residual_columns = Eigen::MatrixXd::Zero(n, 2 * n);
-    // Sized by factoring the identity: LLT(n) leaves its info field uninitialised, and moving it
-    // in reads that (undefined behaviour, reported by UBSan).
-    mass_factor.compute(Eigen::MatrixXd::Identity(n, n));
-    base_torques = torques;
-    is_joint.assign(static_cast<std::size_t>(2 * n), 0);
-    for (int joint : m.jointIndices()) {
-      is_joint[static_cast<std::size_t>(joint)] = 1;
-      is_joint[static_cast<std::size_t>(n + joint)] = 1;
-    }
   }
 
   void load(const double* y) {
@@ -71,68 +58,26 @@ struct ClosedLoop {
     Eigen::Map<Eigen::VectorXd>(ydot + n, n) = workspace.accelerations;
   }
 
-  // The Jacobian of y' = [v; a(t, q, v)]: exactly [0, I] in its top rows. Its bottom rows follow
-  // from the equations of motion r(q, v, a) = ID(q, v, a) - tau(t, q, v) = 0 (ID the inverse
-  // dynamics with the elastic, damping and gravity forces, tau the controller's torques):
-  // [da/dq, da/dv] = -M^-1 [dr/dq, dr/dv] at fixed a. The partial derivatives of r come from
-  // forward differences of the O(N) inverse dynamics and of the controller (so that its feedback,
-  // limits and hold are included whatever it is), one column per coordinate; M is factored once.
-  // The controller is evaluated again only for the hub angles and rates, the coordinates it reads.
-  Eigen::VectorXd perturbed, base_acceleration, base_residual, base_torques;
-  Eigen::MatrixXd residual_columns;
-  Eigen::LLT<Eigen::MatrixXd> mass_factor;
-
-  // is_joint(k): coordinate k of the state (q then v) is a hub angle or rate, the only ones a
-  // JointController reads (PD on the hub angles and rates, eq. 16, a feed-forward from the
-  // reference alone); for the others its torques are those of the base state, bit for bit.
-  std::vector<char> is_joint;
-
-  void residual(double t, const Eigen::VectorXd& state, Eigen::Ref<Eigen::VectorXd> out,
-                bool controller_changes = true) {
-    q = state.head(n);
-    v = state.tail(n);
-    if (!zero_order_hold && controller_changes) {
-      updateTorques(t);
-    }
-    inverseDynamics(model, workspace, q, v, base_acceleration);
-    out = workspace.generalized_forces;
-    const std::vector<int>& joints = model.jointIndices();
-    for (int i = 0; i < model.linkCount(); ++i) {
-      out(joints[static_cast<std::size_t>(i)]) -= torques(i);
-    }
-  }
+  // BDF's Newton matrix (newton_jacobian.hpp): the stiff part of the Jacobian, or the whole of it
+  // by finite differences once the Newton iterations have failed to converge since the last one
+  // (large deflections, say, where the inertial terms it leaves out grow).
+  NewtonJacobianWorkspace jacobian_scratch;
+  void* cvode = nullptr;
+  long failures_seen = 0;  // CVODE's count of Newton convergence failures at the last Jacobian
 
   void jacobian(double t, const double* y, const double* ydot, double* columns) {
-    const int size = 2 * n;
-    Eigen::Map<Eigen::MatrixXd> jac(columns, size, size);
-    perturbed = Eigen::Map<const Eigen::VectorXd>(y, size);
-    base_acceleration = Eigen::Map<const Eigen::VectorXd>(ydot + n, n);
-    residual(t, perturbed, base_residual);
-    base_torques = torques;
-    massMatrix(model, workspace, q);
-    mass_factor.compute(workspace.mass_matrix);
-    const double root_epsilon = std::sqrt(std::numeric_limits<double>::epsilon());
-    for (int k = 0; k < size; ++k) {
-      const double saved = perturbed(k);
-      // Increments of relative size sqrt(eps), with a floor of 1e-3 of the coordinate's unit so
-      // that a coordinate at zero (a hub at rest, an undeformed link) is still perturbed.
-      const double step = root_epsilon * std::max(std::abs(saved), 1e-3);
-      perturbed(k) = saved + step;
-      const double actual_step = perturbed(k) - saved;
-      const bool reads = is_joint[static_cast<std::size_t>(k)] != 0;
-      if (!reads) {
-        torques = base_torques;
-      }
-      residual(t, perturbed, residual_columns.col(k), reads);
-      residual_columns.col(k) -= base_residual;
-      residual_columns.col(k) /= -actual_step;
-      perturbed(k) = saved;
+    long failures = 0;
+    CVodeGetNumNonlinSolvConvFails(cvode, &failures);
+    if (failures < failures_seen) {
+      failures_seen = 0;  // the counters start again at each CVodeReInit
     }
-    torques = base_torques;
-    mass_factor.solveInPlace(residual_columns);
-    jac.topLeftCorner(n, n).setZero();
-    jac.topRightCorner(n, n).setIdentity();
-    jac.bottomRows(n) = residual_columns;
+    const NewtonJacobianKind kind = failures > failures_seen ? NewtonJacobianKind::kFiniteDifference
+                                                             : NewtonJacobianKind::kStiff;
+    failures_seen = failures;
+    const Eigen::Map<const Eigen::VectorXd> state(y, 2 * n);
+    newtonJacobian(model, workspace, controller, t, state.head(n), state.tail(n),
+                   Eigen::Map<const Eigen::VectorXd>(ydot + n, n), zero_order_hold, kind,
+                   jacobian_scratch, Eigen::Map<Eigen::MatrixXd>(columns, 2 * n, 2 * n));
   }
 };
 
@@ -343,6 +288,7 @@ SimulationOutcome simulate(const Model& model, JointController& controller,
   CVodeInit(memory, rightHandSide, 0.0, integrator.state);
   CVodeSStolerances(memory, settings.rtol, settings.atol);
   CVodeSetUserData(memory, &loop);
+  loop.cvode = memory;
   CVodeSetLinearSolver(memory, integrator.solver, integrator.jacobian);
   CVodeSetJacFn(memory, jacobianFunction);
   CVodeSetMaxNumSteps(memory, 100000);

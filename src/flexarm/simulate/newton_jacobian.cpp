@@ -14,15 +14,17 @@ NewtonJacobianWorkspace::NewtonJacobianWorkspace(const Model& model)
       torques(Eigen::VectorXd::Zero(model.linkCount())),
       base_torques(Eigen::VectorXd::Zero(model.linkCount())),
       base_forces(Eigen::VectorXd::Zero(model.coordinateCount())),
-      forces(Eigen::MatrixXd::Zero(model.coordinateCount(), 2 * model.coordinateCount())) {
+      forces(Eigen::MatrixXd::Zero(model.coordinateCount(),
+                                   Eigen::Index{2} * model.coordinateCount())) {
   const int n = model.coordinateCount();
   // Sized by factoring the identity: LLT(n) leaves its info field uninitialised, and moving it
   // in reads that (undefined behaviour, reported by UBSan).
   mass_factor.compute(Eigen::MatrixXd::Identity(n, n));
-  is_joint.assign(static_cast<std::size_t>(2 * n), 0);
+  const auto coordinates = static_cast<std::size_t>(n);
+  is_joint.assign(2 * coordinates, 0);
   for (const int joint : model.jointIndices()) {
     is_joint[static_cast<std::size_t>(joint)] = 1;
-    is_joint[static_cast<std::size_t>(n + joint)] = 1;
+    is_joint[coordinates + static_cast<std::size_t>(joint)] = 1;
   }
 }
 

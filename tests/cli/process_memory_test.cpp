@@ -43,6 +43,9 @@ TEST(ProcessMemory, HeapAllocatedAfterwardsIsAlreadyMapped) {
   if (!kernelPopulates()) {
     GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux < 5.14)";
   }
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's allocator serves malloc, not glibc's heap";
+#endif
   // The yardstick: a fresh mapping faults once per page.
   void* fresh = mmap(nullptr, kBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   ASSERT_NE(fresh, MAP_FAILED);

@@ -52,7 +52,7 @@ TEST(ProcessMemory, HeapAllocatedAfterwardsIsAlreadyMapped) {
   EXPECT_GE(faultsToTouch(static_cast<char*>(fresh), kBytes), static_cast<long>(kBytes / kPage));
   munmap(fresh, kBytes);
 
-  flexarm::cli::prefaultProcessMemory();
+  flexarm::cli::prefaultProcessMemory().join();
   // Allocated in pieces, as a run does (scenario tables, CSV blocks, workspaces).
   constexpr int kPieces = 16;
   char* pieces[kPieces];
@@ -78,12 +78,12 @@ TEST(ProcessMemory, StackBelowTheCallerIsAlreadyMapped) {
   if (!kernelPopulates()) {
     GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux < 5.14)";
   }
-  flexarm::cli::prefaultProcessMemory();
+  flexarm::cli::prefaultProcessMemory().join();
   EXPECT_LE(faultsForStack(std::size_t{96} << 10), 2);
 }
 
 TEST(ProcessMemory, MallocStillServesLargeAndSmallBlocks) {
-  flexarm::cli::prefaultProcessMemory();
+  flexarm::cli::prefaultProcessMemory().join();
   // Above the raised mmap threshold and far below it; written and read back whole.
   for (const std::size_t bytes : {std::size_t{16}, std::size_t{300} << 10, std::size_t{4} << 20}) {
     auto* block = static_cast<unsigned char*>(std::malloc(bytes));

@@ -9,7 +9,7 @@
 #include "flexarm/common/error.hpp"
 
 int main(int argc, char** argv) {
-  flexarm::cli::prefaultProcessMemory();
+  flexarm::cli::prefaultProcessMemory().detach();
   CLI::App app{"flexarm: simulation and control of planar serial arms with flexible links"};
   app.require_subcommand(1);
   flexarm::cli::registerRunCommand(app);

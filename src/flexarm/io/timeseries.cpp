@@ -16,6 +16,9 @@ namespace flexarm::io {
 
 namespace {
 constexpr std::size_t kRowsPerBlock = 128;
+// The first block is handed over sooner, so that the writer's thread starts early: it is the
+// slower of the two per row, and what it has not done when the simulation ends is waited for.
+constexpr std::size_t kRowsInFirstBlock = 16;
 }  // namespace
 
 // Formats blocks of rows on its own thread and writes them to the stream in the order given.
@@ -271,7 +274,7 @@ void TimeseriesRecorder::record(double t, const Eigen::VectorXd& q, const Eigen:
     block_.clear();
     return;
   }
-  if (block_.size() >= kRowsPerBlock * columns_) {
+  if (block_.size() >= (writer_ ? kRowsPerBlock : kRowsInFirstBlock) * columns_) {
     if (!writer_) {
       startWriter();
     }

@@ -15,13 +15,14 @@ constexpr int kChordsPerSegment = 100;
 // the chords within this path length either side of the last closest one.
 constexpr double kSearchWindowLength = 0.05;
 
-// Distance from p to the chord ab, and where along it (0 at a, 1 at b) the closest point lies.
-double distanceToChord(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                       double& fraction) {
+// Squared distance from p to the chord ab, and where along it (0 at a, 1 at b) the closest point
+// lies. Squared, so that the search takes a square root only for the chord it keeps.
+double squaredDistanceToChord(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                              const Eigen::Vector2d& b, double& fraction) {
   const Eigen::Vector2d ab = b - a;
   const double squared = ab.squaredNorm();
   fraction = squared > 0.0 ? std::clamp((p - a).dot(ab) / squared, 0.0, 1.0) : 0.0;
-  return (p - (a + fraction * ab)).norm();
+  return (p - (a + fraction * ab)).squaredNorm();
 }
 
 }  // namespace
@@ -70,33 +71,48 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
     first = closest_ > window_ ? closest_ - window_ : 0;
     last = std::min(points - 1, closest_ + window_);
   }
-  double best = std::numeric_limits<double>::infinity();
+  double best_squared = std::numeric_limits<double>::infinity();
+  double best = best_squared;  // its square root, kept up to date
   double best_fraction = 0.0;
   std::size_t best_index = closest_;
   auto measure = [&](std::size_t k) {
     double fraction = 0.0;
-    const double distance = distanceToChord(point, polyline_[k], polyline_[k + 1], fraction);
-    if (distance < best || (distance == best && k < best_index)) {
-      best = distance;
+    const double squared =
+        squaredDistanceToChord(point, polyline_[k], polyline_[k + 1], fraction);
+    if (squared < best_squared || (squared == best_squared && k < best_index)) {
+      best_squared = squared;
+      best = std::sqrt(squared);
       best_index = k;
       best_fraction = fraction;
     }
   };
   // A first estimate from the chords around the last closest one.
+  std::size_t estimated_from = 0;
+  std::size_t estimated_to = 0;  // chords [estimated_from, estimated_to) already measured
   if (searched_) {
-    for (std::size_t k = closest_ > first + 2 ? closest_ - 2 : first;
-         k < std::min(last, closest_ + 3); ++k) {
+    estimated_from = closest_ > first + 2 ? closest_ - 2 : first;
+    estimated_to = std::min(last, closest_ + 3);
+    for (std::size_t k = estimated_from; k < estimated_to; ++k) {
       measure(k);
     }
   }
   for (std::size_t k = first; k < last;) {
+    if (k >= estimated_from && k < estimated_to) {
+      k = estimated_to;
+      continue;
+    }
     if (spacing > 0.0 && std::isfinite(best)) {
-      const double reach =
-          ((point - polyline_[k]).norm() - best * (1.0 + 1e-12) - 1e-9 * spacing) / spacing;
-      if (reach >= 2.0) {
-        // Chords k .. k + floor(reach) - 2 are all farther than the best.
-        k += static_cast<std::size_t>(std::min(reach, 1e15)) - 1;
-        continue;
+      // reach = (|p − a_k| − margin) / s; at least 2 exactly when |p − a_k|² ≥ (margin + 2 s)².
+      const double margin = best * (1.0 + 1e-12) + 1e-9 * spacing;
+      const double squared = (point - polyline_[k]).squaredNorm();
+      const double two_chords = margin + 2.0 * spacing;
+      if (squared >= two_chords * two_chords) {
+        const double reach = (std::sqrt(squared) - margin) / spacing;
+        if (reach >= 2.0) {
+          // Chords k .. k + floor(reach) - 2 are all farther than the best.
+          k += static_cast<std::size_t>(std::min(reach, 1e15)) - 1;
+          continue;
+        }
       }
     }
     measure(k);

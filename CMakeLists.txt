@@ -21,6 +21,7 @@ find_package(SUNDIALS 6.4 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(dragonbox 1.1 REQUIRED)
 find_package(Threads REQUIRED)
 
 # SUNDIALS and yaml-cpp from their static archives (Debian's -dev packages ship them), and the

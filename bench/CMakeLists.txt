@@ -3,7 +3,7 @@ add_library(flexarm_literal_denoc STATIC literal_denoc.cpp)
 target_include_directories(flexarm_literal_denoc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexarm_literal_denoc PUBLIC flexarm_model PRIVATE flexarm_warnings)
 
-add_executable(flexarm_bench dynamics_bench.cpp simulate_bench.cpp study2_bench.cpp)
+add_executable(flexarm_bench dynamics_bench.cpp simulate_bench.cpp study2_bench.cpp format_bench.cpp)
 target_link_libraries(flexarm_bench PRIVATE flexarm_literal_denoc flexarm_dynamics flexarm_simulate
                       flexarm_control flexarm_pipeline flexarm_io flexarm_reference
                       benchmark::benchmark_main flexarm_warnings)

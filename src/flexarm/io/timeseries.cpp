@@ -1,7 +1,6 @@
 #include "flexarm/io/timeseries.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <condition_variable>
 #include <functional>
@@ -11,6 +10,7 @@
 #include <utility>
 
 #include "flexarm/dynamics/dynamics.hpp"
+#include "flexarm/io/number_format.hpp"
 
 namespace flexarm::io {
 
@@ -34,8 +34,8 @@ class BackgroundWriter {
     queue_.reserve(kBlocksInFlight);
     taken_.reserve(kBlocksInFlight);
     spare_.reserve(kBlocksInFlight);
-    // Shortest round-trip doubles take at most 24 characters, with the comma.
-    text_.reserve(kRowsPerBlock * columns_ * 25);
+    // Shortest round-trip doubles take at most kShortestDoubleChars, and the comma.
+    text_.reserve(kRowsPerBlock * columns_ * (kShortestDoubleChars + 1));
     thread_ = std::thread([this] { work(); });
   }
   BackgroundWriter(const BackgroundWriter&) = delete;
@@ -112,9 +112,8 @@ class BackgroundWriter {
   }
 
   void append(double value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-    text_.append(buffer, result.ptr);
+    char buffer[kShortestDoubleChars];
+    text_.append(buffer, formatShortest(value, buffer));
   }
 
   std::ostream& out_;

@@ -30,7 +30,8 @@ class BackgroundWriter;
 
 /// Gathers the figures of each row as the simulator records it and writes the rows as CSV. With a
 /// stream, the rows' derived columns (tip deflections, tip, desired tip), the figures and the
-/// observer are computed, and the numbers formatted (shortest round-trip decimal, std::to_chars),
+/// observer are computed, and the numbers formatted (shortest round-trip decimal, the text of
+/// std::to_chars, by io::formatShortest),
 /// on a thread of their own while the simulation goes on: formatting alone costs about half as
 /// much as the integration (docs/performance.md). Rows reach the stream in order, in blocks;
 /// finish() writes the last, and the figures are whole once it has returned. The model and the

@@ -78,6 +78,9 @@ TEST(ProcessMemory, StackBelowTheCallerIsAlreadyMapped) {
   if (!kernelPopulates()) {
     GTEST_SKIP() << "this kernel has no MADV_POPULATE_WRITE (Linux < 5.14)";
   }
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer poisons the frame in shadow memory, whose pages fault";
+#endif
   flexarm::cli::prefaultProcessMemory().join();
   EXPECT_LE(faultsForStack(std::size_t{96} << 10), 2);
 }

@@ -144,28 +144,40 @@ TimeseriesRecorder::TimeseriesRecorder(const Model& model, JointController& cont
   figures_.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);
   figures_.max_abs_torque = Eigen::VectorXd::Zero(links);
   figures_.final_theta = Eigen::VectorXd::Zero(links);
-  std::string header = "t";
-  auto columns = [&](const char* name) {
-    for (int i = 1; i <= links; ++i) {
-      header += std::string(",") + name + std::to_string(i);
-    }
+  // The header, and where each group of columns starts (layout_), in one pass.
+  std::string header;
+  std::size_t count = 0;
+  const auto add = [&](const std::string& name) {
+    header += (count == 0 ? "" : ",") + name;
+    return count++;
   };
-  columns("theta_");
-  columns("dtheta_");
-  columns("tip_deflection_");
-  header += ",x,y";
-  columns("torque_");
+  const auto perLink = [&](const char* name) {
+    const std::size_t first = count;
+    for (int i = 1; i <= links; ++i) {
+      add(name + std::to_string(i));
+    }
+    return first;
+  };
+  add("t");
+  layout_.theta = perLink("theta_");
+  layout_.rate = perLink("dtheta_");
+  layout_.deflection = perLink("tip_deflection_");
+  layout_.tip = add("x");
+  add("y");
+  layout_.torque = perLink("torque_");
   if (tip_reference_) {
-    header += ",x_ref,y_ref";
-    columns("theta_ref_");
+    layout_.desired = add("x_ref");
+    add("y_ref");
+    layout_.reference = perLink("theta_ref_");
   }
   // The modal coordinates, so that the deformed arm can be drawn from the file alone.
+  layout_.modal = count;
   for (int i = 0; i < links; ++i) {
     for (int j = 1; j <= model.link(i).modes; ++j) {
-      header += ",d_" + std::to_string(i + 1) + "_" + std::to_string(j);
+      add("d_" + std::to_string(i + 1) + "_" + std::to_string(j));
     }
   }
-  columns_ = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+  columns_ = count;
   if (out_ != nullptr) {
     *out_ << header << '\n';
     block_.reserve(kRowsPerBlock * columns_);
@@ -190,16 +202,15 @@ void TimeseriesRecorder::finish() {
   block_.clear();
 }
 
-// The row's layout: t, theta_i, dtheta_i, tip_deflection_i, x, y, torque_i, [x_ref, y_ref,
-// theta_ref_i,] d_i_j. record() fills in the state; this, the rest.
+// record() fills in the state columns of a row; this, the rest (layout_ says where each is).
 void TimeseriesRecorder::completeRow(double* row) {
   const auto links = static_cast<std::size_t>(model_.linkCount());
   const std::vector<int>& joints = model_.jointIndices();
   // q again from the row, which holds every coordinate: the hub angles and the modal ones.
   for (std::size_t i = 0; i < links; ++i) {
-    q_(joints[i]) = row[1 + i];
+    q_(joints[i]) = row[layout_.theta + i];
   }
-  std::size_t column = tip_reference_ ? 5 + 5 * links : 3 + 4 * links;
+  std::size_t column = layout_.modal;
   for (const LinkModel& link : model_.links()) {
     for (int j = 1; j <= link.modes; ++j) {
       q_(link.coordinate_offset + j) = row[column++];
@@ -208,28 +219,29 @@ void TimeseriesRecorder::completeRow(double* row) {
   tipDeflections(model_, q_, deflections_);
   const Eigen::Vector2d tip = tipPosition(model_, workspace_, q_);
   for (std::size_t i = 0; i < links; ++i) {
-    row[1 + 2 * links + i] = deflections_(static_cast<Eigen::Index>(i));
+    row[layout_.deflection + i] = deflections_(static_cast<Eigen::Index>(i));
   }
-  row[1 + 3 * links] = tip.x();
-  row[2 + 3 * links] = tip.y();
+  row[layout_.tip] = tip.x();
+  row[layout_.tip + 1] = tip.y();
   Eigen::Vector2d desired = tip;
   if (tip_reference_) {
     desired = tip_reference_(row[0]);
-    row[3 + 4 * links] = desired.x();
-    row[4 + 4 * links] = desired.y();
+    row[layout_.desired] = desired.x();
+    row[layout_.desired + 1] = desired.y();
   }
   gather(row, tip, desired);
 }
 
 void TimeseriesRecorder::gather(const double* row, const Eigen::Vector2d& tip,
                                 const Eigen::Vector2d& desired) {
-  const int links = model_.linkCount();
+  const auto links = static_cast<std::size_t>(model_.linkCount());
   figures_.max_abs_tip_deflection =
       figures_.max_abs_tip_deflection.cwiseMax(deflections_.cwiseAbs());
-  for (int i = 0; i < links; ++i) {
-    figures_.max_abs_torque(i) =
-        std::max(figures_.max_abs_torque(i), std::abs(row[3 + 3 * links + i]));
-    figures_.final_theta(i) = row[1 + i];
+  for (std::size_t i = 0; i < links; ++i) {
+    const auto link = static_cast<Eigen::Index>(i);
+    figures_.max_abs_torque(link) =
+        std::max(figures_.max_abs_torque(link), std::abs(row[layout_.torque + i]));
+    figures_.final_theta(link) = row[layout_.theta + i];
   }
   figures_.final_tip = tip;
   if (observer) {
@@ -239,37 +251,33 @@ void TimeseriesRecorder::gather(const double* row, const Eigen::Vector2d& tip,
 
 void TimeseriesRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                 const Eigen::VectorXd& torques) {
-  const int links = model_.linkCount();
+  const auto links = static_cast<std::size_t>(model_.linkCount());
   const std::vector<int>& joints = model_.jointIndices();
   const std::size_t start = block_.size();
   block_.resize(start + columns_);
   double* row = &block_[start];
-  *row++ = t;
-  for (int i = 0; i < links; ++i) {
-    *row++ = q(joints[static_cast<std::size_t>(i)]);
-  }
-  for (int i = 0; i < links; ++i) {
-    *row++ = v(joints[static_cast<std::size_t>(i)]);
-  }
-  row += links + 2;  // tip deflections and the tip: completeRow()
-  for (int i = 0; i < links; ++i) {
-    *row++ = torques(i);
+  row[0] = t;
+  for (std::size_t i = 0; i < links; ++i) {
+    const auto link = static_cast<Eigen::Index>(i);
+    row[layout_.theta + i] = q(joints[i]);
+    row[layout_.rate + i] = v(joints[i]);
+    row[layout_.torque + i] = torques(link);
   }
   if (tip_reference_) {
-    row += 2;  // the desired tip: completeRow()
     // The command holds caches of its own: it is asked here, on the simulation's thread.
     controller_.reference(t, reference_angles_, reference_rates_);
-    for (int i = 0; i < links; ++i) {
-      *row++ = reference_angles_(i);
+    for (std::size_t i = 0; i < links; ++i) {
+      row[layout_.reference + i] = reference_angles_(static_cast<Eigen::Index>(i));
     }
   }
+  std::size_t column = layout_.modal;
   for (const LinkModel& link : model_.links()) {
     for (int j = 1; j <= link.modes; ++j) {
-      *row++ = q(link.coordinate_offset + j);
+      row[column++] = q(link.coordinate_offset + j);
     }
   }
   if (out_ == nullptr) {
-    completeRow(&block_[start]);  // nothing to write: the figures only, the row reused
+    completeRow(row);  // nothing to write: the figures only, the row reused
     block_.clear();
     return;
   }

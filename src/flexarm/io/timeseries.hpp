@@ -76,6 +76,12 @@ class TimeseriesRecorder final : public SampleSink {
   RunFigures figures_;
   std::vector<double> block_;  // rows not yet handed to the writer, one value per column
   std::size_t columns_ = 0;
+  // Where each group of columns starts in a row (the header's order).
+  struct ColumnLayout {
+    std::size_t theta = 0, rate = 0, deflection = 0, tip = 0, torque = 0;
+    std::size_t desired = 0, reference = 0;  // with a tip reference only
+    std::size_t modal = 0;
+  } layout_;
   std::unique_ptr<BackgroundWriter> writer_;
 };
 

@@ -30,10 +30,19 @@ NewtonJacobianWorkspace::NewtonJacobianWorkspace(const Model& model)
 
 namespace {
 
-// Increments of relative size sqrt(eps), with a floor of 1e-3 of the coordinate's unit so that a
-// coordinate at zero (a hub at rest, an undeformed link) is still perturbed.
-double incrementFor(double value) {
-  return std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(std::abs(value), 1e-3);
+// Evaluates `evaluate(k, step)` with state component k (q then v, in scratch.q, scratch.v) moved
+// forward by `step`, and puts the component back. Increments of relative size sqrt(eps), with a
+// floor of 1e-3 of the coordinate's unit so that a coordinate at zero (a hub at rest, an
+// undeformed link) is still perturbed; `step` is the increment as represented.
+template <class Evaluate>
+void withIncrement(NewtonJacobianWorkspace& scratch, int k, Evaluate evaluate) {
+  const auto n = static_cast<int>(scratch.q.size());
+  double& component = k < n ? scratch.q(k) : scratch.v(k - n);
+  const double saved = component;
+  component =
+      saved + std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(std::abs(saved), 1e-3);
+  evaluate(component - saved);
+  component = saved;
 }
 
 // forces(:, k) -= dtau/dx_k on the joint rows, by forward differences over the components the
@@ -47,16 +56,13 @@ void subtractFeedback(const Model& model, JointController& controller, double t,
     if (scratch.is_joint[static_cast<std::size_t>(k)] == 0) {
       continue;
     }
-    double& component = k < n ? scratch.q(k) : scratch.v(k - n);
-    const double saved = component;
-    component = saved + incrementFor(saved);
-    const double step = component - saved;
-    controller.jointTorques(t, scratch.q, scratch.v, scratch.torques);
-    component = saved;
-    for (int i = 0; i < model.linkCount(); ++i) {
-      scratch.forces(joints[static_cast<std::size_t>(i)], k) -=
-          (scratch.torques(i) - scratch.base_torques(i)) / step;
-    }
+    withIncrement(scratch, k, [&](double step) {
+      controller.jointTorques(t, scratch.q, scratch.v, scratch.torques);
+      for (int i = 0; i < model.linkCount(); ++i) {
+        scratch.forces(joints[static_cast<std::size_t>(i)], k) -=
+            (scratch.torques(i) - scratch.base_torques(i)) / step;
+      }
+    });
   }
 }
 
@@ -68,13 +74,10 @@ void inverseDynamicsColumns(const Model& model, Workspace& workspace,
   inverseDynamics(model, workspace, scratch.q, scratch.v, a);
   scratch.base_forces = workspace.generalized_forces;
   for (int k = 0; k < 2 * n; ++k) {
-    double& component = k < n ? scratch.q(k) : scratch.v(k - n);
-    const double saved = component;
-    component = saved + incrementFor(saved);
-    const double step = component - saved;
-    inverseDynamics(model, workspace, scratch.q, scratch.v, a);
-    component = saved;
-    scratch.forces.col(k) = (workspace.generalized_forces - scratch.base_forces) / step;
+    withIncrement(scratch, k, [&](double step) {
+      inverseDynamics(model, workspace, scratch.q, scratch.v, a);
+      scratch.forces.col(k) = (workspace.generalized_forces - scratch.base_forces) / step;
+    });
   }
 }
 

@@ -57,6 +57,7 @@ TEST(TimeseriesRecorder, EveryRowReachesTheFileInOrderWithExactNumbers) {
   for (long rows : {1L, 127L, 128L, 129L, 1000L, 3001L}) {
     std::ostringstream out;
     Eigen::VectorXd q(6), v(6), torques(2), tip_deflections(2);
+    Workspace workspace(model);
     {
       io::TimeseriesRecorder recorder(model, controller, &out);
       for (long k = 0; k < rows; ++k) {
@@ -82,6 +83,10 @@ TEST(TimeseriesRecorder, EveryRowReachesTheFileInOrderWithExactNumbers) {
       EXPECT_EQ(row[4], v(3));
       EXPECT_EQ(row[5], tip_deflections(0));
       EXPECT_EQ(row[6], tip_deflections(1));
+      // The tip, computed from the row's own columns on the writer's thread.
+      const Eigen::Vector2d tip = tipPosition(model, workspace, q);
+      EXPECT_EQ(row[7], tip.x());
+      EXPECT_EQ(row[8], tip.y());
       EXPECT_EQ(row[9], torques(0));
       EXPECT_EQ(row[10], torques(1));
       EXPECT_EQ(row[11], q(1));

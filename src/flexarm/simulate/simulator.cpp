@@ -63,14 +63,13 @@ struct ClosedLoop {
   // (large deflections, say, where the inertial terms it leaves out grow).
   NewtonJacobianWorkspace jacobian_scratch;
   void* cvode = nullptr;
-  long failures_seen = 0;  // CVODE's count of Newton convergence failures at the last Jacobian
+  // CVODE's count of Newton convergence failures at the last Jacobian; zeroed with CVODE's own
+  // counters at each CVodeReInit.
+  long failures_seen = 0;
 
   void jacobian(double t, const double* y, const double* ydot, double* columns) {
     long failures = 0;
     CVodeGetNumNonlinSolvConvFails(cvode, &failures);
-    if (failures < failures_seen) {
-      failures_seen = 0;  // the counters start again at each CVodeReInit
-    }
     const NewtonJacobianKind kind = failures > failures_seen ? NewtonJacobianKind::kFiniteDifference
                                                              : NewtonJacobianKind::kStiff;
     failures_seen = failures;
@@ -371,6 +370,7 @@ SimulationOutcome simulate(const Model& model, JointController& controller,
       // a discontinuity would cost accuracy and steps.
       accumulateStatistics(integrator, outcome);
       CVodeReInit(memory, t, integrator.state);
+      loop.failures_seen = 0;
       CVodeSetStopTime(memory, restarts[next_restart]);
     }
   }

@@ -1,9 +1,11 @@
 cmake_minimum_required(VERSION 3.25)
-project(flexarm VERSION 0.1.0 LANGUAGES CXX)
+project(flexarm VERSION 0.2.0 LANGUAGES CXX
+        DESCRIPTION "Planar serial robot arms with flexible links: dynamics, control, shaping")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Every library goes into the shared libflexarm and the Python module as well as the executable.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -16,46 +18,18 @@ option(FLEXARM_BUILD_PYTHON "Build the pybind11 module" OFF)
 option(FLEXARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLEXARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang++; see scripts/fuzz.sh)" OFF)
 
+include(GNUInstallDirs)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# simulate/sundials_operations.cpp fills SUNDIALS 6's operation tables; version 7 changed them.
 find_package(SUNDIALS 6.4 REQUIRED)
+if(SUNDIALS_VERSION VERSION_GREATER_EQUAL 7)
+  message(FATAL_ERROR "flexarm needs SUNDIALS 6 (6.4 or later 6.x), found ${SUNDIALS_VERSION}")
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(dragonbox 1.1 REQUIRED)
 find_package(Threads REQUIRED)
-
-# SUNDIALS and yaml-cpp from their static archives (Debian's -dev packages ship them), and the
-# flexarm executable linked statically: the process then loads no shared library at all, which
-# takes about 3 ms off every `flexarm run` (docs/performance.md, docs/dependencies.md). A shared object (the Python module) cannot take Debian's yaml-cpp archive
-# (not position-independent), so the choice is made per final target: one that sets the property
-# FLEXARM_SHARED_THIRD_PARTY links the shared libraries. Off for the sanitizer and fuzzer builds.
-option(FLEXARM_STATIC_THIRD_PARTY "Link SUNDIALS and yaml-cpp statically, and the executable wholly" ON)
-set(FLEXARM_SHARED_SUNDIALS SUNDIALS::cvode SUNDIALS::nvecserial
-                            SUNDIALS::sunmatrixdense)
-set(FLEXARM_SUNDIALS ${FLEXARM_SHARED_SUNDIALS})
-set(FLEXARM_YAML_CPP yaml-cpp)
-set(FLEXARM_LINK_STATICALLY OFF)
-if(FLEXARM_STATIC_THIRD_PARTY AND NOT FLEXARM_SANITIZE AND NOT FLEXARM_BUILD_FUZZERS)
-  find_library(FLEXARM_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
-  if(TARGET SUNDIALS::cvode_static AND TARGET SUNDIALS::nvecserial_static AND FLEXARM_YAML_CPP_ARCHIVE)
-    set(FLEXARM_LINK_STATICALLY ON)
-    add_library(flexarm_yaml_cpp_archive STATIC IMPORTED)
-    set_target_properties(flexarm_yaml_cpp_archive PROPERTIES
-      IMPORTED_LOCATION ${FLEXARM_YAML_CPP_ARCHIVE}
-      INTERFACE_INCLUDE_DIRECTORIES "$<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>")
-    set(shared "$<BOOL:$<TARGET_PROPERTY:FLEXARM_SHARED_THIRD_PARTY>>")
-    add_library(flexarm_third_party_sundials INTERFACE)
-    foreach(library cvode nvecserial sunmatrixdense)
-      target_link_libraries(flexarm_third_party_sundials INTERFACE
-        "$<IF:${shared},SUNDIALS::${library},SUNDIALS::${library}_static>")
-    endforeach()
-    add_library(flexarm_third_party_yaml_cpp INTERFACE)
-    target_link_libraries(flexarm_third_party_yaml_cpp INTERFACE
-      "$<IF:${shared},yaml-cpp,flexarm_yaml_cpp_archive>")
-    set(FLEXARM_SUNDIALS flexarm_third_party_sundials)
-    set(FLEXARM_YAML_CPP flexarm_third_party_yaml_cpp)
-  endif()
-endif()
 
 # Warnings are part of the build contract: every target is compiled with them.
 add_library(flexarm_warnings INTERFACE)
@@ -65,54 +39,65 @@ if(FLEXARM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The version, for `flexarm --version` and the Python package.
+configure_file(src/flexarm/common/version.hpp.in ${PROJECT_BINARY_DIR}/include/flexarm/common/version.hpp
+               @ONLY)
+
 # One static library per concern (src/flexarm/<concern>), each linking only the concerns it
-# stands on, so that the dependency graph is the architecture: shaping and trajectory know nothing
-# of the arm; dynamics knows the model; simulate knows dynamics and control; io and cli on top.
+# stands on, so that the dependency graph is the architecture (docs/architecture.md).
 function(flexarm_add_concern name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
   add_library(flexarm_${name} STATIC ${ARG_SOURCES})
-  target_include_directories(flexarm_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(flexarm_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
   target_link_libraries(flexarm_${name} PUBLIC Eigen3::Eigen ${ARG_DEPENDS}
                         PRIVATE flexarm_warnings ${ARG_PRIVATE_DEPENDS})
 endfunction()
 
-# Concerns added in dependency order.
-set(FLEXARM_CONCERNS model dynamics modal shaping trajectory control reference simulate io pipeline studies sweep)
+# Concerns in dependency order; each folder must exist.
+set(FLEXARM_CONCERNS common model dynamics modal shaping trajectory control command simulate io
+                     pipeline studies sweep)
 foreach(concern ${FLEXARM_CONCERNS})
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/flexarm/${concern}/CMakeLists.txt)
-    add_subdirectory(src/flexarm/${concern})
-  endif()
+  add_subdirectory(src/flexarm/${concern})
 endforeach()
+list(TRANSFORM FLEXARM_CONCERNS PREPEND flexarm_ OUTPUT_VARIABLE FLEXARM_CONCERN_TARGETS)
 add_library(flexarm_lib INTERFACE)
-foreach(concern ${FLEXARM_CONCERNS})
-  if(TARGET flexarm_${concern})
-    target_link_libraries(flexarm_lib INTERFACE flexarm_${concern})
-  endif()
-endforeach()
-target_compile_definitions(flexarm_lib INTERFACE FLEXARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(flexarm_lib INTERFACE ${FLEXARM_CONCERN_TARGETS})
 
+# The command-line tool. It finds its data (share/flexarm) and the Python package beside itself,
+# in the build tree as in an installed prefix (cli/installation.cpp).
 add_executable(flexarm)
 add_subdirectory(src/flexarm/cli)
 target_link_libraries(flexarm PRIVATE flexarm_lib flexarm_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json)
-# The executable fully static (glibc's libc.a and libm.a from libc6-dev as well): no dynamic loader,
-# no shared library to map and relocate at start, about 1 ms less per `flexarm run` on the virtual
-# machines measured, where each of the loader's page faults costs ~11 us (docs/performance.md,
-# "The process"). The price is a fixed load address (a static PIE cannot be made with Debian's
-# yaml-cpp archive, which is not position-independent); -DFLEXARM_STATIC_THIRD_PARTY=OFF builds
-# a position-independent executable on shared libraries instead.
-if(FLEXARM_LINK_STATICALLY)
-  target_link_options(flexarm PRIVATE -static)
-endif()
-# Drop the unreferenced sections of the archives: 4.3 -> 3.4 MB, about 0.4 ms less start-up.
-target_link_options(flexarm PRIVATE -Wl,--gc-sections)
+# The build tree laid out as an installed prefix where the tool looks for its data:
+# build/<preset>/share/flexarm/scenarios is the source tree's scenarios/.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/flexarm)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_BINARY_DIR}/share/flexarm/scenarios
+     SYMBOLIC)
+
+# libflexarm.so: every concern in one shared library, what the installed CMake package
+# (flexarm::flexarm) and C++ programs of users link.
+add_library(flexarm_shared SHARED src/flexarm/flexarm.cpp)
+foreach(concern ${FLEXARM_CONCERN_TARGETS})
+  target_sources(flexarm_shared PRIVATE $<TARGET_OBJECTS:${concern}>)
+endforeach()
+target_link_libraries(flexarm_shared PUBLIC Eigen3::Eigen
+                      PRIVATE yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial
+                              SUNDIALS::sunmatrixdense Threads::Threads flexarm_warnings)
+target_include_directories(flexarm_shared PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(flexarm_shared PROPERTIES OUTPUT_NAME flexarm EXPORT_NAME flexarm
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+add_library(flexarm::flexarm ALIAS flexarm_shared)
 
 if(FLEXARM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
-if(FLEXARM_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(FLEXARM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
@@ -122,3 +107,23 @@ endif()
 if(FLEXARM_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+# ---- Installation: cmake --install build/release --prefix P ------------------------------------
+include(CMakePackageConfigHelpers)
+install(TARGETS flexarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS flexarm_shared EXPORT flexarmTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/flexarm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/include/flexarm/common/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flexarm/common)
+install(DIRECTORY scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/flexarm)
+set(FLEXARM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/flexarm)
+install(EXPORT flexarmTargets NAMESPACE flexarm:: DESTINATION ${FLEXARM_CMAKE_DIR})
+configure_package_config_file(cmake/flexarmConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/cmake/flexarmConfig.cmake
+                              INSTALL_DESTINATION ${FLEXARM_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/flexarmConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cmake/flexarmConfig.cmake
+              ${PROJECT_BINARY_DIR}/cmake/flexarmConfigVersion.cmake
+        DESTINATION ${FLEXARM_CMAKE_DIR})

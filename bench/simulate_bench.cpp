@@ -10,7 +10,7 @@
 
 #include "arms.hpp"
 #include "flexarm/control/controller.hpp"
-#include "flexarm/control/reference.hpp"
+#include "flexarm/control/joint_command.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/simulate/simulator.hpp"
 
@@ -34,7 +34,7 @@ class Rows final : public SampleSink {
 
 struct StepRun {
   Model model = Model::build(paperArm());
-  ConstantReference target{Eigen::Vector2d(0.1, 0.0)};
+  HoldCommand target{Eigen::Vector2d(0.1, 0.0)};
   ControllerSettings gains;
   SimulationSettings settings;
   StepRun() {
@@ -44,9 +44,9 @@ struct StepRun {
     settings.output_step = 1e-3;
   }
   SimulationOutcome run(Rows& rows) {
-    JointController controller(model, gains, target);
+    const auto controller = makeController(model, gains, target);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.coordinateCount());
-    return simulate(model, controller, zero, zero, settings, rows);
+    return simulate(model, *controller, zero, zero, settings, rows);
   }
 };
 

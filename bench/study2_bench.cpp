@@ -3,8 +3,9 @@
 // overrides {simulation.duration: 3.0, simulation.rtol, simulation.atol}.
 //
 //   BM_Study2Simulate/k  the simulate() call alone, the rows kept in memory;
-//   BM_Study2Evaluate/k  evaluateScenario(): model, command (inverse kinematics of the path),
-//                        controller, simulation, tracking metrics and summary, no files;
+//   BM_Study2Evaluate/k  runScenario(): model, command (inverse kinematics of the path),
+//                        controller, simulation, derived rows, tracking metrics and summary, no
+//                        files;
 // with rtol = 10^(-k/2), atol = rtol / 100 (k = 0: the simulator's default tolerances). Counters:
 // the error against a run at rtol 1e-11, atol 1e-13: the largest hub-angle difference over the
 // rows (rad) and the largest tip-deflection difference relative to the largest tip deflection;
@@ -19,7 +20,7 @@
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/pipeline/run.hpp"
-#include "flexarm/reference/command.hpp"
+#include "flexarm/command/command.hpp"
 #include "flexarm/simulate/simulator.hpp"
 
 namespace flexarm::bench {
@@ -69,8 +70,8 @@ struct Study2Run {
     initialState(scenario, model, q0, v0);
   }
   SimulationOutcome run(Rows& rows) {
-    JointController controller(model, *scenario.control, command);
-    return simulate(model, controller, q0, v0, scenario.simulation, rows);
+    const auto controller = makeController(model, *scenario.control, command);
+    return simulate(model, *controller, q0, v0, scenario.simulation, rows);
   }
 };
 
@@ -131,13 +132,13 @@ void BM_Study2Simulate(benchmark::State& bench) {
 void BM_Study2Evaluate(benchmark::State& bench) {
   const double rtol = rtolOf(bench.range(0));
   const Scenario scenario = study2(rtol, rtol * 1e-2);
-  RunReport report;
+  Result result;
   for (auto _ : bench) {
-    report = evaluateScenario(scenario);
-    benchmark::DoNotOptimize(report.figures.final_tip.data());
+    result = runScenario(scenario);
+    benchmark::DoNotOptimize(result.summary.final_tip.data());
   }
-  bench.counters["steps"] = static_cast<double>(report.outcome.steps);
-  bench.counters["complete"] = report.complete ? 1.0 : 0.0;
+  bench.counters["steps"] = static_cast<double>(result.summary.steps);
+  bench.counters["complete"] = result.summary.complete ? 1.0 : 0.0;
 }
 
 BENCHMARK(BM_Study2Simulate)->Arg(0)->DenseRange(4, 20, 1)->Unit(benchmark::kMillisecond);

@@ -1,8 +1,9 @@
 # The Python package: the pybind11 extension _flexarm and the pure-Python package flexarm around
 # it, laid out in ${CMAKE_BINARY_DIR}/python/flexarm so that
 #   PYTHONPATH=build/release/python /usr/bin/python3 -c "import flexarm"
-# works straight after the build. Debian's interpreter (/usr/bin/python3, with numpy, matplotlib,
-# scipy and pytest) is the target unless the user names another one.
+# works straight after the build, and installed as P/lib/python3/dist-packages/flexarm (Debian's
+# layout for /usr/bin/python3). Debian's interpreter (with numpy, matplotlib, scipy and pytest)
+# is the target unless the user names another one.
 if(NOT DEFINED PYTHON_EXECUTABLE AND NOT DEFINED Python_EXECUTABLE)
   set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the flexarm module")
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the flexarm module")
@@ -12,18 +13,17 @@ find_package(pybind11 2.6 CONFIG REQUIRED
 
 set(FLEXARM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/flexarm)
 
-# Two translation units so that an edit recompiles only half of the Eigen-heavy bindings.
+# Three translation units so that an edit recompiles only part of the Eigen-heavy bindings.
 # NO_EXTRAS: no link-time optimisation (it doubles the link time for nothing measurable here).
-pybind11_add_module(_flexarm NO_EXTRAS src/module.cpp src/bind_arm.cpp src/bind_motion.cpp)
+pybind11_add_module(_flexarm NO_EXTRAS src/module.cpp src/bind_arm.cpp src/bind_motion.cpp
+                    src/bind_result.cpp)
 target_link_libraries(_flexarm PRIVATE flexarm_pipeline flexarm_modal flexarm_shaping
                       flexarm_trajectory flexarm_warnings)
-target_compile_definitions(_flexarm PRIVATE FLEXARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# A shared object: SUNDIALS and yaml-cpp as shared libraries (see FLEXARM_STATIC_THIRD_PARTY).
-set_target_properties(_flexarm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLEXARM_PYTHON_PACKAGE_DIR}
-                                          FLEXARM_SHARED_THIRD_PARTY ON)
+set_target_properties(_flexarm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLEXARM_PYTHON_PACKAGE_DIR})
 
 # The pure-Python modules, copied beside the extension (re-copied when they change).
-file(GLOB FLEXARM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flexarm/*.py)
+file(GLOB FLEXARM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flexarm/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/flexarm/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/flexarm/py.typed)
 set(FLEXARM_PYTHON_COPIES)
 foreach(source ${FLEXARM_PYTHON_SOURCES})
   get_filename_component(name ${source} NAME)
@@ -36,3 +36,7 @@ foreach(source ${FLEXARM_PYTHON_SOURCES})
 endforeach()
 add_custom_target(flexarm_python_package ALL DEPENDS ${FLEXARM_PYTHON_COPIES})
 add_dependencies(_flexarm flexarm_python_package)
+
+set(FLEXARM_PYTHON_INSTALL_DIR lib/python3/dist-packages/flexarm)  # Debian's layout, as the tool expects
+install(TARGETS _flexarm LIBRARY DESTINATION ${FLEXARM_PYTHON_INSTALL_DIR})
+install(FILES ${FLEXARM_PYTHON_SOURCES} DESTINATION ${FLEXARM_PYTHON_INSTALL_DIR})

@@ -6,12 +6,18 @@ function(flexarm_add_tests name)
   add_executable(flexarm_${name}_tests ${ARG_SOURCES})
   target_link_libraries(flexarm_${name}_tests PRIVATE ${ARG_DEPENDS} flexarm_warnings
                         GTest::gtest_main)
+  target_include_directories(flexarm_${name}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(flexarm_${name}_tests PRIVATE
     FLEXARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLEXARM_BINARY="$<TARGET_FILE:flexarm>")
   gtest_discover_tests(flexarm_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
-foreach(concern model dynamics modal shaping trajectory control reference simulate io pipeline studies sweep cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/CMakeLists.txt)
-    add_subdirectory(${concern})
-  endif()
+
+# The paper's equations written literally (tests/support/literal_denoc.hpp): the independent
+# formulation the recursive dynamics are checked against, and the benchmarks' reference.
+add_library(flexarm_literal_denoc STATIC support/literal_denoc.cpp)
+target_link_libraries(flexarm_literal_denoc PUBLIC flexarm_model PRIVATE flexarm_warnings)
+
+foreach(concern common model dynamics modal shaping trajectory control command simulate io pipeline
+                sweep cli)
+  add_subdirectory(${concern})
 endforeach()

@@ -83,17 +83,20 @@ class Run:
         return value if isinstance(value, dict) else {}
 
     def scenario_path(self) -> Optional[str]:
-        """The run's scenario file, looked for as given, beside DIR and in the source tree."""
+        """The run's scenario file: as given, beside DIR, or in flexarm's data folder."""
         if not self.scenario:
             return None
         candidates = [self.scenario]
         if not os.path.isabs(self.scenario):
-            from . import source_dir  # the repository the extension was built from
+            from ._api import data_dir  # the shipped scenarios (share/flexarm)
 
             root = self.study.root
             candidates += [os.path.join(root, self.scenario),
-                           os.path.join(os.path.dirname(os.path.abspath(root)), self.scenario),
-                           os.path.join(source_dir, self.scenario)]
+                           os.path.join(os.path.dirname(os.path.abspath(root)), self.scenario)]
+            try:
+                candidates.append(os.path.join(data_dir(), self.scenario))
+            except FileNotFoundError:
+                pass
         for candidate in candidates:
             if os.path.isfile(candidate):
                 return candidate

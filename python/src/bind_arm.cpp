@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <Eigen/Cholesky>
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -13,7 +14,8 @@
 #include "bindings.hpp"
 #include "flexarm/common/error.hpp"
 #include "flexarm/control/controller.hpp"
-#include "flexarm/control/reference.hpp"
+#include "flexarm/control/joint_command.hpp"
+#include "flexarm/pipeline/derive.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/dynamics/workspace.hpp"
 #include "flexarm/io/scenario.hpp"
@@ -66,17 +68,6 @@ ArmParameters armParameters(const std::vector<LinkParameters>& links, double pay
   parameters.payload.inertia = payload_inertia;
   parameters.gravity = gravity;
   return parameters;
-}
-
-std::vector<std::string> coordinateNames(const Model& model) {
-  std::vector<std::string> names;
-  for (int i = 0; i < model.linkCount(); ++i) {
-    names.push_back("theta_" + std::to_string(i + 1));
-    for (int j = 0; j < model.link(i).modes; ++j) {
-      names.push_back("d_" + std::to_string(i + 1) + "_" + std::to_string(j + 1));
-    }
-  }
-  return names;
 }
 
 /// phi_ij(x) (or a derivative) of link i's modes at the points x: one row per mode.
@@ -207,53 +198,12 @@ py::dict modesToDict(const ModalAnalysis& analysis) {
   return result;
 }
 
-/// Collects the rows the simulator produces, for numpy arrays afterwards.
-class CollectingSink final : public SampleSink {
- public:
-  CollectingSink(const Model& model, Workspace& workspace)
-      : model_(model), workspace_(workspace), deflections_(model.linkCount()) {}
-
-  void record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-              const Eigen::VectorXd& torques) override {
-    t_.push_back(t);
-    q_.insert(q_.end(), q.data(), q.data() + q.size());
-    v_.insert(v_.end(), v.data(), v.data() + v.size());
-    torques_.insert(torques_.end(), torques.data(), torques.data() + torques.size());
-    const Eigen::Vector2d tip = tipPosition(model_, workspace_, q);
-    tip_.push_back(tip.x());
-    tip_.push_back(tip.y());
-    tipDeflections(model_, q, deflections_);
-    deflection_.insert(deflection_.end(), deflections_.data(),
-                       deflections_.data() + deflections_.size());
-  }
-
-  py::dict result() const {
-    const auto rows = static_cast<py::ssize_t>(t_.size());
-    const py::ssize_t n = model_.coordinateCount();
-    const py::ssize_t links = model_.linkCount();
-    py::dict out;
-    out["t"] = py::array_t<double>(rows, t_.data());
-    out["q"] = py::array_t<double>({rows, n}, q_.data());
-    out["v"] = py::array_t<double>({rows, n}, v_.data());
-    out["torques"] = py::array_t<double>({rows, links}, torques_.data());
-    out["tip"] = py::array_t<double>({rows, py::ssize_t{2}}, tip_.data());
-    out["tip_deflection"] = py::array_t<double>({rows, links}, deflection_.data());
-    return out;
-  }
-
- private:
-  const Model& model_;
-  Workspace& workspace_;
-  Eigen::VectorXd deflections_;
-  std::vector<double> t_, q_, v_, torques_, tip_, deflection_;
-};
-
-py::dict simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
-                     std::optional<Eigen::VectorXd> v0, double duration, double output_step,
-                     std::optional<Eigen::VectorXd> kp, std::optional<Eigen::VectorXd> kd,
-                     std::optional<Eigen::VectorXd> hold,
-                     std::optional<Eigen::VectorXd> torque_limit, double sample_rate, double rtol,
-                     double atol, const std::string& method) {
+Result simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
+                   std::optional<Eigen::VectorXd> v0, double duration, double output_step,
+                   std::optional<Eigen::VectorXd> kp, std::optional<Eigen::VectorXd> kd,
+                   std::optional<Eigen::VectorXd> hold,
+                   std::optional<Eigen::VectorXd> torque_limit, double sample_rate, double rtol,
+                   double atol, const std::string& method) {
   const Model& model = arm.model();
   const int n = model.coordinateCount();
   const Eigen::VectorXd q = q0 ? *q0 : Eigen::VectorXd::Zero(n);
@@ -286,35 +236,31 @@ py::dict simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
     arm.checkJoints(*hold, "hold");
     hold_angles = *hold;
   }
-  ConstantReference reference(hold_angles);
-  std::optional<JointController> controller;
+  const HoldCommand command(hold_angles);
+  std::unique_ptr<Controller> controller;
   if (kp) {
     arm.checkJoints(*kp, "kp");
     arm.checkJoints(*kd, "kd");
-    ControllerSettings control;
-    control.kp = *kp;
-    control.kd = *kd;
+    controller = std::make_unique<PdController>(model, *kp, *kd, command);
     if (torque_limit) {
       arm.checkJoints(*torque_limit, "torque_limit");
-      control.torque_limit = *torque_limit;
+      controller->setTorqueLimit(*torque_limit);
     }
-    control.sample_rate = sample_rate;
-    controller.emplace(model, control, reference);
+    controller->setSampleRate(sample_rate);
   } else {
-    controller.emplace(model);
+    controller = std::make_unique<ZeroTorque>(model);
   }
-  CollectingSink sink(model, arm.workspace());
-  SimulationOutcome outcome;
-  {
-    py::gil_scoped_release release;
-    outcome = simulate(model, *controller, q, v, settings, sink);
-  }
-  py::dict result = sink.result();
-  result["complete"] = outcome.complete;
-  result["time_reached"] = outcome.time_reached;
-  result["message"] = outcome.message;
-  result["steps"] = outcome.steps;
-  result["rhs_evaluations"] = outcome.rhs_evaluations;
+  RunDescription description;
+  description.source = "simulate";
+  description.model = &model;
+  description.settings = settings;
+  StateHistory history(model, outputRowCount(settings));
+  py::gil_scoped_release release;
+  const auto start = std::chrono::steady_clock::now();
+  const SimulationOutcome outcome = simulate(model, *controller, q, v, settings, history);
+  Result result = deriveResult(description, history, outcome);
+  result.summary.compute_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
@@ -397,7 +343,7 @@ void bindArm(py::module_& m) {
           "joint_indices", [](const ArmModel& a) { return a.model().jointIndices(); },
           "index of theta_i in q, per link")
       .def_property_readonly(
-          "coordinate_names", [](const ArmModel& a) { return coordinateNames(a.model()); },
+          "coordinate_names", [](const ArmModel& a) { return a.model().coordinateNames(); },
           "theta_1, d_1_1, ..., the names of timeseries.csv's columns")
       .def_property_readonly("links",
                              [](const ArmModel& a) { return a.model().parameters().links; })
@@ -567,16 +513,15 @@ void bindArm(py::module_& m) {
       py::arg("model"), py::arg("theta"),
       "Natural frequencies (rad/s) of the undamped arm with every joint held at theta.");
 
-  m.def("simulate", &simulateArm, py::arg("model"), py::kw_only(), py::arg("q0") = py::none(),
+  m.def("_simulate", &simulateArm, py::arg("model"), py::kw_only(), py::arg("q0") = py::none(),
         py::arg("v0") = py::none(), py::arg("duration") = 1.0, py::arg("output_step") = 1e-3,
         py::arg("kp") = py::none(), py::arg("kd") = py::none(), py::arg("hold") = py::none(),
         py::arg("torque_limit") = py::none(), py::arg("sample_rate") = 0.0, py::arg("rtol") = 1e-8,
         py::arg("atol") = 1e-10, py::arg("method") = "bdf",
         "Integrates the arm from (q0, v0) (zero by default) for `duration` s with CVODE. With "
         "kp and kd a PD controller holds the hub angles `hold` (default: those of q0); without, "
-        "the joints are free. Returns a dict of numpy arrays: t (rows,), q and v (rows, n), "
-        "torques (rows, N), tip (rows, 2), tip_deflection (rows, N); and complete, "
-        "time_reached, message, steps, rhs_evaluations.");
+        "the joints are free. Returns the native result; flexarm.simulate wraps it as a "
+        "flexarm.Result.");
 
   py::class_<Scenario>(m, "Scenario", "A scenario file, read and validated.")
       .def_readonly("source", &Scenario::source)
@@ -622,19 +567,6 @@ void bindArm(py::module_& m) {
       },
       py::arg("text"), py::arg("source") = "<string>",
       "The same from YAML text; `source` names it in messages.");
-  m.def(
-      "run_scenario_file",
-      [](const std::string& path, const std::string& folder) {
-        RunReport report;
-        {
-          py::gil_scoped_release release;
-          report = runScenarioFile(path, std::filesystem::path(folder));
-        }
-        return report.summary_json;
-      },
-      py::arg("path"), py::arg("folder"),
-      "Exactly `flexarm run PATH -o FOLDER`: writes timeseries.csv and summary.json, returns the "
-      "summary's JSON text. (flexarm.run wraps it and reads the outputs back.)");
 }
 
 }  // namespace flexarm::python

@@ -17,7 +17,7 @@
 #include "flexarm/shaping/residual_vibration.hpp"
 #include "flexarm/shaping/shaped_command.hpp"
 #include "flexarm/shaping/shapers.hpp"
-#include "flexarm/trajectory/joint_reference.hpp"
+#include "flexarm/trajectory/path_inverse_kinematics.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
 #include "flexarm/trajectory/spec.hpp"
 #include "flexarm/trajectory/trajectory.hpp"
@@ -191,7 +191,7 @@ py::dict evaluateTrajectory(const Trajectory& trajectory, const DoubleArray& t) 
   return result;
 }
 
-py::dict evaluateJointReference(const trajectory::JointReference& reference, const DoubleArray& t) {
+py::dict evaluatePathInverseKinematics(const trajectory::PathInverseKinematics& reference, const DoubleArray& t) {
   const std::vector<double> times = timesOf(t);
   const auto rows = static_cast<Eigen::Index>(times.size());
   const auto joints = static_cast<Eigen::Index>(reference.jointCount());
@@ -402,23 +402,24 @@ void bindMotion(py::module_& m) {
           "Inverse kinematics: hub angles [rad] putting the tip at `tip` on the elbow branch "
           "(closed form for two links). Raises ValueError if out of reach.");
 
-  py::class_<trajectory::JointReference>(
-      m, "JointReference",
-      "The hub-angle command theta_ref(t) making the rigid arm's tip follow a trajectory.")
+  py::class_<trajectory::PathInverseKinematics>(
+      m, "PathInverseKinematics",
+      "The hub-angle command theta_ref(t) making the rigid arm's tip follow a trajectory (the "
+      "rigid arm's inverse kinematics of the path, continuous in time).")
       .def(py::init([](const Trajectory& trajectory, const std::vector<double>& link_lengths) {
-             return std::make_unique<trajectory::JointReference>(
+             return std::make_unique<trajectory::PathInverseKinematics>(
                  trajectory, trajectory::RigidArmKinematics(link_lengths));
            }),
            py::arg("trajectory"), py::arg("link_lengths"),
            "Raises flexarm.InputError if the trajectory leaves the workspace or passes too close "
            "to a singular configuration.")
-      .def("evaluate", &evaluateJointReference, py::arg("t"),
+      .def("evaluate", &evaluatePathInverseKinematics, py::arg("t"),
            "theta, theta_rate, theta_acceleration at time(s) t: (len(t), N) arrays.")
       .def_property_readonly("initial_configuration",
-                             &trajectory::JointReference::initialConfiguration)
-      .def_property_readonly("final_configuration", &trajectory::JointReference::finalConfiguration)
+                             &trajectory::PathInverseKinematics::initialConfiguration)
+      .def_property_readonly("final_configuration", &trajectory::PathInverseKinematics::finalConfiguration)
       .def_property_readonly("smallest_singularity_measure",
-                             &trajectory::JointReference::smallestSingularityMeasure);
+                             &trajectory::PathInverseKinematics::smallestSingularityMeasure);
 }
 
 }  // namespace flexarm::python

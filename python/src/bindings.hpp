@@ -9,5 +9,7 @@ namespace flexarm::python {
 void bindArm(pybind11::module_& module);
 /// Shapers, residual vibration, trajectories and rigid-arm kinematics.
 void bindMotion(pybind11::module_& module);
+/// A run's Result, and scenarios run in memory.
+void bindResult(pybind11::module_& module);
 
 }  // namespace flexarm::python

@@ -5,6 +5,7 @@
 
 #include "bindings.hpp"
 #include "flexarm/common/error.hpp"
+#include "flexarm/common/version.hpp"
 
 PYBIND11_MODULE(_flexarm, module) {
   module.doc() =
@@ -14,7 +15,8 @@ PYBIND11_MODULE(_flexarm, module) {
   // A bad input (scenario key, parameter) arrives as flexarm.InputError, a ValueError whose
   // message names the file and key.
   pybind11::register_exception<flexarm::InputError>(module, "InputError", PyExc_ValueError);
-  module.attr("source_dir") = FLEXARM_SOURCE_DIR;
+  module.attr("__version__") = flexarm::kVersion;
   flexarm::python::bindArm(module);
   flexarm::python::bindMotion(module);
+  flexarm::python::bindResult(module);
 }

@@ -8,20 +8,20 @@ sys.path.insert(0, HERE)
 
 
 @pytest.fixture(scope="session")
-def source_dir():
+def data_dir():
     import flexarm
 
-    return flexarm.source_dir
+    return flexarm.data_dir()
 
 
 @pytest.fixture(scope="session")
-def paper_arm(source_dir):
-    return os.path.join(source_dir, "scenarios", "paper_arm.yaml")
+def paper_arm(data_dir):
+    return os.path.join(data_dir, "scenarios", "paper_arm.yaml")
 
 
 @pytest.fixture(scope="session")
-def free_fall_scenario(source_dir):
-    return os.path.join(source_dir, "scenarios", "free_fall_validation.yaml")
+def free_fall_scenario(data_dir):
+    return os.path.join(data_dir, "scenarios", "free_fall_validation.yaml")
 
 
 @pytest.fixture(scope="session")

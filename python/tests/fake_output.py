@@ -16,7 +16,7 @@ import numpy as np
 
 import flexarm
 
-SCENARIOS = os.path.join(flexarm.source_dir, "scenarios")
+SCENARIOS = os.path.join(flexarm.data_dir(), "scenarios")
 PAPER_ARM = os.path.join(SCENARIOS, "paper_arm.yaml")
 FREE_FALL = os.path.join(SCENARIOS, "free_fall_validation.yaml")
 
@@ -35,7 +35,7 @@ def _write_csv(path: str, columns: dict) -> None:
 def _semicircle_run(folder: str, shaped: bool, rigid: bool) -> dict:
     model = flexarm.Model.from_scenario(PAPER_ARM)
     trajectory = flexarm.Trajectory(**SEMICIRCLE)
-    reference = flexarm.JointReference(trajectory, model.link_lengths)
+    reference = flexarm.PathInverseKinematics(trajectory, model.link_lengths)
     arm = flexarm.RigidArm(model.link_lengths)
     t = np.arange(0.0, 3.0 + 1e-9, 0.005)
     delay = 0.12 if shaped else 0.0
@@ -85,7 +85,7 @@ def make_fake_output(root: str) -> str:
     os.makedirs(root, exist_ok=True)
     # free_fall: the real pipeline.
     folder = os.path.join(root, "free_fall", "free_fall")
-    summary = json.loads(flexarm.run_scenario_file(FREE_FALL, folder))
+    summary = flexarm.run(FREE_FALL, output_dir=folder).summary
     _write_study(root, "free_fall", {
         "name": "free_fall", "title": "Free fall under gravity",
         "text": "The paper's validation: two links released under gravity.",
@@ -112,7 +112,7 @@ def make_fake_output(root: str) -> str:
     # frequencies: the real first closed-loop mode along the semicircle.
     model = flexarm.Model.from_scenario(PAPER_ARM)
     trajectory = flexarm.Trajectory(**SEMICIRCLE)
-    reference = flexarm.JointReference(trajectory, model.link_lengths)
+    reference = flexarm.PathInverseKinematics(trajectory, model.link_lengths)
     t = np.linspace(0.0, trajectory.duration, 21)
     theta = reference.evaluate(t)["theta"]
     position = trajectory.evaluate(t)["position"]

@@ -100,15 +100,15 @@ def test_free_undamped_arm_conserves_energy(free_fall_scenario):
     v0 = np.zeros_like(q0)
     result = flexarm.simulate(model, q0=q0, v0=v0, duration=1.0, output_step=0.01,
                               rtol=1e-10, atol=1e-12)
-    assert result["complete"]
-    assert result["q"].shape == (101, model.coordinate_count)
-    energy = flexarm.energy_history(model, result["q"], result["v"])
+    assert result.complete
+    assert result.q.shape == (101, model.coordinate_count)
+    energy = flexarm.energy_history(model, result.q, result.v)
     swing = np.ptp(energy["gravity"])  # the energy exchanged: tens of joules
     assert swing > 1.0
     assert np.max(np.abs(energy["total"] - energy["total"][0])) < 1e-5 * swing
     # The arm did fall and bend.
-    assert np.abs(result["tip_deflection"]).max() > 1e-4
-    assert np.allclose(result["tip"][0], flexarm.tip_position(model, q0))
+    assert np.abs(result.tip_deflection).max() > 1e-4
+    assert np.allclose(result.tip[0], flexarm.tip_position(model, q0))
 
 
 def test_pd_held_arm_rings_at_its_first_closed_loop_mode(arm):
@@ -122,9 +122,9 @@ def test_pd_held_arm_rings_at_its_first_closed_loop_mode(arm):
     q0[arm.joint_indices] = hold + [0.01, 0.0]
     result = flexarm.simulate(arm, q0=q0, duration=10.0, output_step=1e-3, kp=[200, 200],
                               kd=[10, 10], hold=hold)
-    assert result["complete"]
-    t = result["t"]
-    signal = result["q"][:, 0] - hold[0]
+    assert result.complete
+    t = result.t
+    signal = result.q[:, 0] - hold[0]
     late = t > 3.0
     t, signal = t[late], signal[late]
     rising = np.nonzero((signal[:-1] < 0) & (signal[1:] >= 0))[0]

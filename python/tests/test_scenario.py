@@ -50,12 +50,12 @@ def test_parse_scenario_from_text():
 
 
 def test_run_matches_the_files_it_writes(tmp_path, paper_arm):
-    result = flexarm.run(paper_arm, tmp_path / "out")
-    assert result["summary"]["complete"] is True
+    result = flexarm.run(paper_arm, output_dir=tmp_path / "out")
+    assert result.summary["complete"] is True
     assert os.path.isfile(tmp_path / "out" / "timeseries.csv")
     with open(tmp_path / "out" / "summary.json", encoding="utf-8") as stream:
-        assert json.load(stream)["rows"] == len(result["t"])
-    assert result["t"][0] == 0.0 and result["t"][-1] == pytest.approx(3.0)
+        assert json.load(stream)["rows"] == len(result.t)
+    assert result.t[0] == 0.0 and result.t[-1] == pytest.approx(3.0)
     # The arm starts at rest at the IK of (0.9, 0) and PD holds it there.
     assert np.allclose(result["x"], 0.9, atol=1e-9) and np.allclose(result["y"], 0.0, atol=1e-9)
 
@@ -68,8 +68,8 @@ def test_run_and_simulate_agree(free_fall_scenario):
                               output_step=scenario.output_step, rtol=scenario.rtol,
                               atol=scenario.atol)
     piped = flexarm.run(free_fall_scenario)
-    assert len(piped["t"]) == len(direct["t"])
+    assert len(piped.t) == len(direct.t)
     rows = slice(0, 500)  # the first half second: chaotic motion makes later rows diverge
-    assert np.allclose(piped["theta_1"][rows], direct["q"][rows, 0], atol=1e-6)
-    assert np.allclose(piped["tip_deflection_2"][rows], direct["tip_deflection"][rows, 1],
+    assert np.allclose(piped["theta_1"][rows], direct.q[rows, 0], atol=1e-6)
+    assert np.allclose(piped["tip_deflection_2"][rows], direct.tip_deflection[rows, 1],
                        atol=1e-7)

@@ -60,7 +60,7 @@ def test_rigid_inverse_kinematics_round_trip():
 
 def test_joint_reference_puts_the_rigid_tip_on_the_path():
     trajectory = flexarm.Trajectory(**SEMICIRCLE)
-    reference = flexarm.JointReference(trajectory, LINKS)
+    reference = flexarm.PathInverseKinematics(trajectory, LINKS)
     arm = flexarm.RigidArm(LINKS)
     t = np.linspace(0.0, 3.0, 61)
     theta = reference.evaluate(t)["theta"]
@@ -80,5 +80,5 @@ def test_bad_segments_name_the_key():
                                         {"type": "line", "to": [0.7, 0.0], "duration": 1.0,
                                          "colour": "red"}])
     with pytest.raises(flexarm.InputError, match="out of reach"):
-        flexarm.JointReference(flexarm.Trajectory([0.9, 0.0], [
+        flexarm.PathInverseKinematics(flexarm.Trajectory([0.9, 0.0], [
             {"type": "line", "to": [1.5, 0.0], "duration": 1.0}]), LINKS)

@@ -11,34 +11,30 @@
 namespace flexarm {
 namespace {
 
-RunReport runPreset(const std::string& name) {
+Summary runPreset(const std::string& name) {
   const auto scenario = std::filesystem::path(FLEXARM_SOURCE_DIR) / "scenarios" / name;
-  const auto folder = std::filesystem::temp_directory_path() /
-                      ("flexarm_study2_" + std::to_string(::getpid()) + "_" + name);
-  RunReport report = runScenarioFile(scenario.string(), folder);
-  std::filesystem::remove_all(folder);
-  return report;
+  return runScenarioFile(scenario.string()).summary;
 }
 
 class TrackingStudy : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    rigid_ = new RunReport(runPreset("semicircle_rigid.yaml"));
-    flexible_ = new RunReport(runPreset("semicircle_flexible.yaml"));
-    shaped_ = new RunReport(runPreset("semicircle_zvdd.yaml"));
+    rigid_ = new Summary(runPreset("semicircle_rigid.yaml"));
+    flexible_ = new Summary(runPreset("semicircle_flexible.yaml"));
+    shaped_ = new Summary(runPreset("semicircle_zvdd.yaml"));
   }
   static void TearDownTestSuite() {
     delete rigid_;
     delete flexible_;
     delete shaped_;
   }
-  static RunReport* rigid_;
-  static RunReport* flexible_;
-  static RunReport* shaped_;
+  static Summary* rigid_;
+  static Summary* flexible_;
+  static Summary* shaped_;
 };
-RunReport* TrackingStudy::rigid_ = nullptr;
-RunReport* TrackingStudy::flexible_ = nullptr;
-RunReport* TrackingStudy::shaped_ = nullptr;
+Summary* TrackingStudy::rigid_ = nullptr;
+Summary* TrackingStudy::flexible_ = nullptr;
+Summary* TrackingStudy::shaped_ = nullptr;
 
 TEST_F(TrackingStudy, AllRunsComplete) {
   EXPECT_TRUE(rigid_->complete);
@@ -54,19 +50,19 @@ TEST_F(TrackingStudy, RigidArmTracksBetterThanTheFlexibleOne) {
               flexible_->tracking[k].max_error_time_aligned);
     EXPECT_LT(rigid_->tracking[k].max_error_to_path, flexible_->tracking[k].max_error_to_path);
   }
-  EXPECT_EQ(rigid_->figures.max_abs_tip_deflection.norm(), 0.0);
+  EXPECT_EQ(rigid_->max_abs_tip_deflection.norm(), 0.0);
 }
 
 TEST_F(TrackingStudy, ShapingLowersLinkOnesPeakDeflectionAndTheResidualVibration) {
-  EXPECT_LT(shaped_->figures.max_abs_tip_deflection(0),
-            flexible_->figures.max_abs_tip_deflection(0));
+  EXPECT_LT(shaped_->max_abs_tip_deflection(0),
+            flexible_->max_abs_tip_deflection(0));
   ASSERT_TRUE(shaped_->residual.measured);
   ASSERT_TRUE(flexible_->residual.measured);
   // Residual vibration: measured from when each command has come to rest.
   EXPECT_LT(shaped_->residual.max_abs_tip_deflection(0),
             flexible_->residual.max_abs_tip_deflection(0));
   EXPECT_LT(shaped_->residual.max_tip_distance, flexible_->residual.max_tip_distance);
-  EXPECT_GT(shaped_->shaper_delay, 0.0);
+  EXPECT_GT(shaped_->shaper.delay_s, 0.0);
 }
 
 }  // namespace
@@ -82,14 +78,12 @@ TEST(ShaperSettings, AFixedFrequencyWithAutomaticDampingTakesTheModesDamping) {
       std::filesystem::path(FLEXARM_SOURCE_DIR) / "scenarios" / "semicircle_zvdd.yaml";
   const Scenario loaded = loadScenario(
       scenario.string(), {{"shaper.frequency", "1.9"}, {"simulation.duration", "3.0"}});
-  const RunReport report = evaluateScenario(loaded);
-  ASSERT_TRUE(report.complete);
-  EXPECT_NE(report.summary_json.find("\"frequency_hz\": 1.9"), std::string::npos)
-      << report.summary_json;
+  const Summary summary = runScenario(loaded).summary;
+  ASSERT_TRUE(summary.complete);
+  EXPECT_EQ(summary.shaper.frequency_hz, 1.9);
+  EXPECT_EQ(summary.shaper.lowest_hz, 1.9);
   // The damping ratio of the paper's arm's first closed-loop mode is about 2 %.
-  const auto at = report.summary_json.find("\"damping_ratio\": ");
-  ASSERT_NE(at, std::string::npos);
-  const double damping = std::stod(report.summary_json.substr(at + 17));
+  const double damping = summary.shaper.damping_ratio;
   EXPECT_GT(damping, 0.005);
   EXPECT_LT(damping, 0.05);
 }

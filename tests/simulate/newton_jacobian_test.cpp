@@ -1,7 +1,7 @@
 // newtonJacobian(), checked against central differences of the right-hand side y' = [v; a]
-// (forward dynamics with the controller's torques): the finite-difference kind everywhere; the
-// stiff kind exactly at an equilibrium without gravity, where the terms it leaves out vanish, and
-// elsewhere close enough that the Newton iterations it serves still contract fast.
+// (forward dynamics with the controller's torques): exactly at an equilibrium without gravity,
+// where the terms it leaves out vanish, with any controller's feedback (whatever state it reads),
+// and elsewhere close enough that the Newton iterations it serves still contract fast.
 #include "flexarm/simulate/newton_jacobian.hpp"
 
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 #include <cmath>
 #include <vector>
 
-#include "flexarm/control/reference.hpp"
+#include "flexarm/control/joint_command.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/simulate/simulator.hpp"
 #include "support/test_arms.hpp"
@@ -21,7 +21,7 @@ namespace flexarm {
 namespace {
 
 // y' = [v; a(t, q, v)] with the controller's torques on the joints.
-Eigen::VectorXd rightHandSide(const Model& model, Workspace& workspace, JointController& controller,
+Eigen::VectorXd rightHandSide(const Model& model, Workspace& workspace, Controller& controller,
                               const Eigen::VectorXd& state) {
   const int n = model.coordinateCount();
   const Eigen::VectorXd q = state.head(n);
@@ -39,7 +39,7 @@ Eigen::VectorXd rightHandSide(const Model& model, Workspace& workspace, JointCon
 }
 
 // The whole Jacobian of the right-hand side by central differences.
-Eigen::MatrixXd centralDifferences(const Model& model, JointController& controller,
+Eigen::MatrixXd centralDifferences(const Model& model, Controller& controller,
                                    const Eigen::VectorXd& state) {
   Workspace workspace(model);
   const auto size = state.size();
@@ -57,28 +57,37 @@ Eigen::MatrixXd centralDifferences(const Model& model, JointController& controll
   return jacobian;
 }
 
-Eigen::MatrixXd newtonJacobianAt(const Model& model, JointController& controller,
-                                 const Eigen::VectorXd& state, NewtonJacobianKind kind,
-                                 bool torques_held = false) {
+Eigen::MatrixXd stiffJacobian(const Model& model, Controller& controller,
+                              const Eigen::VectorXd& state, bool torques_held = false) {
   const int n = model.coordinateCount();
   Workspace workspace(model);
-  const Eigen::VectorXd accelerations = rightHandSide(model, workspace, controller, state).tail(n);
   NewtonJacobianWorkspace scratch(model);
   Eigen::MatrixXd jacobian = Eigen::MatrixXd::Constant(2 * n, 2 * n, 7.0);  // all overwritten
-  newtonJacobian(model, workspace, controller, 0.0, state.head(n), state.tail(n), accelerations,
-                 torques_held, kind, scratch, jacobian);
+  newtonJacobian(model, workspace, controller, 0.0, state.head(n), state.tail(n), torques_held,
+                 scratch, jacobian);
   return jacobian;
 }
 
-Eigen::MatrixXd stiffJacobian(const Model& model, JointController& controller,
-                              const Eigen::VectorXd& state, bool torques_held = false) {
-  return newtonJacobianAt(model, controller, state, NewtonJacobianKind::kStiff, torques_held);
-}
+// A law that reads the deflections too (a strain-gauge feedback of the kind a user might write):
+// tau_i = -k_i (sum of link i's modal coordinates) - c_i (their rates) - Kp theta_i - Kd
+// theta_i'.
+class DeflectionReadingController final : public Controller {
+ public:
+  using Controller::Controller;
 
-Eigen::MatrixXd finiteDifferenceJacobian(const Model& model, JointController& controller,
-                                         const Eigen::VectorXd& state) {
-  return newtonJacobianAt(model, controller, state, NewtonJacobianKind::kFiniteDifference);
-}
+ protected:
+  void computeTorques(double, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& v,
+                      Eigen::Ref<Eigen::VectorXd> torques) override {
+    for (int i = 0; i < model().linkCount(); ++i) {
+      const LinkModel& link = model().link(i);
+      const int o = link.coordinate_offset;
+      const double deflection = q.segment(o + 1, link.modes).sum();
+      const double rate = v.segment(o + 1, link.modes).sum();
+      torques(i) = -300.0 * (i + 1) * deflection - 4.0 * rate - 150.0 * q(o) - 8.0 * v(o);
+    }
+  }
+};
 
 // The states a simulation passes through, one per output row.
 class StateCollector final : public SampleSink {
@@ -103,16 +112,14 @@ TEST(NewtonJacobian, AtAnEquilibriumWithoutGravityItIsTheWholeJacobian) {
   // The hubs held by PD at their reference, the links undeformed, at rest: a = 0, so the
   // derivatives left out (of M(q) a, of the velocity products, of gravity) all vanish.
   const Model model = Model::build(testing::paperArm(2));
-  ConstantReference target(Eigen::Vector2d(0.45, -0.9));
-  JointController controller(model, paperGains(), target);
+  HoldCommand target(Eigen::Vector2d(0.45, -0.9));
+  PdController controller(model, paperGains().kp, paperGains().kd, target);
   const int n = model.coordinateCount();
   Eigen::VectorXd state = Eigen::VectorXd::Zero(2 * n);
   state(model.jointIndices()[0]) = 0.45;
   state(model.jointIndices()[1]) = -0.9;
   const Eigen::MatrixXd expected = centralDifferences(model, controller, state);
   EXPECT_LE((stiffJacobian(model, controller, state) - expected).norm(), 1e-6 * expected.norm());
-  EXPECT_LE((finiteDifferenceJacobian(model, controller, state) - expected).norm(),
-            1e-6 * expected.norm());
 }
 
 TEST(NewtonJacobian, AnArmWithoutControllerAtRestHasOnlyItsElasticPart) {
@@ -120,7 +127,7 @@ TEST(NewtonJacobian, AnArmWithoutControllerAtRestHasOnlyItsElasticPart) {
   ArmParameters arm = testing::irregularArm(2, 3);
   arm.gravity = 0.0;
   const Model model = Model::build(arm);
-  JointController free(model);
+  ZeroTorque free(model);
   Eigen::VectorXd state = Eigen::VectorXd::Zero(2 * model.coordinateCount());
   state(model.jointIndices()[1]) = 0.7;
   const Eigen::MatrixXd expected = centralDifferences(model, free, state);
@@ -131,37 +138,29 @@ TEST(NewtonJacobian, AnArmWithoutControllerAtRestHasOnlyItsElasticPart) {
 TEST(NewtonJacobian, HeldTorquesGiveNoFeedback) {
   // A sampled controller's torques are constant between samples: the Jacobian is the free arm's.
   const Model model = Model::build(testing::paperArm(2));
-  ConstantReference target(Eigen::Vector2d(0.45, -0.9));
-  JointController controller(model, paperGains(), target);
-  JointController free(model);
+  HoldCommand target(Eigen::Vector2d(0.45, -0.9));
+  PdController controller(model, paperGains().kp, paperGains().kd, target);
+  ZeroTorque free(model);
   Eigen::VectorXd state = Eigen::VectorXd::LinSpaced(2 * model.coordinateCount(), -0.3, 0.8);
   EXPECT_EQ(stiffJacobian(model, controller, state, true), stiffJacobian(model, free, state));
   EXPECT_NE(stiffJacobian(model, controller, state, false), stiffJacobian(model, free, state));
 }
 
-TEST(NewtonJacobian, TheFiniteDifferenceKindIsTheWholeJacobianAnywhere) {
-  // The irregular arm with gravity and a payload, hubs fast, links deformed by centimetres.
-  const Model model = Model::build(testing::irregularArm(2, 3));
-  ControllerSettings gains;
-  gains.kp = Eigen::Vector2d(120, 60);
-  gains.kd = Eigen::Vector2d(6, 3);
-  ConstantReference target(Eigen::Vector2d(0.2, 0.5));
-  JointController controller(model, gains, target);
-  const int n = model.coordinateCount();
-  Eigen::VectorXd state(2 * n);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    state(k) = 0.02 * std::sin(1.3 * static_cast<double>(k + 1));
-    state(n + k) = 0.5 * std::cos(0.7 * static_cast<double>(k + 1));
-  }
-  state(model.jointIndices()[0]) = 0.9;
-  state(model.jointIndices()[1]) = -1.4;
-  state(n + model.jointIndices()[0]) = 3.0;
-  state(n + model.jointIndices()[1]) = -4.0;
+TEST(NewtonJacobian, TheFeedbackOfALawThatReadsTheDeflectionsIsIncluded) {
+  // At rest, undeformed, without gravity, the only terms are the elastic ones and the law's
+  // feedback, here on every coordinate: the Jacobian must be the whole one.
+  ArmParameters arm = testing::irregularArm(2, 3);
+  arm.gravity = 0.0;
+  const Model model = Model::build(arm);
+  DeflectionReadingController controller(model);
+  const Eigen::VectorXd state = Eigen::VectorXd::Zero(2 * model.coordinateCount());
   const Eigen::MatrixXd expected = centralDifferences(model, controller, state);
-  // Forward differences with increments of sqrt(eps) (floored at sqrt(eps) 1e-3 for coordinates
-  // near zero) lose about sqrt(eps) / 1e-3 ~ 1.5e-5 of the forces to round-off on those columns.
-  EXPECT_LE((finiteDifferenceJacobian(model, controller, state) - expected).norm(),
-            1e-5 * expected.norm());
+  EXPECT_LE((stiffJacobian(model, controller, state) - expected).norm(), 1e-6 * expected.norm());
+  // The deflection feedback is there: the free arm's Jacobian differs on the modal columns.
+  ZeroTorque free(model);
+  const Eigen::MatrixXd without = stiffJacobian(model, free, state);
+  const int n = model.coordinateCount();
+  EXPECT_GT((expected - without).block(n, 1, n, 2).norm(), 1.0);
 }
 
 TEST(NewtonJacobian, AlongAStepResponseTheNewtonIterationsWithTheStiffKindContractFast) {
@@ -174,8 +173,8 @@ TEST(NewtonJacobian, AlongAStepResponseTheNewtonIterationsWithTheStiffKindContra
   // are those of the paper's arm under PD answering a 0.5 rad step of both hubs (every mode rings;
   // the hubs turn at up to a few rad/s), every 10 ms for 1 s.
   const Model model = Model::build(testing::paperArm(2));
-  ConstantReference target(Eigen::Vector2d(0.5, -0.5));
-  JointController controller(model, paperGains(), target);
+  HoldCommand target(Eigen::Vector2d(0.5, -0.5));
+  PdController controller(model, paperGains().kp, paperGains().kd, target);
   const int n = model.coordinateCount();
   SimulationSettings settings;
   settings.duration = 1.0;

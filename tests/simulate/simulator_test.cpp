@@ -30,7 +30,7 @@ TEST(Simulator, ConservesTheTotalEnergyOfTheFreeUndampedArm) {
   // Two links with two modes, payload and hubs, gravity, started with rates and deflections.
   ArmParameters arm = testing::irregularArm(2, 2);
   const Model model = Model::build(arm);
-  JointController free(model);
+  ZeroTorque free(model);
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(6), v0 = Eigen::VectorXd::Zero(6);
   q0 << 0.3, 0.004, -0.001, -0.7, 0.003, 0.0005;
   v0 << 1.5, -0.05, 0.02, -2.0, 0.1, -0.03;
@@ -67,7 +67,7 @@ TEST(Simulator, HalvingTheTolerancesChangesTheFreeFallByLessThanAMicroradian) {
                {.length = 1.0, .mass_per_length = 1.0, .flexural_rigidity = 1000.0, .modes = 2}};
   arm.gravity = 9.81;
   const Model model = Model::build(arm);
-  JointController free(model);
+  ZeroTorque free(model);
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(6), v0 = Eigen::VectorXd::Zero(6);
   q0(0) = -std::numbers::pi / 2;
   q0(3) = 5.0 * std::numbers::pi / 180;
@@ -115,7 +115,7 @@ TEST(Simulator, VeryStiffLinksConvergeToTheRigidArm) {
   settings.atol = 1e-12;
   auto finalAngles = [&](const ArmParameters& p) {
     const Model model = Model::build(p);
-    JointController free(model);
+    ZeroTorque free(model);
     Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model.coordinateCount());
     q0(0) = 0.2;
     q0(model.jointIndices()[1]) = 0.5;
@@ -143,13 +143,13 @@ TEST(Simulator, IntegratesTheStiffPdArmInFewSteps) {
   ControllerSettings gains;
   gains.kp = Eigen::Vector2d(200, 200);
   gains.kd = Eigen::Vector2d(10, 10);
-  ConstantReference target(Eigen::Vector2d(0.1, 0.0));
-  JointController controller(model, gains, target);
+  HoldCommand target(Eigen::Vector2d(0.1, 0.0));
+  const auto controller = makeController(model, gains, target);
   SimulationSettings settings;
   settings.duration = 3.0;
   settings.output_step = 0.001;
   Rows rows;
-  const SimulationOutcome outcome = simulate(model, controller, Eigen::VectorXd::Zero(6),
+  const SimulationOutcome outcome = simulate(model, *controller, Eigen::VectorXd::Zero(6),
                                              Eigen::VectorXd::Zero(6), settings, rows);
   ASSERT_TRUE(outcome.complete) << outcome.message;
   EXPECT_LT(outcome.steps, 20000);
@@ -158,7 +158,7 @@ TEST(Simulator, IntegratesTheStiffPdArmInFewSteps) {
   settings.rtol = 1e-11;
   settings.atol = 1e-13;
   Rows reference;
-  ASSERT_TRUE(simulate(model, controller, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6),
+  ASSERT_TRUE(simulate(model, *controller, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6),
                        settings, reference)
                   .complete);
   double worst = 0.0;
@@ -176,13 +176,13 @@ TEST(Simulator, ReportsDivergenceWithTheTimeReachedAndKeepsTheRows) {
   ControllerSettings gains;
   gains.kp = Eigen::Vector2d(-200, -200);
   gains.kd = Eigen::Vector2d(10, 10);
-  ConstantReference target(Eigen::Vector2d(0.1, 0.0));
-  JointController controller(model, gains, target);
+  HoldCommand target(Eigen::Vector2d(0.1, 0.0));
+  const auto controller = makeController(model, gains, target);
   SimulationSettings settings;
   settings.duration = 20.0;
   settings.output_step = 0.01;
   Rows rows;
-  const SimulationOutcome outcome = simulate(model, controller, Eigen::VectorXd::Zero(6),
+  const SimulationOutcome outcome = simulate(model, *controller, Eigen::VectorXd::Zero(6),
                                              Eigen::VectorXd::Zero(6), settings, rows);
   EXPECT_FALSE(outcome.complete);
   EXPECT_LT(outcome.time_reached, 20.0);

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "flexarm/trajectory/joint_reference.hpp"
+#include "flexarm/trajectory/path_inverse_kinematics.hpp"
 
 namespace {
 std::atomic<long> allocation_count{0};
@@ -45,7 +45,7 @@ TEST(Evaluation, DoesNotAllocate) {
   const TrajectorySpec spec{{0.9, 0.0}, Elbow::up, {arc, bspline}};
   for (const auto& lengths :
        {std::vector<double>{0.5, 0.5}, std::vector<double>{0.4, 0.35, 0.25}}) {
-    const JointReference reference{Trajectory(spec), RigidArmKinematics(lengths)};
+    const PathInverseKinematics reference{Trajectory(spec), RigidArmKinematics(lengths)};
     const auto n = static_cast<Eigen::Index>(lengths.size());
     Eigen::VectorXd theta(n);
     Eigen::VectorXd rate(n);

@@ -1,16 +1,16 @@
 // The `flexarm` command: parses the command line with CLI11 and dispatches to the subcommands.
-#include <CLI/CLI.hpp>
 
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 
 #include "flexarm/cli/commands.hpp"
-#include "flexarm/cli/process_memory.hpp"
 #include "flexarm/common/error.hpp"
+#include "flexarm/common/version.hpp"
 
 int main(int argc, char** argv) {
-  flexarm::cli::prefaultProcessMemory().detach();
   CLI::App app{"flexarm: simulation and control of planar serial arms with flexible links"};
+  app.set_version_flag("--version", std::string("flexarm ") + flexarm::kVersion);
   app.require_subcommand(1);
   flexarm::cli::registerRunCommand(app);
   flexarm::cli::registerModesCommand(app);
@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "flexarm: " << e.what() << " (see flexarm --help)\n";

@@ -1,13 +1,13 @@
-// `flexarm reproduce -o DIR`: every study of scenarios/studies/, into DIR/<study>/, DIR/report.md,
-// and, with the Python package built, the figures and DIR/report.html.
+// `flexarm reproduce -o DIR`: every study of the data folder's scenarios/studies/, into
+// DIR/<study>/, DIR/report.md, and, with the Python package, the figures and DIR/report.html.
 #include <CLI/CLI.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 
 #include "flexarm/cli/commands.hpp"
+#include "flexarm/cli/installation.hpp"
 #include "flexarm/common/error.hpp"
 #include "flexarm/studies/study.hpp"
 
@@ -16,17 +16,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The figures and the HTML report are matplotlib's work, in the Python package (python/flexarm).
-// Returns an empty string on success, else why it was skipped or failed.
+// The figures and the HTML report are matplotlib's work, in the Python package (python/flexarm),
+// run by the interpreter that imports it. Returns an empty string on success, else why it was
+// skipped or failed.
 std::string writeFigures(const fs::path& output) {
-  const fs::path package = fs::path(FLEXARM_PYTHON_DIR) / "flexarm" / "__init__.py";
-  const fs::path python = "/usr/bin/python3";
-  if (!fs::exists(package) || !fs::exists(python)) {
-    return "skipped: the Python package is not built (configure with -DFLEXARM_BUILD_PYTHON=ON)";
+  const PythonForFigures python = findPythonForFigures();
+  if (python.interpreter.empty()) {
+    std::string tried;
+    for (const std::string& interpreter : python.tried) {
+      tried += (tried.empty() ? "" : ", ") + interpreter;
+    }
+    return "skipped: no Python 3 here imports the flexarm package with numpy and matplotlib" +
+           (tried.empty() ? std::string(" (no python3 on PATH)") : " (tried " + tried + ")") +
+           "; set FLEXARM_PYTHON to an interpreter that does, and FLEXARM_PYTHONPATH to the "
+           "package's folder if it is not installed beside this program";
   }
-  const std::string command = "PYTHONPATH='" + std::string(FLEXARM_PYTHON_DIR) + "' '" +
-                              python.string() + "' -m flexarm.report '" + output.string() + "'";
-  const int status = std::system(command.c_str());
+  std::string command;
+  if (!python.package_root.empty()) {
+    command = "PYTHONPATH=" + shellQuoted(python.package_root.string()) + " ";
+  }
+  command += shellQuoted(python.interpreter) + " -m flexarm.report " + shellQuoted(output.string());
+  const int status = std::system(command.c_str());  // NOLINT(cert-env33-c): quoted, no user shell
   if (status != 0) {
     return "failed: `" + command + "` exited with status " + std::to_string(status);
   }
@@ -40,17 +50,23 @@ void registerReproduceCommand(CLI::App& app) {
       "reproduce", "Run every study of the paper (and beyond) and write a report");
   auto options = std::make_shared<ReproduceOptions>();
   auto output = std::make_shared<std::string>();
+  auto data = std::make_shared<std::string>();
   auto only = std::make_shared<std::vector<std::string>>();
   auto no_figures = std::make_shared<bool>(false);
   command->add_option("-o,--output", *output, "Output folder (created if missing)")->required();
   command->add_option("--only", *only, "Run only these studies (comma-separated names)")
       ->delimiter(',');
   command->add_option("--threads", options->threads, "Runs at a time (default: all cores)");
+  command->add_option("--data", *data,
+                      "The data folder holding scenarios/studies/ (default: $FLEXARM_DATA_DIR, "
+                      "else share/flexarm beside this program)");
   command->add_flag("--no-figures", *no_figures, "Skip the figures and report.html");
   command->callback([=]() {
     options->output = *output;
     options->only = *only;
-    std::cout << "flexarm reproduce: studies from " << options->studies.string() << "\n";
+    options->data = dataDirectory(*data);
+    std::cout << "flexarm reproduce: studies from "
+              << (options->data / "scenarios" / "studies").string() << "\n";
     const ReproduceResult result = reproduce(*options, std::cout);
     std::cout << "flexarm reproduce: " << result.runs << " runs in " << std::setprecision(3)
               << result.seconds << " s; tables in " << result.report.string() << "\n";

@@ -1,11 +1,9 @@
 // `flexarm run SCENARIO -o DIR`: simulate a scenario, write DIR/timeseries.csv and
 // DIR/summary.json, print a summary.
-#include <CLI/CLI.hpp>
 
-#include <chrono>
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "flexarm/cli/commands.hpp"
 #include "flexarm/common/error.hpp"
@@ -18,16 +16,18 @@ void registerRunCommand(CLI::App& app) {
   auto scenario = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
-  command->add_option("scenario", *scenario, "Scenario file (YAML)")->required();
+  command->add_option("scenario", *scenario, "Scenario file (YAML, keys in docs/interface.md)")
+      ->required();
   command->add_option("-o,--output", *output, "Output folder (created if missing)")->required();
   command->add_flag("-q,--quiet", *quiet, "Print nothing on success");
   command->callback([scenario, output, quiet]() {
-    const RunReport report = runScenarioFile(*scenario, *output);
+    const Result result = runScenarioFile(*scenario);
+    writeOutputs(result, *output);
     if (!*quiet) {
-      printRunReport(report, std::cout);
+      printRunReport(result, *output, std::cout);
     }
-    if (!report.complete) {
-      throw InputError(*scenario + ": " + report.message + "; the rows up to then are in " +
+    if (!result.summary.complete) {
+      throw InputError(*scenario + ": " + result.summary.message + "; the rows up to then are in " +
                        (std::filesystem::path(*output) / "timeseries.csv").string());
     }
   });

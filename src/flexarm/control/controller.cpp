@@ -1,7 +1,5 @@
 #include "flexarm/control/controller.hpp"
 
-#include <algorithm>
-
 #include "flexarm/dynamics/dynamics.hpp"
 
 namespace flexarm {
@@ -20,56 +18,61 @@ Model rigidCounterpart(const Model& model) {
 
 }  // namespace
 
-JointController::JointController(const Model& model, ControllerSettings settings,
-                                 const JointReference& reference)
-    : model_(model), settings_(std::move(settings)), reference_(&reference) {
+Controller::Controller(const Model& model) : model_(model) {}
+
+void Controller::jointTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const Eigen::Ref<const Eigen::VectorXd>& v,
+                              Eigen::Ref<Eigen::VectorXd> torques) {
+  computeTorques(t, q, v, torques);
+  if (torque_limit_.size() > 0) {
+    torques = torques.cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
+  }
+}
+
+void Controller::setTorqueLimit(const Eigen::VectorXd& limit) {
+  torque_limit_ = limit;
+}
+
+void Controller::setSampleRate(double hz) {
+  sample_period_ = hz > 0.0 ? 1.0 / hz : 0.0;
+}
+
+PdController::PdController(const Model& model, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd,
+                           const JointCommand& command, Feedforward feedforward)
+    : Controller(model), kp_(kp), kd_(kd), command_(command) {
   const int joints = model.linkCount();
   angles_ = Eigen::VectorXd::Zero(joints);
   rates_ = Eigen::VectorXd::Zero(joints);
   accelerations_ = Eigen::VectorXd::Zero(joints);
-  if (settings_.feedforward == Feedforward::kRigidInverseDynamics) {
+  if (feedforward == Feedforward::kRigidInverseDynamics) {
     rigid_model_.emplace(rigidCounterpart(model));
     rigid_workspace_ = std::make_unique<Workspace>(*rigid_model_);
   }
 }
 
-JointController::JointController(const Model& model) : model_(model) {
-  angles_ = Eigen::VectorXd::Zero(model.linkCount());
-  rates_ = angles_;
-  accelerations_ = angles_;
-}
-
-void JointController::reference(double t, Eigen::Ref<Eigen::VectorXd> angles,
-                                Eigen::Ref<Eigen::VectorXd> rates) {
-  if (reference_ == nullptr) {
-    angles.setZero();
-    rates.setZero();
-    return;
-  }
-  reference_->evaluate(t, angles, rates, accelerations_);
-}
-
-void JointController::jointTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                   const Eigen::Ref<const Eigen::VectorXd>& v,
-                                   Eigen::Ref<Eigen::VectorXd> torques) {
-  if (reference_ == nullptr) {
-    torques.setZero();
-    return;
-  }
-  reference_->evaluate(t, angles_, rates_, accelerations_);
-  const std::vector<int>& joints = model_.jointIndices();
-  for (int i = 0; i < model_.linkCount(); ++i) {
+void PdController::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                  const Eigen::Ref<const Eigen::VectorXd>& v,
+                                  Eigen::Ref<Eigen::VectorXd> torques) {
+  command_.evaluate(t, angles_, rates_, accelerations_);
+  const std::vector<int>& joints = model().jointIndices();
+  for (int i = 0; i < model().linkCount(); ++i) {
     const int o = joints[static_cast<std::size_t>(i)];
     // Eq. 16: PD on the hub angles and rates alone.
-    torques(i) = settings_.kp(i) * (angles_(i) - q(o)) + settings_.kd(i) * (rates_(i) - v(o));
+    torques(i) = kp_(i) * (angles_(i) - q(o)) + kd_(i) * (rates_(i) - v(o));
   }
   if (rigid_model_) {
     inverseDynamics(*rigid_model_, *rigid_workspace_, angles_, rates_, accelerations_);
     torques += rigid_workspace_->generalized_forces;
   }
-  if (settings_.torque_limit.size() > 0) {
-    torques = torques.cwiseMax(-settings_.torque_limit).cwiseMin(settings_.torque_limit);
-  }
+}
+
+std::unique_ptr<Controller> makeController(const Model& model, const ControllerSettings& settings,
+                                           const JointCommand& command) {
+  auto controller = std::make_unique<PdController>(model, settings.kp, settings.kd, command,
+                                                   settings.feedforward);
+  controller->setTorqueLimit(settings.torque_limit);
+  controller->setSampleRate(settings.sample_rate);
+  return controller;
 }
 
 }  // namespace flexarm

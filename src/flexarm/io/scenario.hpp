@@ -1,17 +1,17 @@
 #pragma once
-// A scenario: everything one run needs, as read from a YAML file (shared/interface.md).
+// A scenario: everything one run needs, as read from a YAML file (docs/interface.md).
 
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "flexarm/control/controller.hpp"
+#include "flexarm/control/settings.hpp"
 #include "flexarm/io/overrides.hpp"
 #include "flexarm/model/model.hpp"
 #include "flexarm/shaping/shapers.hpp"
-#include "flexarm/simulate/simulator.hpp"
-#include "flexarm/trajectory/joint_reference.hpp"
+#include "flexarm/simulate/settings.hpp"
+#include "flexarm/trajectory/path_inverse_kinematics.hpp"
 #include "flexarm/trajectory/spec.hpp"
 
 namespace flexarm {
@@ -51,7 +51,7 @@ struct Scenario {
   ShaperSettings shaper;
   /// The joint reference the loader built to check the trajectory (reach, singularities), kept so
   /// that a run does not build it again; trajectoryReference() returns a copy of it.
-  std::shared_ptr<const trajectory::JointReference> checked_reference;
+  std::shared_ptr<const trajectory::PathInverseKinematics> checked_reference;
 };
 
 /// Reads and validates a scenario file. Throws flexarm::InputError with one line
@@ -64,7 +64,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
 
 /// The rigid arm's joint reference for the scenario's trajectory (which must be present): checks
 /// reach and singularities, throwing flexarm::InputError naming the file, segment, time and point.
-trajectory::JointReference trajectoryReference(const Scenario& scenario);
+trajectory::PathInverseKinematics trajectoryReference(const Scenario& scenario);
 
 /// The shaping library's design request for the scenario's shaper at a frequency and damping.
 shaping::ShaperSpec shaperSpec(const ShaperSettings& shaper, double frequency_hz,

@@ -9,7 +9,7 @@
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/io/yaml_reader.hpp"
 #include "flexarm/shaping/shapers.hpp"
-#include "flexarm/trajectory/joint_reference.hpp"
+#include "flexarm/trajectory/path_inverse_kinematics.hpp"
 #include "flexarm/trajectory/trajectory.hpp"
 
 namespace flexarm {
@@ -231,7 +231,8 @@ SimulationSettings readSimulation(const YamlReader& reader, const YAML::Node& no
     settings.duration = 0.0;  // `flexarm run` requires it; `flexarm modes` does not
     return settings;
   }
-  reader.allowOnly(node, "simulation", {"duration", "output_step", "rtol", "atol", "method"});
+  reader.allowOnly(node, "simulation",
+                   {"duration", "output_step", "rtol", "atol", "method", "max_steps"});
   settings.duration = reader.positive(node["duration"], "simulation.duration");
   if (node["output_step"]) {
     settings.output_step = reader.positive(node["output_step"], "simulation.output_step");
@@ -261,6 +262,9 @@ SimulationSettings readSimulation(const YamlReader& reader, const YAML::Node& no
     } else {
       reader.fail("simulation.method", "bdf or adams", node["method"]);
     }
+  }
+  if (node["max_steps"]) {
+    settings.max_steps = reader.integer(node["max_steps"], "simulation.max_steps", 1, 1'000'000'000);
   }
   return settings;
 }
@@ -464,7 +468,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     if (scenario.trajectory) {
       // The path's geometry, its reach and its singularities, before anything is simulated.
       scenario.checked_reference =
-          std::make_shared<const trajectory::JointReference>(trajectoryReference(scenario));
+          std::make_shared<const trajectory::PathInverseKinematics>(trajectoryReference(scenario));
       scenario.initial.theta = scenario.checked_reference->initialConfiguration();
     }
     if (scenario.shaper.active() && !scenario.shaper.automatic()) {
@@ -505,7 +509,7 @@ Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverrid
   return parseScenario(text, path, overrides);
 }
 
-trajectory::JointReference trajectoryReference(const Scenario& scenario) {
+trajectory::PathInverseKinematics trajectoryReference(const Scenario& scenario) {
   if (scenario.checked_reference) {
     return *scenario.checked_reference;
   }
@@ -513,7 +517,7 @@ trajectory::JointReference trajectoryReference(const Scenario& scenario) {
   for (const LinkParameters& link : scenario.arm.links) {
     lengths.push_back(link.length);
   }
-  return trajectory::JointReference(
+  return trajectory::PathInverseKinematics(
       trajectory::Trajectory(*scenario.trajectory, scenario.source + ": trajectory"),
       trajectory::RigidArmKinematics(lengths));
 }

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "flexarm/common/error.hpp"
-#include "flexarm/model/quadrature.hpp"
+#include "flexarm/common/quadrature.hpp"
 
 namespace flexarm {
 namespace {
@@ -153,6 +153,17 @@ Model Model::build(const ArmParameters& parameters) {
   }
   model.coordinate_count_ = offset;
   return model;
+}
+
+std::vector<std::string> Model::coordinateNames() const {
+  std::vector<std::string> names;
+  for (int i = 0; i < linkCount(); ++i) {
+    names.push_back("theta_" + std::to_string(i + 1));
+    for (int j = 1; j <= link(i).modes; ++j) {
+      names.push_back("d_" + std::to_string(i + 1) + "_" + std::to_string(j));
+    }
+  }
+  return names;
 }
 
 double Model::totalMass() const {

@@ -88,6 +88,8 @@ class Model {
   [[nodiscard]] const ArmParameters& parameters() const { return parameters_; }
   /// Index of theta_i in q for each link.
   [[nodiscard]] const std::vector<int>& jointIndices() const { return joint_indices_; }
+  /// The names of q's entries, as timeseries.csv's columns: theta_1, d_1_1, d_1_2, theta_2, ...
+  [[nodiscard]] std::vector<std::string> coordinateNames() const;
   /// Total mass of links and payload.
   [[nodiscard]] double totalMass() const;
   /// Sum of the link lengths: the reach of the straight arm.

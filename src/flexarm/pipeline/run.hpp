@@ -1,44 +1,33 @@
 #pragma once
-// One run from top to bottom: scenario -> model -> reference -> controller -> integrator ->
-// outputs. `flexarm run`, `flexarm reproduce` and the Python package all go through here.
+// One run from top to bottom, data flowing one way:
+//   scenario -> RunPlan (model, command, controller) -> simulate (rows into a StateHistory) ->
+//   deriveResult (derived rows and figures of merit, one pass) -> Result -> writers.
+// `flexarm run`, `flexarm reproduce`, sweeps and the Python package all go through here.
 
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "flexarm/io/scenario.hpp"
-#include "flexarm/io/timeseries.hpp"
-#include "flexarm/pipeline/tracking_metrics.hpp"
-#include "flexarm/simulate/simulator.hpp"
+#include "flexarm/pipeline/result.hpp"
 
 namespace flexarm {
 
-struct RunReport {
-  std::string scenario_name;
-  bool complete = false;
-  std::string message;
-  SimulationOutcome outcome;
-  io::RunFigures figures;
-  double compute_seconds = 0.0;  // wall time of the simulation and its outputs
-  std::filesystem::path output_folder;
-  std::string summary_json;               // what summary.json holds
-  std::vector<SegmentTracking> tracking;  // with a trajectory: per segment
-  ResidualVibration residual;
-  double shaper_delay = 0.0;  // s, the shaper's centroid at the start (0 unshaped)
-};
+/// Simulates a scenario in memory: its rows and figures. Bad input throws flexarm::InputError
+/// before anything is simulated; a run that diverges or whose integrator fails returns with
+/// summary.complete false and the rows up to then.
+Result runScenario(const Scenario& scenario);
 
-/// Loads, validates and simulates a scenario file, writing DIR/timeseries.csv and
-/// DIR/summary.json. Bad input throws flexarm::InputError before anything is written.
-RunReport runScenarioFile(const std::string& scenario_path, const std::filesystem::path& folder);
+/// Loads (with overrides), validates and simulates a scenario file.
+Result runScenarioFile(const std::string& scenario_path,
+                       const std::vector<ScenarioOverride>& overrides = {});
 
-/// The same for a scenario already loaded.
-RunReport runScenario(const Scenario& scenario, const std::filesystem::path& folder);
+/// Writes FOLDER/timeseries.csv and FOLDER/summary.json (creating FOLDER), each whole or not at
+/// all. Throws flexarm::InputError naming the file if it cannot.
+void writeOutputs(const Result& result, const std::filesystem::path& folder);
 
-/// The same run without writing anything: the figures and summary only (for sweeps and
-/// optimisers; nothing is formatted).
-RunReport evaluateScenario(const Scenario& scenario);
-
-/// A few human-readable lines about the run.
-void printRunReport(const RunReport& report, std::ostream& out);
+/// A few human-readable lines about the run and where its outputs are.
+void printRunReport(const Result& result, const std::filesystem::path& folder, std::ostream& out);
 
 }  // namespace flexarm

@@ -1,3 +1,4 @@
 # Time integration of the closed loop (SUNDIALS CVODE).
-flexarm_add_concern(simulate SOURCES simulator.cpp newton_jacobian.cpp sundials_operations.cpp DEPENDS flexarm_control
-                    PRIVATE_DEPENDS ${FLEXARM_SUNDIALS})
+flexarm_add_concern(simulate SOURCES simulator.cpp newton_jacobian.cpp sundials_operations.cpp
+                    DEPENDS flexarm_control
+                    PRIVATE_DEPENDS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense)

@@ -8,10 +8,13 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/simulate/newton_jacobian.hpp"
@@ -20,16 +23,43 @@
 namespace flexarm {
 namespace {
 
+// CVODE's name for a return flag (CV_TOO_MUCH_WORK, ...).
+std::string flagName(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);  // allocated by CVODE
+  std::string text = name != nullptr ? name : "unknown";
+  std::free(name);  // NOLINT(cppcoreguidelines-no-malloc): CVODE's allocation
+  return text;
+}
+
+// A SUNDIALS set-up call that failed is a bug or an exhausted machine, never the user's input
+// (the scenario loader has checked it): it ends the run as an internal error naming the call.
+void check(int flag, const char* call) {
+  if (flag < 0) {
+    throw std::runtime_error(std::string(call) + " failed (" + flagName(flag) + ")");
+  }
+}
+template <class Pointer>
+Pointer checkCreated(Pointer pointer, const char* call) {
+  if (pointer == nullptr) {
+    throw std::runtime_error(std::string(call) + " failed (out of memory?)");
+  }
+  return pointer;
+}
+
 // Everything the right-hand side needs, allocated once per run.
 struct ClosedLoop {
   const Model& model;
-  JointController& controller;
+  Controller& controller;
   Workspace workspace;
   Eigen::VectorXd q, v, torques, applied;
   bool zero_order_hold = false;  // torques held between samples instead of evaluated
   int n = 0;
+  NewtonJacobianWorkspace jacobian_scratch;
+  // An exception from the controller (a user's law), kept to be rethrown once CVODE has returned:
+  // it must not cross CVODE's C frames.
+  std::exception_ptr failure;
 
-  ClosedLoop(const Model& m, JointController& c)
+  ClosedLoop(const Model& m, Controller& c)
       : model(m), controller(c), workspace(m), n(m.coordinateCount()), jacobian_scratch(m) {
     q = Eigen::VectorXd::Zero(n);
     v = Eigen::VectorXd::Zero(n);
@@ -58,37 +88,49 @@ struct ClosedLoop {
     Eigen::Map<Eigen::VectorXd>(ydot + n, n) = workspace.accelerations;
   }
 
-  // BDF's Newton matrix (newton_jacobian.hpp): the stiff part of the Jacobian, or the whole of it
-  // by finite differences once the Newton iterations have failed to converge since the last one
-  // (large deflections, say, where the inertial terms it leaves out grow).
-  NewtonJacobianWorkspace jacobian_scratch;
-  void* cvode = nullptr;
-  // CVODE's count of Newton convergence failures at the last Jacobian; zeroed with CVODE's own
-  // counters at each CVodeReInit.
-  long failures_seen = 0;
-
-  void jacobian(double t, const double* y, const double* ydot, double* columns) {
-    long failures = 0;
-    CVodeGetNumNonlinSolvConvFails(cvode, &failures);
-    const NewtonJacobianKind kind = failures > failures_seen ? NewtonJacobianKind::kFiniteDifference
-                                                             : NewtonJacobianKind::kStiff;
-    failures_seen = failures;
+  void jacobian(double t, const double* y, double* columns) {
     const Eigen::Map<const Eigen::VectorXd> state(y, 2 * n);
-    newtonJacobian(model, workspace, controller, t, state.head(n), state.tail(n),
-                   Eigen::Map<const Eigen::VectorXd>(ydot + n, n), zero_order_hold, kind,
+    newtonJacobian(model, workspace, controller, t, state.head(n), state.tail(n), zero_order_hold,
                    jacobian_scratch, Eigen::Map<Eigen::MatrixXd>(columns, 2 * n, 2 * n));
+  }
+
+  // Runs a callback's work, turning an exception into CVODE's unrecoverable failure (-1).
+  template <class Work>
+  int guarded(Work work) {
+    try {
+      work();
+      return 0;
+    } catch (...) {
+      failure = std::current_exception();
+      return -1;
+    }
   }
 };
 
-int jacobianFunction(sunrealtype t, N_Vector y, N_Vector ydot, SUNMatrix jac, void* user_data,
+int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* loop = static_cast<ClosedLoop*>(user_data);
+  const int status =
+      loop->guarded([&] { loop->derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
+  if (status != 0) {
+    return status;
+  }
+  for (int k = 0; k < 2 * loop->n; ++k) {
+    if (!std::isfinite(N_VGetArrayPointer(ydot)[k])) {
+      return 1;  // recoverable: CVODE retries with a smaller step
+    }
+  }
+  return 0;
+}
+
+int jacobianFunction(sunrealtype t, N_Vector y, N_Vector /*ydot*/, SUNMatrix jac, void* user_data,
                      N_Vector, N_Vector, N_Vector) {
   auto* loop = static_cast<ClosedLoop*>(user_data);
-  loop->jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), SUNDenseMatrix_Data(jac));
-  return SUNDenseMatrix_Data(jac) != nullptr &&
-                 Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(jac), 2 * loop->n, 2 * loop->n)
-                     .allFinite()
-             ? 0
-             : 1;
+  double* columns = SUNDenseMatrix_Data(jac);
+  const int status = loop->guarded([&] { loop->jacobian(t, N_VGetArrayPointer(y), columns); });
+  if (status != 0) {
+    return status;
+  }
+  return Eigen::Map<Eigen::MatrixXd>(columns, 2 * loop->n, 2 * loop->n).allFinite() ? 0 : 1;
 }
 
 // The Newton systems of BDF, (I - gamma J) x = b with J = [[0, I], [A_q, A_v]], solved through
@@ -116,6 +158,9 @@ struct SchurSolver {
   int setup(SUNMatrix a) {
     const Eigen::Map<const Eigen::MatrixXd> system(SUNDenseMatrix_Data(a), 2 * n, 2 * n);
     gamma = -system(0, n);
+    // The structure the solve relies on: I - gamma J has the rows [I, -gamma I] on top.
+    assert((system.topLeftCorner(n, n) - Eigen::MatrixXd::Identity(n, n)).isZero(0.0));
+    assert((system.topRightCorner(n, n) + gamma * Eigen::MatrixXd::Identity(n, n)).isZero(0.0));
     lower_left = system.bottomLeftCorner(n, n);
     complement = system.bottomRightCorner(n, n) + gamma * lower_left;
     factor.compute(complement);
@@ -148,7 +193,7 @@ struct SchurSolver {
 };
 
 SUNLinearSolver makeSchurSolver(SchurSolver& schur, SUNContext context) {
-  SUNLinearSolver solver = SUNLinSolNewEmpty(context);
+  SUNLinearSolver solver = checkCreated(SUNLinSolNewEmpty(context), "SUNLinSolNewEmpty");
   solver->content = &schur;
   solver->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
   solver->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
@@ -167,59 +212,97 @@ SUNLinearSolver makeSchurSolver(SchurSolver& schur, SUNContext context) {
   return solver;
 }
 
-int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto* loop = static_cast<ClosedLoop*>(user_data);
-  loop->derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-  for (int k = 0; k < 2 * loop->n; ++k) {
-    if (!std::isfinite(N_VGetArrayPointer(ydot)[k])) {
-      return 1;  // recoverable: CVODE retries with a smaller step
+// The CVODE objects of one run, set up from the settings, every call checked; freed in reverse.
+class Integrator {
+ public:
+  Integrator(ClosedLoop& loop, SchurSolver& schur, const SimulationSettings& settings,
+             const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
+    const int n = loop.n;
+    check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
+    state_ = checkCreated(N_VNew_Serial(2 * n, context_), "N_VNew_Serial");
+    detail::useLeanVectorOperations(state_);
+    Eigen::Map<Eigen::VectorXd>(y(), n) = q0;
+    Eigen::Map<Eigen::VectorXd>(y() + n, n) = v0;
+    jacobian_ = checkCreated(SUNDenseMatrix(2 * n, 2 * n, context_), "SUNDenseMatrix");
+    detail::useLeanDenseMatrixOperations(jacobian_);
+    solver_ = makeSchurSolver(schur, context_);
+    memory_ = checkCreated(
+        CVodeCreate(settings.method == IntegrationMethod::kBdf ? CV_BDF : CV_ADAMS, context_),
+        "CVodeCreate");
+    // CVODE's own messages go nowhere: every failure is reported through the outcome.
+    check(CVodeSetErrHandlerFn(
+              memory_, [](int, const char*, const char*, char*, void*) {}, nullptr),
+          "CVodeSetErrHandlerFn");
+    check(CVodeInit(memory_, rightHandSide, 0.0, state_), "CVodeInit");
+    check(CVodeSStolerances(memory_, settings.rtol, settings.atol), "CVodeSStolerances");
+    check(CVodeSetUserData(memory_, &loop), "CVodeSetUserData");
+    check(CVodeSetLinearSolver(memory_, solver_, jacobian_), "CVodeSetLinearSolver");
+    check(CVodeSetJacFn(memory_, jacobianFunction), "CVodeSetJacFn");
+    // Tuned on the paper's stiff PD arm (docs/performance.md): at loose tolerances (long steps), a
+    // fresh Jacobian and Newton matrix every 10 steps (CVODE's defaults: 51 and 20) keep the
+    // Newton iteration converging quickly, which saves more steps and right-hand sides than the
+    // extra Jacobians cost; at tight tolerances the steps are short, the Jacobian changes little
+    // between them, and the defaults are faster.
+    if (settings.rtol >= 1e-6) {
+      check(CVodeSetJacEvalFrequency(memory_, 10), "CVodeSetJacEvalFrequency");
+      check(CVodeSetLSetupFrequency(memory_, 10), "CVodeSetLSetupFrequency");
     }
   }
-  return 0;
-}
-
-// RAII owner of the CVODE objects.
-struct Integrator {
-  SUNContext context = nullptr;
-  N_Vector state = nullptr;
-  SUNMatrix jacobian = nullptr;
-  SUNLinearSolver solver = nullptr;
-  void* memory = nullptr;
-
-  Integrator() = default;
   Integrator(const Integrator&) = delete;
   Integrator& operator=(const Integrator&) = delete;
   ~Integrator() {
-    if (memory != nullptr) {
-      CVodeFree(&memory);
+    if (memory_ != nullptr) {
+      CVodeFree(&memory_);
     }
-    if (solver != nullptr) {
-      SUNLinSolFree(solver);
+    if (solver_ != nullptr) {
+      SUNLinSolFree(solver_);
     }
-    if (jacobian != nullptr) {
-      SUNMatDestroy(jacobian);
+    if (jacobian_ != nullptr) {
+      SUNMatDestroy(jacobian_);
     }
-    if (state != nullptr) {
-      N_VDestroy(state);
+    if (state_ != nullptr) {
+      N_VDestroy(state_);
     }
-    if (context != nullptr) {
-      SUNContext_Free(&context);
+    if (context_ != nullptr) {
+      SUNContext_Free(&context_);
     }
   }
 
-  std::string flagName(int flag) const {
-    char* name = CVodeGetReturnFlagName(flag);  // allocated by CVODE
-    std::string text = name != nullptr ? name : "unknown";
-    std::free(name);
-    return text;
+  [[nodiscard]] void* memory() const { return memory_; }
+  [[nodiscard]] N_Vector state() const { return state_; }
+  [[nodiscard]] double* y() const { return N_VGetArrayPointer(state_); }
+
+  // CVODE's step count since the last restart.
+  [[nodiscard]] long stepsSinceRestart() const {
+    long steps = 0;
+    check(CVodeGetNumSteps(memory_, &steps), "CVodeGetNumSteps");
+    return steps;
   }
+
+  // CVodeReInit zeroes CVODE's counters, so they are added up segment by segment.
+  void addStatistics(SimulationOutcome& outcome) const {
+    long value = 0;
+    check(CVodeGetNumSteps(memory_, &value), "CVodeGetNumSteps");
+    outcome.steps += value;
+    check(CVodeGetNumRhsEvals(memory_, &value), "CVodeGetNumRhsEvals");
+    outcome.rhs_evaluations += value;
+    check(CVodeGetNumJacEvals(memory_, &value), "CVodeGetNumJacEvals");
+    outcome.jacobian_evaluations += value;
+  }
+
+ private:
+  SUNContext context_ = nullptr;
+  N_Vector state_ = nullptr;
+  SUNMatrix jacobian_ = nullptr;
+  SUNLinearSolver solver_ = nullptr;
+  void* memory_ = nullptr;
 };
 
-// The sorted, distinct times in (0, end) where the integration must stop and restart.
-std::vector<double> restartTimes(const JointController& controller, double end) {
+// The sorted, distinct times in (0, end) where the integration must stop and restart, then end.
+std::vector<double> restartTimes(const Controller& controller, double end) {
   std::vector<double> times;
-  if (const JointReference* reference = controller.referenceSource()) {
-    for (double t : reference->discontinuities()) {
+  if (const JointCommand* command = controller.command()) {
+    for (double t : command->discontinuities()) {
       if (t > 0.0 && t < end) {
         times.push_back(t);
       }
@@ -246,15 +329,20 @@ std::vector<double> restartTimes(const JointController& controller, double end) 
   return distinct;
 }
 
-// CVodeReInit zeroes CVODE's counters, so they are added up segment by segment.
-void accumulateStatistics(const Integrator& integrator, SimulationOutcome& outcome) {
-  long value = 0;
-  CVodeGetNumSteps(integrator.memory, &value);
-  outcome.steps += value;
-  CVodeGetNumRhsEvals(integrator.memory, &value);
-  outcome.rhs_evaluations += value;
-  CVodeGetNumJacEvals(integrator.memory, &value);
-  outcome.jacobian_evaluations += value;
+// A deflection larger than the link itself is outside the model's small-deflection theory: the
+// run has diverged, whatever the integrator says.
+bool diverged(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  if (!q.allFinite() || !v.allFinite()) {
+    return true;
+  }
+  for (const LinkModel& link : model.links()) {
+    for (int j = 1; j <= link.modes; ++j) {
+      if (std::abs(q(link.coordinate_offset + j)) > link.parameters.length) {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -263,46 +351,17 @@ long outputRowCount(const SimulationSettings& settings) {
   return static_cast<long>(std::floor(settings.duration / settings.output_step + 1e-9)) + 1;
 }
 
-SimulationOutcome simulate(const Model& model, JointController& controller,
-                           const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
-                           const SimulationSettings& settings, SampleSink& sink) {
+SimulationOutcome simulate(const Model& model, Controller& controller, const Eigen::VectorXd& q0,
+                           const Eigen::VectorXd& v0, const SimulationSettings& settings,
+                           SampleSink& sink) {
   ClosedLoop loop(model, controller);
   const int n = loop.n;
-  SimulationOutcome outcome;
-  Integrator integrator;
-  SUNContext_Create(nullptr, &integrator.context);
-  integrator.state = N_VNew_Serial(2 * n, integrator.context);
-  detail::useLeanVectorOperations(integrator.state);
-  double* y = N_VGetArrayPointer(integrator.state);
-  Eigen::Map<Eigen::VectorXd>(y, n) = q0;
-  Eigen::Map<Eigen::VectorXd>(y + n, n) = v0;
-
-  integrator.jacobian = SUNDenseMatrix(2 * n, 2 * n, integrator.context);
-  detail::useLeanDenseMatrixOperations(integrator.jacobian);
   SchurSolver schur(n);
-  integrator.solver = makeSchurSolver(schur, integrator.context);
-  integrator.memory = CVodeCreate(settings.method == IntegrationMethod::kBdf ? CV_BDF : CV_ADAMS,
-                                  integrator.context);
-  void* memory = integrator.memory;
-  CVodeInit(memory, rightHandSide, 0.0, integrator.state);
-  CVodeSStolerances(memory, settings.rtol, settings.atol);
-  CVodeSetUserData(memory, &loop);
-  loop.cvode = memory;
-  CVodeSetLinearSolver(memory, integrator.solver, integrator.jacobian);
-  CVodeSetJacFn(memory, jacobianFunction);
-  CVodeSetMaxNumSteps(memory, 100000);
-  // Tuned on the paper's stiff PD arm (docs/performance.md): at loose tolerances (long steps), a
-  // fresh Jacobian and Newton matrix every 10 steps (CVODE's defaults: 51 and 20) keep the Newton
-  // iteration converging quickly, which saves more steps and right-hand sides than the extra
-  // Jacobians cost; at tight tolerances the steps are short, the Jacobian changes little between
-  // them, and the defaults are faster.
-  if (settings.rtol >= 1e-6) {
-    CVodeSetJacEvalFrequency(memory, 10);
-    CVodeSetLSetupFrequency(memory, 10);
-  }
-  CVodeSetErrHandlerFn(
-      memory, [](int, const char*, const char*, char*, void*) {}, nullptr);
+  Integrator integrator(loop, schur, settings, q0, v0);
+  double* y = integrator.y();
+  void* memory = integrator.memory();
 
+  SimulationOutcome outcome;
   loop.zero_order_hold = controller.samplePeriod() > 0.0;
   loop.load(y);
   loop.updateTorques(0.0);
@@ -311,11 +370,11 @@ SimulationOutcome simulate(const Model& model, JointController& controller,
 
   const long rows = outputRowCount(settings);
   const std::vector<double> restarts = restartTimes(controller, settings.duration);
+  const double time_scale = 1e-12 * std::max(1.0, settings.duration);
   std::size_t next_restart = 0;
-  CVodeSetStopTime(memory, restarts[next_restart]);
+  check(CVodeSetStopTime(memory, restarts[next_restart]), "CVodeSetStopTime");
   double t = 0.0;
   long row = 1;
-  Eigen::VectorXd q_out(n), v_out(n);
   auto fail = [&](const std::string& why) {
     std::ostringstream message;
     message << why << " at t = " << t << " s";
@@ -325,28 +384,35 @@ SimulationOutcome simulate(const Model& model, JointController& controller,
     const double t_row =
         std::min(static_cast<double>(row) * settings.output_step, settings.duration);
     const double segment_end = restarts[next_restart];
-    const bool row_in_segment = t_row <= segment_end + 1e-12 * std::max(1.0, settings.duration);
+    const bool row_in_segment = t_row <= segment_end + time_scale;
     const double target = row_in_segment ? std::min(t_row, segment_end) : segment_end;
-    const int flag = CVode(memory, target, integrator.state, &t, CV_NORMAL);
+    // The step budget is over the whole run; CVODE counts its limit per call.
+    const long remaining = settings.max_steps - outcome.steps - integrator.stepsSinceRestart();
+    if (remaining <= 0) {
+      fail("the integrator used up simulation.max_steps (" + std::to_string(settings.max_steps) +
+           " steps)");
+      break;
+    }
+    check(CVodeSetMaxNumSteps(memory, remaining), "CVodeSetMaxNumSteps");
+    const int flag = CVode(memory, target, integrator.state(), &t, CV_NORMAL);
+    if (loop.failure) {
+      break;  // the controller threw: rethrown below, after the statistics
+    }
+    if (flag == CV_TOO_MUCH_WORK) {
+      fail("the integrator used up simulation.max_steps (" + std::to_string(settings.max_steps) +
+           " steps)");
+      break;
+    }
     if (flag < 0) {
-      fail("the integrator failed (" + integrator.flagName(flag) + ")");
+      fail("the integrator failed (" + flagName(flag) + ")");
       break;
     }
     loop.load(y);
-    // A deflection larger than the link itself is outside the model's small-deflection theory:
-    // the run has diverged, whatever the integrator says.
-    bool diverged = !loop.q.allFinite() || !loop.v.allFinite();
-    for (const LinkModel& link : model.links()) {
-      for (int j = 1; j <= link.modes; ++j) {
-        diverged =
-            diverged || std::abs(loop.q(link.coordinate_offset + j)) > link.parameters.length;
-      }
-    }
-    if (diverged) {
+    if (diverged(model, loop.q, loop.v)) {
       fail("the simulation diverged (a deflection exceeded its link's length)");
       break;
     }
-    const bool at_restart = std::abs(t - segment_end) <= 1e-12 * std::max(1.0, settings.duration);
+    const bool at_restart = std::abs(t - segment_end) <= time_scale;
     const bool restarting = at_restart && next_restart + 1 < restarts.size();
     // A zero-order-hold sample here: the new torque is in effect from t on, so a row at t records
     // it (the rows of one sample period all show the same torque).
@@ -368,16 +434,51 @@ SimulationOutcome simulate(const Model& model, JointController& controller,
       ++next_restart;
       // Restart: the command (or the held torque) is discontinuous here, and BDF's history across
       // a discontinuity would cost accuracy and steps.
-      accumulateStatistics(integrator, outcome);
-      CVodeReInit(memory, t, integrator.state);
-      loop.failures_seen = 0;
-      CVodeSetStopTime(memory, restarts[next_restart]);
+      integrator.addStatistics(outcome);
+      check(CVodeReInit(memory, t, integrator.state()), "CVodeReInit");
+      check(CVodeSetStopTime(memory, restarts[next_restart]), "CVodeSetStopTime");
     }
   }
   outcome.time_reached = t;
   outcome.complete = row >= rows;
-  accumulateStatistics(integrator, outcome);
+  integrator.addStatistics(outcome);
+  if (loop.failure) {
+    std::rethrow_exception(loop.failure);
+  }
   return outcome;
+}
+
+StateHistory::StateHistory(const Model& model, long expected_rows)
+    : t(Eigen::VectorXd::Zero(std::max(1L, expected_rows))),
+      q(Rows::Zero(t.size(), model.coordinateCount())),
+      v(Rows::Zero(t.size(), model.coordinateCount())),
+      torques(Rows::Zero(t.size(), model.linkCount())) {}
+
+void StateHistory::grow() {
+  const Eigen::Index capacity = 2 * t.size();
+  t.conservativeResize(capacity);
+  q.conservativeResize(capacity, Eigen::NoChange);
+  v.conservativeResize(capacity, Eigen::NoChange);
+  torques.conservativeResize(capacity, Eigen::NoChange);
+}
+
+void StateHistory::record(double time, const Eigen::VectorXd& state_q, const Eigen::VectorXd& state_v,
+                          const Eigen::VectorXd& joint_torques) {
+  if (rows_ == t.size()) {
+    grow();
+  }
+  t(rows_) = time;
+  q.row(rows_) = state_q.transpose();
+  v.row(rows_) = state_v.transpose();
+  torques.row(rows_) = joint_torques.transpose();
+  ++rows_;
+}
+
+void StateHistory::finish() {
+  t.conservativeResize(rows_);
+  q.conservativeResize(rows_, Eigen::NoChange);
+  v.conservativeResize(rows_, Eigen::NoChange);
+  torques.conservativeResize(rows_, Eigen::NoChange);
 }
 
 }  // namespace flexarm

@@ -1,6 +1,6 @@
 #pragma once
-// Time integration of the closed loop with SUNDIALS CVODE: variable-order BDF with a dense
-// Jacobian (the arm under PD control is stiff: with little hub inertia its fastest closed-loop
+// Time integration of the closed loop with SUNDIALS CVODE: variable-order BDF with Newton
+// iterations (the arm under PD control is stiff: with little hub inertia its fastest closed-loop
 // eigenvalue is near -1e5 1/s), results on the output grid from CVODE's own interpolation, and a
 // restart at every discontinuity of the command and every sample of a zero-order-hold controller.
 
@@ -10,19 +10,9 @@
 
 #include "flexarm/control/controller.hpp"
 #include "flexarm/model/model.hpp"
+#include "flexarm/simulate/settings.hpp"
 
 namespace flexarm {
-
-enum class IntegrationMethod { kBdf, kAdams };
-
-struct SimulationSettings {
-  double duration = 1.0;      // s
-  double output_step = 1e-3;  // s between output rows
-  double rtol = 1e-8;
-  double atol = 1e-10;
-  IntegrationMethod method = IntegrationMethod::kBdf;
-  long max_steps = 10'000'000;  // over the whole run
-};
 
 /// What the simulator hands to its consumer at each output time.
 class SampleSink {
@@ -47,10 +37,33 @@ struct SimulationOutcome {
 long outputRowCount(const SimulationSettings& settings);
 
 /// Integrates from (q0, v0) at t = 0 to settings.duration, calling sink.record at t = 0 and at each
-/// output step. Never throws for a failure of the integration itself: the outcome says where it
-/// stopped and why, and the rows up to then have been recorded.
-SimulationOutcome simulate(const Model& model, JointController& controller,
-                           const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
-                           const SimulationSettings& settings, SampleSink& sink);
+/// output step. A failure of the integration itself (divergence, an integrator error, the step
+/// budget spent) is not thrown: the outcome says where it stopped and why, and the rows up to then
+/// have been recorded. An exception thrown by the controller (a user's law) ends the integration
+/// and is rethrown here, again with the rows up to then recorded.
+SimulationOutcome simulate(const Model& model, Controller& controller, const Eigen::VectorXd& q0,
+                           const Eigen::VectorXd& v0, const SimulationSettings& settings,
+                           SampleSink& sink);
+
+/// The rows of a simulation in memory: a SampleSink that stores them in matrices sized once for
+/// the expected number of rows (one row per output time; row-major, so that a row is contiguous).
+class StateHistory final : public SampleSink {
+ public:
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  StateHistory(const Model& model, long expected_rows);
+  void record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+              const Eigen::VectorXd& torques) override;
+  /// The rows recorded; the matrices are cut to them (call once the simulation has ended).
+  void finish();
+  [[nodiscard]] long rows() const { return rows_; }
+
+  Eigen::VectorXd t;  // (rows)
+  Rows q, v;          // (rows, n)
+  Rows torques;       // (rows, N)
+
+ private:
+  void grow();
+  long rows_ = 0;
+};
 
 }  // namespace flexarm

@@ -8,6 +8,10 @@
 // (callgrind, docs/performance.md). These replacements compute the same element-wise formulas,
 // in plain loops that GCC vectorises; CVODE clones its work vectors from the state and the
 // clones inherit the operations table.
+//
+// This makes up for the build flags of Debian's SUNDIALS, not for anything in SUNDIALS itself: a
+// SUNDIALS built with optimisation and vectorisation makes it unnecessary. It fills SUNDIALS 6's
+// operation tables (the top-level CMakeLists.txt refuses SUNDIALS 7, whose tables differ).
 
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>

@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -12,13 +11,13 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
-#include <thread>
 
 #include "flexarm/common/error.hpp"
 #include "flexarm/io/atomic_file.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/io/yaml_reader.hpp"
 #include "flexarm/modal/modal.hpp"
+#include "flexarm/common/parallel_for.hpp"
 #include "flexarm/pipeline/run.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
 
@@ -283,8 +282,7 @@ std::string markdownTable(const ordered_json& table) {
   return out.str();
 }
 
-// ---- Running
-// -------------------------------------------------------------------------------------
+// ---- Running -----------------------------------------------------------------------------------
 
 struct Job {
   const StudySpec* study;
@@ -298,8 +296,9 @@ struct Job {
 
 void runJob(Job& job) {
   const Scenario& scenario = job.scenario;
-  const RunReport report = runScenario(scenario, job.folder);
-  job.summary = ordered_json::parse(report.summary_json);
+  const Result result = runScenario(scenario);
+  writeOutputs(result, job.folder);
+  job.summary = ordered_json::parse(summaryJson(result.summary));
   bool rigid = true;
   for (const LinkParameters& link : scenario.arm.links) {
     rigid = rigid && link.modes == 0;
@@ -307,8 +306,9 @@ void runJob(Job& job) {
   job.facts = {{"payload_kg", scenario.arm.payload.mass},
                {"shaper", scenario.shaper.type},
                {"rigid", rigid}};
-  if (report.complete == job.run->expect_divergence) {
-    job.error = report.complete ? "expected to diverge, but completed" : report.message;
+  if (result.summary.complete == job.run->expect_divergence) {
+    job.error = result.summary.complete ? "expected to diverge, but completed"
+                                        : result.summary.message;
   }
 }
 
@@ -377,7 +377,7 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder) {
     damping_table["rows"].push_back(damping_row);
 
     // Along the whole path.
-    const trajectory::JointReference reference = trajectoryReference(scenario);
+    const trajectory::PathInverseKinematics reference = trajectoryReference(scenario);
     const int joints = model.linkCount();
     if (!header) {
       csv << "payload_kg,t,x_ref,y_ref";
@@ -414,60 +414,130 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder) {
 
 }  // namespace
 
-ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<StudySpec> studies = loadStudies(options.studies);
-  if (!options.only.empty()) {
-    std::erase_if(studies, [&](const StudySpec& s) {
-      return std::find(options.only.begin(), options.only.end(), s.name) == options.only.end();
-    });
-  }
-  // Every run's scenario is read (and so checked) before anything is simulated.
+namespace {
+
+// Phase 1: every run's scenario is read (and so checked) before anything is simulated.
+std::vector<Job> loadJobs(const std::vector<StudySpec>& studies, const fs::path& output) {
   std::vector<Job> jobs;
   for (const StudySpec& study : studies) {
     for (const StudyRun& run : study.runs) {
       jobs.push_back({&study,
                       &run,
-                      options.output / study.name / run.name,
+                      output / study.name / run.name,
                       loadScenario(run.scenario.string(), run.set),
                       {},
                       {},
                       {}});
     }
   }
-  fs::create_directories(options.output);
+  return jobs;
+}
 
-  // Runs in parallel: each has its own model and workspace; nothing is shared but the log.
-  std::atomic<std::size_t> next{0};
+// Phase 2: the runs, several at a time (each has its own model and workspace; only the log is
+// shared), one line of log each.
+void runJobs(std::vector<Job>& jobs, unsigned threads, std::ostream& log) {
   std::mutex log_mutex;
-  auto worker = [&]() {
-    for (std::size_t k = next++; k < jobs.size(); k = next++) {
-      Job& job = jobs[k];
-      const auto begun = std::chrono::steady_clock::now();
-      try {
-        runJob(job);
-      } catch (const std::exception& error) {
-        job.error = error.what();
-      }
-      const double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begun)
-              .count();
-      const std::lock_guard lock(log_mutex);
-      log << "  " << job.study->name << "/" << job.run->name << ": "
-          << (job.error.empty() ? "ok" : "FAILED: " + job.error) << " (" << std::setprecision(3)
-          << ms << " ms)\n";
+  parallelFor(jobs.size(), threads, [&](std::size_t k) {
+    Job& job = jobs[k];
+    const auto begun = std::chrono::steady_clock::now();
+    try {
+      runJob(job);
+    } catch (const std::exception& error) {
+      job.error = error.what();
     }
-  };
-  const unsigned threads =
-      options.threads > 0 ? options.threads : std::max(1U, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::min<std::size_t>(threads, std::max<std::size_t>(1, jobs.size()));
-       ++t) {
-    pool.emplace_back(worker);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begun).count();
+    const std::lock_guard lock(log_mutex);
+    log << "  " << job.study->name << "/" << job.run->name << ": "
+        << (job.error.empty() ? "ok" : "FAILED: " + job.error) << " (" << std::setprecision(3)
+        << ms << " ms)\n";
+  });
+}
+
+// Phase 3, for a study of runs: its runs and its table, from the jobs' summaries.
+ordered_json runsStudy(const StudySpec& study, const std::vector<Job>& jobs, const fs::path& data,
+                       ReproduceResult& result) {
+  ordered_json out = ordered_json::object();
+  out["runs"] = ordered_json::array();
+  ordered_json table;
+  table["title"] = study.title;
+  table["columns"] = {"run"};
+  std::vector<Column> columns;
+  for (const std::string& name : study.columns) {
+    std::optional<Column> column = columnFor(name);
+    if (!column) {
+      throw InputError(study.file.string() + ": columns: unknown figure '" + name + "'");
+    }
+    columns.push_back(*column);
+    table["columns"].push_back(column->header);
   }
-  for (std::thread& thread : pool) {
-    thread.join();
+  table["rows"] = ordered_json::array();
+  for (const Job& job : jobs) {
+    if (job.study != &study) {
+      continue;
+    }
+    ++result.runs;
+    if (!job.error.empty()) {
+      ++result.failed;
+    }
+    ordered_json run = {{"name", job.run->name},
+                        {"label", job.run->label},
+                        {"folder", job.run->name},
+                        {"scenario", fs::relative(job.run->scenario, data).string()}};
+    for (const auto& [key, value] : job.facts.items()) {
+      run[key] = value;
+    }
+    run["summary"] = job.summary;
+    if (!job.error.empty()) {
+      run["error"] = job.error;
+    }
+    out["runs"].push_back(run);
+    ordered_json row = {job.run->label};
+    for (const Column& column : columns) {
+      row.push_back(job.summary.is_null() ? ordered_json(nullptr) : column.value(job.summary));
+    }
+    table["rows"].push_back(row);
   }
+  out["tables"] = ordered_json::array({table});
+  return out;
+}
+
+// report.md's section for one study.
+void reportSection(const StudySpec& study, const ordered_json& tables, std::ostream& report) {
+  report << "\n## " << study.title << "\n\n";
+  if (!study.text.empty()) {
+    report << study.text << "\n\n";
+  }
+  for (const auto& table : tables) {
+    if (study.kind == "frequencies") {
+      report << "**" << table["title"].get<std::string>() << "**\n\n";
+    }
+    report << markdownTable(table) << "\n";
+  }
+  report << "Outputs: `" << study.name << "/`\n";
+}
+
+}  // namespace
+
+std::vector<std::string> studyNames(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const StudySpec& study : loadStudies(folder)) {
+    names.push_back(study.name);
+  }
+  return names;
+}
+
+ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<StudySpec> studies = loadStudies(options.data / "scenarios" / "studies");
+  if (!options.only.empty()) {
+    std::erase_if(studies, [&](const StudySpec& s) {
+      return std::find(options.only.begin(), options.only.end(), s.name) == options.only.end();
+    });
+  }
+  std::vector<Job> jobs = loadJobs(studies, options.output);
+  fs::create_directories(options.output);
+  runJobs(jobs, options.threads, log);
 
   ReproduceResult result;
   std::ostringstream report;
@@ -493,61 +563,13 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
         log << "  " << study.name << ": FAILED: " << error.what() << "\n";
       }
     } else {
-      ordered_json table;
-      table["title"] = study.title;
-      table["columns"] = {"run"};
-      std::vector<Column> columns;
-      for (const std::string& name : study.columns) {
-        if (std::optional<Column> column = columnFor(name)) {
-          columns.push_back(*column);
-          table["columns"].push_back(column->header);
-        } else {
-          throw InputError(study.file.string() + ": columns: unknown figure '" + name + "'");
-        }
-      }
-      table["rows"] = ordered_json::array();
-      for (const Job& job : jobs) {
-        if (job.study != &study) {
-          continue;
-        }
-        ++result.runs;
-        if (!job.error.empty()) {
-          ++result.failed;
-        }
-        ordered_json run = {
-            {"name", job.run->name},
-            {"label", job.run->label},
-            {"folder", job.run->name},
-            {"scenario", fs::relative(job.run->scenario, FLEXARM_SOURCE_DIR).string()}};
-        for (const auto& [key, value] : job.facts.items()) {
-          run[key] = value;
-        }
-        run["summary"] = job.summary;
-        if (!job.error.empty()) {
-          run["error"] = job.error;
-        }
-        out["runs"].push_back(run);
-        ordered_json row = {job.run->label};
-        for (const Column& column : columns) {
-          row.push_back(job.summary.is_null() ? ordered_json(nullptr) : column.value(job.summary));
-        }
-        table["rows"].push_back(row);
-      }
-      out["tables"].push_back(table);
+      const ordered_json runs = runsStudy(study, jobs, options.data, result);
+      out["runs"] = runs["runs"];
+      out["tables"] = runs["tables"];
     }
     fs::create_directories(options.output / study.name);
     io::writeFileAtomically(options.output / study.name / "study.json", out.dump(2) + "\n");
-    report << "\n## " << study.title << "\n\n";
-    if (!study.text.empty()) {
-      report << study.text << "\n\n";
-    }
-    for (const auto& table : out["tables"]) {
-      if (study.kind == "frequencies") {
-        report << "**" << table["title"].get<std::string>() << "**\n\n";
-      }
-      report << markdownTable(table) << "\n";
-    }
-    report << "Outputs: `" << study.name << "/`\n";
+    reportSection(study, out["tables"], report);
   }
   result.report = options.output / "report.md";
   io::writeFileAtomically(result.report, report.str());

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's studies (and ours beyond it) as manifests in scenarios/studies/: each names the
 // scenario files it runs, what it changes in them, and the figures it tabulates. `flexarm
-// reproduce` runs them all and writes DIR/<study>/ for each and DIR/report.md.
+// reproduce` runs them all and writes DIR/<study>/ for each and DIR/report.md (docs/studies.md).
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -50,8 +50,9 @@ std::vector<StudySpec> loadStudies(const std::filesystem::path& folder);
 
 struct ReproduceOptions {
   std::filesystem::path output;
-  std::filesystem::path studies =
-      std::filesystem::path(FLEXARM_SOURCE_DIR) / "scenarios" / "studies";
+  /// The data folder (share/flexarm of an installation): the manifests are in
+  /// DATA/scenarios/studies, and runs name their scenario files relative to DATA in study.json.
+  std::filesystem::path data;
   unsigned threads = 0;           // 0: all cores
   std::vector<std::string> only;  // study names; empty: all
 };
@@ -62,6 +63,9 @@ struct ReproduceResult {
   double seconds = 0.0;
   std::filesystem::path report;  // DIR/report.md
 };
+
+/// The names of the studies in a folder of manifests, in file-name order.
+std::vector<std::string> studyNames(const std::filesystem::path& folder);
 
 /// Runs the studies into options.output (DIR/<study>/<run>/, DIR/<study>/study.json,
 /// DIR/report.md), several runs at a time, logging one line per run to `log`.

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -14,12 +13,12 @@
 #include <numbers>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include "flexarm/common/error.hpp"
 #include "flexarm/io/atomic_file.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/io/yaml_reader.hpp"
+#include "flexarm/common/parallel_for.hpp"
 #include "flexarm/pipeline/run.hpp"
 
 namespace flexarm::sweep {
@@ -266,7 +265,7 @@ std::string quoted(const std::string& message) {
 }
 
 std::string row(const Spec& spec, const Layout& layout, std::uint64_t index,
-                const std::vector<double>& values, const RunReport* report, double seconds,
+                const std::vector<double>& values, const Summary* summary, double seconds,
                 const std::string& message) {
   std::string line = std::to_string(index);
   for (std::size_t k = 0; k < values.size(); ++k) {
@@ -279,31 +278,31 @@ std::string row(const Spec& spec, const Layout& layout, std::uint64_t index,
       line += formatNumber(value);
     }
   };
-  const bool ran = report != nullptr;
-  line += ran && report->complete ? ",1" : ",0";
-  cell(ran, ran ? report->outcome.time_reached : 0.0);
-  for (std::size_t i = 0; i < layout.links; ++i) {
-    const bool present =
-        ran && static_cast<Eigen::Index>(i) < report->figures.max_abs_tip_deflection.size();
-    cell(present,
-         present ? report->figures.max_abs_tip_deflection(static_cast<Eigen::Index>(i)) : 0);
-  }
-  for (std::size_t k = 0; k < layout.segments; ++k) {
-    const bool present = ran && k < report->tracking.size();
-    cell(present, present ? report->tracking[k].max_error_time_aligned : 0.0);
-  }
-  for (std::size_t k = 0; k < layout.segments; ++k) {
-    const bool present = ran && k < report->tracking.size();
-    cell(present, present ? report->tracking[k].max_error_to_path : 0.0);
-  }
-  const bool residual = ran && report->residual.measured;
-  cell(residual, residual ? report->residual.max_tip_distance : 0.0);
+  const bool ran = summary != nullptr;
+  line += ran && summary->complete ? ",1" : ",0";
+  cell(ran, ran ? summary->time_reached : 0.0);
   for (std::size_t i = 0; i < layout.links; ++i) {
     const auto j = static_cast<Eigen::Index>(i);
-    const bool present = residual && j < report->residual.max_abs_tip_deflection.size();
-    cell(present, present ? report->residual.max_abs_tip_deflection(j) : 0.0);
+    const bool present = ran && j < summary->max_abs_tip_deflection.size();
+    cell(present, present ? summary->max_abs_tip_deflection(j) : 0.0);
   }
-  cell(ran, ran ? report->shaper_delay : 0.0);
+  for (std::size_t k = 0; k < layout.segments; ++k) {
+    const bool present = ran && k < summary->tracking.size();
+    cell(present, present ? summary->tracking[k].max_error_time_aligned : 0.0);
+  }
+  for (std::size_t k = 0; k < layout.segments; ++k) {
+    const bool present = ran && k < summary->tracking.size();
+    cell(present, present ? summary->tracking[k].max_error_to_path : 0.0);
+  }
+  const bool residual = ran && summary->residual.measured;
+  cell(residual, residual ? summary->residual.max_tip_distance : 0.0);
+  for (std::size_t i = 0; i < layout.links; ++i) {
+    const auto j = static_cast<Eigen::Index>(i);
+    const bool present = residual && j < summary->residual.max_abs_tip_deflection.size();
+    cell(present, present ? summary->residual.max_abs_tip_deflection(j) : 0.0);
+  }
+  const bool shaped = ran && summary->shaper.active();
+  cell(ran, shaped ? summary->shaper.delay_s : 0.0);
   cell(true, seconds);
   line += ',';
   line += quoted(message);
@@ -547,44 +546,63 @@ Shard parseShard(const std::string& text) {
   return shard;
 }
 
-std::string resultsHeader(const Spec& spec) {
-  const std::string text = readFile(spec.scenario, kMaxScenarioBytes, "scenario file");
-  return header(spec, checkScenario(spec, text));
-}
-
-Result run(const Spec& spec, const Options& options) {
-  const auto start = std::chrono::steady_clock::now();
-  std::string text;
+Prepared prepare(const Spec& spec) {
+  Prepared prepared;
+  prepared.spec = spec;
   try {
-    text = readFile(spec.scenario, kMaxScenarioBytes, "scenario file");
+    prepared.scenario_text = readFile(spec.scenario, kMaxScenarioBytes, "scenario file");
   } catch (const InputError& error) {
     throw InputError(spec.file.string() + ": scenario: " + error.what());
   }
-  const Layout layout = checkScenario(spec, text);
-  const std::string columns = header(spec, layout);
+  const Layout layout = checkScenario(spec, prepared.scenario_text);
+  prepared.links = layout.links;
+  prepared.segments = layout.segments;
+  prepared.header = header(spec, layout);
+  return prepared;
+}
 
-  Result result;
-  result.range = shardRange(spec.runCount(), options.shard);
-  const std::uint64_t total = result.range.end - result.range.begin;
-  const fs::path partial_path = options.output / ".results.partial.csv";
-  result.results = options.output / "results.csv";
-  std::error_code error;
-  fs::create_directories(options.output, error);
-  if (error) {
-    throw InputError(options.output.string() +
-                     ": cannot create the output folder: " + error.message());
+std::string resultsHeader(const Spec& spec) {
+  return prepare(spec).header;
+}
+
+std::string runRow(const Prepared& prepared, std::uint64_t index) {
+  const Spec& spec = prepared.spec;
+  const Layout layout{prepared.links, prepared.segments};
+  const auto begun = std::chrono::steady_clock::now();
+  const std::vector<double> values = runValues(spec, index);
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+  };
+  // Each run parses its own copy of the scenario text (with its overrides) and has its own model
+  // and workspace.
+  try {
+    const Scenario scenario =
+        parseScenario(prepared.scenario_text, spec.scenario.string(), runOverrides(spec, index));
+    const flexarm::Result result = runScenario(scenario);
+    return row(spec, layout, index, values, &result.summary, elapsed(),
+               result.summary.complete ? "" : result.summary.message);
+  } catch (const std::exception& failure) {
+    return row(spec, layout, index, values, nullptr, elapsed(), failure.what());
   }
-  // The partial file's first line ties it to the spec, the scenario and the shard: a partial
-  // left by another sweep in the same folder is refused rather than mixed in.
-  const std::string stamp = "# flexarm sweep partial results " +
-                            hex(fingerprint(columns, fingerprint(text, fingerprint(spec.text)))) +
-                            " shard " + std::to_string(options.shard.index) + "/" +
-                            std::to_string(options.shard.count);
+}
 
-  // Resume: the rows a previous, interrupted run of this sweep finished. A last line without its
-  // '\n' was torn by the interruption and is cut off (as is anything after a line that is not a
-  // row of this shard).
-  std::vector<bool> done(total, false);
+std::string partialStamp(const Prepared& prepared, Shard shard) {
+  // Ties a partial file to the spec, the scenario and the shard: a partial left by another sweep
+  // in the same folder is refused rather than mixed in.
+  return "# flexarm sweep partial results " +
+         hex(fingerprint(prepared.header,
+                         fingerprint(prepared.scenario_text, fingerprint(prepared.spec.text)))) +
+         " shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count);
+}
+
+Partial resumePartial(const fs::path& partial_path, const std::string& stamp,
+                      const std::string& columns, std::size_t parameters, IndexRange range) {
+  // The rows a previous, interrupted run of this sweep finished. A last line without its '\n'
+  // was torn by the interruption and is cut off (as is anything after a line that is not a row of
+  // this range); the file is left holding the stamp, the header and the good rows.
+  Partial partial;
+  std::vector<bool> done(range.end - range.begin, false);
+  std::error_code error;
   if (fs::exists(partial_path)) {
     std::ifstream in(partial_path, std::ios::binary);
     std::string line;
@@ -599,13 +617,13 @@ Result run(const Spec& spec, const Options& options) {
         good = stamp.size() + columns.size() + 2;
         while (std::getline(in, line) && !in.eof()) {
           std::uint64_t index = 0;
-          if (!rowIndex(line, index) || index < result.range.begin || index >= result.range.end) {
+          if (!rowIndex(line, index) || index < range.begin || index >= range.end) {
             break;
           }
-          if (!done[index - result.range.begin]) {
-            done[index - result.range.begin] = true;
-            ++result.resumed;
-            result.incomplete += rowComplete(line, spec.parameters.size()) ? 0 : 1;
+          if (!done[index - range.begin]) {
+            done[index - range.begin] = true;
+            ++partial.resumed;
+            partial.incomplete += rowComplete(line, parameters) ? 0 : 1;
           }
           good += line.size() + 1;
         }
@@ -618,114 +636,106 @@ Result run(const Spec& spec, const Options& options) {
                        ": cannot truncate the torn last row: " + error.message());
     }
   }
-  std::ofstream partial(partial_path, std::ios::binary | std::ios::app);
-  if (!partial) {
-    throw InputError(partial_path.string() + ": cannot write the partial results");
-  }
-  if (fs::file_size(partial_path, error) == 0) {
-    partial << stamp << "\n" << columns << "\n" << std::flush;
-  }
-
-  std::vector<std::uint64_t> pending;
-  pending.reserve(total - result.resumed);
-  for (std::uint64_t k = 0; k < total; ++k) {
-    if (!done[k]) {
-      pending.push_back(result.range.begin + k);
+  if (!fs::exists(partial_path) || fs::file_size(partial_path, error) == 0) {
+    std::ofstream out(partial_path, std::ios::binary | std::ios::trunc);
+    out << stamp << "\n" << columns << "\n" << std::flush;
+    if (!out) {
+      throw InputError(partial_path.string() + ": cannot write the partial results");
     }
   }
-  done.clear();
-  done.shrink_to_fit();
+  for (std::uint64_t k = 0; k < done.size(); ++k) {
+    if (!done[k]) {
+      partial.pending.push_back(range.begin + k);
+    }
+  }
+  return partial;
+}
 
-  // Each run parses its own copy of the scenario text (with its overrides) and has its own model
-  // and workspace; only the partial file and the progress callback are shared, under the mutex.
-  std::atomic<std::size_t> next{0};
+void mergePartial(const fs::path& partial_path, const fs::path& results_path,
+                  const std::string& columns, std::uint64_t total) {
+  // results.csv: the rows in index order, each once, written whole or not at all.
+  std::vector<std::pair<std::uint64_t, std::streamoff>> rows;
+  rows.reserve(total);
+  std::ifstream in(partial_path, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  for (std::streamoff offset = in.tellg(); std::getline(in, line); offset = in.tellg()) {
+    std::uint64_t index = 0;
+    if (rowIndex(line, index)) {
+      rows.emplace_back(index, offset);
+    }
+  }
+  std::sort(rows.begin(), rows.end());
+  rows.erase(std::unique(rows.begin(), rows.end(),
+                         [](const auto& a, const auto& b) { return a.first == b.first; }),
+             rows.end());
+  if (rows.size() != total) {
+    throw std::runtime_error("sweep: " + std::to_string(rows.size()) + " rows in " +
+                             partial_path.string() + ", expected " + std::to_string(total));
+  }
+  in.clear();
+  io::AtomicFile out(results_path);
+  out.stream() << columns << "\n";
+  for (const auto& [index, offset] : rows) {
+    in.seekg(offset);
+    std::getline(in, line);
+    out.stream() << line << "\n";
+  }
+  out.commit();
+  in.close();
+  std::error_code error;
+  fs::remove(partial_path, error);
+}
+
+Result run(const Spec& spec, const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const Prepared prepared = prepare(spec);
+  Result result;
+  result.range = shardRange(spec.runCount(), options.shard);
+  const std::uint64_t total = result.range.end - result.range.begin;
+  const fs::path partial_path = options.output / ".results.partial.csv";
+  result.results = options.output / "results.csv";
+  std::error_code error;
+  fs::create_directories(options.output, error);
+  if (error) {
+    throw InputError(options.output.string() +
+                     ": cannot create the output folder: " + error.message());
+  }
+  Partial partial = resumePartial(partial_path, partialStamp(prepared, options.shard),
+                                  prepared.header, spec.parameters.size(), result.range);
+  result.resumed = partial.resumed;
+  result.incomplete = partial.incomplete;
+
+  // The pending runs, several at a time; only the partial file and the progress callback are
+  // shared, under the mutex.
+  std::ofstream out(partial_path, std::ios::binary | std::ios::app);
+  if (!out) {
+    throw InputError(partial_path.string() + ": cannot write the partial results");
+  }
   std::mutex mutex;
   std::uint64_t finished = result.resumed;
-  bool write_failed = false;
   if (options.progress) {
     options.progress(finished, total);
   }
-  auto worker = [&]() {
-    for (std::size_t k = next++; k < pending.size(); k = next++) {
-      const std::uint64_t index = pending[k];
-      const auto begun = std::chrono::steady_clock::now();
-      const std::vector<double> values = runValues(spec, index);
-      std::string line;
-      bool complete = false;
-      try {
-        const Scenario scenario =
-            parseScenario(text, spec.scenario.string(), runOverrides(spec, index));
-        const RunReport report = evaluateScenario(scenario);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
-        complete = report.complete;
-        line = row(spec, layout, index, values, &report, seconds,
-                   report.complete ? "" : report.message);
-      } catch (const std::exception& failure) {
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
-        line = row(spec, layout, index, values, nullptr, seconds, failure.what());
-      }
-      const std::lock_guard lock(mutex);
-      partial << line << std::flush;
-      write_failed = write_failed || !partial;
-      ++finished;
-      ++result.ran;
-      result.incomplete += complete ? 0 : 1;
-      if (options.progress) {
-        options.progress(finished, total);
-      }
+  result.threads = partial.pending.empty() ? 0 : threadCount(options.threads, partial.pending.size());
+  parallelFor(partial.pending.size(), options.threads, [&](std::size_t k) {
+    const std::string line = runRow(prepared, partial.pending[k]);
+    const bool complete = rowComplete(line, spec.parameters.size());
+    const std::lock_guard lock(mutex);
+    out << line << std::flush;
+    ++finished;
+    ++result.ran;
+    result.incomplete += complete ? 0 : 1;
+    if (options.progress) {
+      options.progress(finished, total);
     }
-  };
-  const unsigned threads =
-      options.threads > 0 ? options.threads : std::max(1U, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  const std::size_t workers = std::min<std::size_t>(threads, pending.size());
-  result.threads = static_cast<unsigned>(workers);
-  for (std::size_t t = 0; t < workers; ++t) {
-    pool.emplace_back(worker);
-  }
-  for (std::thread& thread : pool) {
-    thread.join();
-  }
-  partial.close();
-  if (write_failed || partial.fail()) {
+  });
+  out.close();
+  if (out.fail()) {
     throw InputError(partial_path.string() + ": cannot write the partial results");
   }
-
-  // results.csv: the rows in index order, written whole or not at all.
-  std::vector<std::pair<std::uint64_t, std::streamoff>> rows;
-  rows.reserve(total);
-  {
-    std::ifstream in(partial_path, std::ios::binary);
-    std::string line;
-    std::getline(in, line);
-    std::getline(in, line);
-    for (std::streamoff offset = in.tellg(); std::getline(in, line); offset = in.tellg()) {
-      std::uint64_t index = 0;
-      if (rowIndex(line, index)) {
-        rows.emplace_back(index, offset);
-      }
-    }
-    std::sort(rows.begin(), rows.end());
-    rows.erase(std::unique(rows.begin(), rows.end(),
-                           [](const auto& a, const auto& b) { return a.first == b.first; }),
-               rows.end());
-    if (rows.size() != total) {
-      throw std::runtime_error("sweep: " + std::to_string(rows.size()) + " rows in " +
-                               partial_path.string() + ", expected " + std::to_string(total));
-    }
-    in.clear();
-    io::AtomicFile out(result.results);
-    out.stream() << columns << "\n";
-    for (const auto& [index, offset] : rows) {
-      in.seekg(offset);
-      std::getline(in, line);
-      out.stream() << line << "\n";
-    }
-    out.commit();
-  }
-  fs::remove(partial_path, error);
+  mergePartial(partial_path, result.results, prepared.header, total);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -99,4 +99,46 @@ Result run(const Spec& spec, const Options& options);
 /// The header of results.csv for a spec (the base scenario gives the link and segment counts).
 std::string resultsHeader(const Spec& spec);
 
+// ---- The pieces of a sweep, for other drivers (the Python package's Dask sweep) --------------
+
+/// A spec with its base scenario read and checked (with `set`, run 0's values and each
+/// parameter's extremes), and the header of its results.
+struct Prepared {
+  Spec spec;
+  std::string scenario_text;
+  std::size_t links = 0;
+  std::size_t segments = 0;
+  std::string header;  // results.csv's first line, without '\n'
+};
+/// Throws flexarm::InputError naming the spec, the scenario and the key.
+Prepared prepare(const Spec& spec);
+
+/// Simulates run `index` and returns its results.csv line (with its '\n'). A refused scenario
+/// (a draw out of range) or a failed simulation is a row with complete = 0 and its message;
+/// nothing is thrown for either. Thread-safe: runs share nothing.
+std::string runRow(const Prepared& prepared, std::uint64_t index);
+
+/// The first line of the partial file of a shard: it ties the file to the spec, the scenario
+/// and the shard.
+std::string partialStamp(const Prepared& prepared, Shard shard);
+
+/// What an interrupted sweep left.
+struct Partial {
+  std::uint64_t resumed = 0;     // rows found and kept
+  std::uint64_t incomplete = 0;  // of those, with complete = 0
+  std::vector<std::uint64_t> pending;  // the indices of `range` still to run, ascending
+};
+/// Opens the partial file of a sweep (creating it with the stamp and header), keeps its whole
+/// rows of `range` and cuts a torn last line. Throws flexarm::InputError if it belongs to another
+/// sweep or cannot be written.
+Partial resumePartial(const std::filesystem::path& partial_path, const std::string& stamp,
+                      const std::string& header, std::size_t parameters, IndexRange range);
+
+/// Writes results_path (whole or not at all): the header, then the partial file's rows in index
+/// order, each index once (a row appended twice, by a task that ran twice, is kept once); checks
+/// that there are `total` of them; removes the partial file.
+void mergePartial(const std::filesystem::path& partial_path,
+                  const std::filesystem::path& results_path, const std::string& header,
+                  std::uint64_t total);
+
 }  // namespace flexarm::sweep

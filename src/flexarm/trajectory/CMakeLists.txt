@@ -2,9 +2,10 @@
 # nothing of the flexible arm; it takes the rigid link lengths as input.
 flexarm_add_concern(trajectory SOURCES
   bspline.cpp
-  joint_reference.cpp
+  path_inverse_kinematics.cpp
   kinematics.cpp
   path.cpp
   spec.cpp
   timing.cpp
-  trajectory.cpp)
+  trajectory.cpp
+  DEPENDS flexarm_common)

@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "flexarm/common/quadrature.hpp"
 #include "flexarm/trajectory/message.hpp"
 #include "flexarm/trajectory/path.hpp"
 
@@ -59,41 +60,10 @@ std::pair<PointList, KnotList> hodograph(int degree, const KnotList& knots,
   return {std::move(derivative_points), std::move(derivative_knots)};
 }
 
-// Gauss–Legendre nodes and weights on [−1, 1], found once by Newton's method on the Legendre
-// polynomial P_n (three-term recurrence), so no table of magic numbers is needed.
+// The Gauss–Legendre rule of the arc-length integrals (common/quadrature.hpp), made once.
 constexpr int kGaussOrder = 12;
-struct GaussRule {
-  std::array<double, kGaussOrder> nodes;
-  std::array<double, kGaussOrder> weights;
-};
-
-const GaussRule& gaussLegendre() {
-  static const GaussRule rule = [] {
-    GaussRule result{};
-    constexpr int n = kGaussOrder;
-    for (int i = 0; i < n; ++i) {
-      double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
-      double slope = 1.0;
-      for (int iteration = 0; iteration < 100; ++iteration) {
-        double previous = 1.0;
-        double current = x;
-        for (int k = 2; k <= n; ++k) {
-          const double next = ((2.0 * k - 1.0) * x * current - (k - 1.0) * previous) / k;
-          previous = current;
-          current = next;
-        }
-        slope = n * (x * current - previous) / (x * x - 1.0);
-        const double step = current / slope;
-        x -= step;
-        if (std::abs(step) < 1e-16) {
-          break;
-        }
-      }
-      result.nodes[i] = x;
-      result.weights[i] = 2.0 / ((1.0 - x * x) * slope * slope);
-    }
-    return result;
-  }();
+const QuadratureRule& gaussRule() {
+  static const QuadratureRule rule = gaussLegendre(kGaussOrder);
   return rule;
 }
 
@@ -227,7 +197,7 @@ BSplinePath::BSplinePath(BSplineCurve curve) : curve_(std::move(curve)) {
   // Look for a point where the curve stops or turns back (a cusp): at the quadrature nodes and
   // the ends of every sub-interval, the speed must stay well above zero and the direction must
   // not reverse between neighbours.
-  const GaussRule& rule = gaussLegendre();
+  const QuadratureRule& rule = gaussRule();
   const double minimum_speed = kStationarySpeedFraction * length_;
   Eigen::Vector2d previous_velocity = curve_.firstDerivative(0.0);
   // A degree-1 curve (a polyline) turns by any angle at its interior knots, which is no cusp:
@@ -250,7 +220,7 @@ BSplinePath::BSplinePath(BSplineCurve curve) : curve_(std::move(curve)) {
     const double half_width = 0.5 * (table_parameter_[j + 1] - table_parameter_[j]);
     // Nodes are ordered from +1 to −1; walk them left to right.
     for (int node = kGaussOrder - 1; node >= 0; --node) {
-      check(middle + half_width * rule.nodes[node], true);
+      check(middle + half_width * rule.nodes[static_cast<std::size_t>(node)], true);
     }
     // At a knot, firstDerivative gives the span to the right of it.
     const bool ends_at_knot = (j + 1) % kSubintervalsPerSpan == 0;
@@ -259,13 +229,13 @@ BSplinePath::BSplinePath(BSplineCurve curve) : curve_(std::move(curve)) {
 }
 
 double BSplinePath::integrateSpeed(double u_from, double u_to) const {
-  const GaussRule& rule = gaussLegendre();
+  const QuadratureRule& rule = gaussRule();
   const double middle = 0.5 * (u_from + u_to);
   const double half_width = 0.5 * (u_to - u_from);
   double sum = 0.0;
   for (int node = 0; node < kGaussOrder; ++node) {
     sum +=
-        rule.weights[node] * curve_.firstDerivative(middle + half_width * rule.nodes[node]).norm();
+        rule.weights[static_cast<std::size_t>(node)] * curve_.firstDerivative(middle + half_width * rule.nodes[static_cast<std::size_t>(node)]).norm();
   }
   return half_width * sum;
 }

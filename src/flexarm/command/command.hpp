@@ -1,6 +1,6 @@
 #pragma once
 // The hub-angle command the controller follows for a tip trajectory: the rigid arm's inverse
-// kinematics of the path (trajectory::JointReference), optionally shaped (paper section 2.2.1).
+// kinematics of the path (trajectory::PathInverseKinematics), optionally shaped (paper section 2.2.1).
 //
 // Shaping convolves the whole hub-angle command with the impulse sequence,
 //   theta_cmd(t) = theta_ref(t) + sum_i A_i (theta_ref(t - t_i) - theta_ref(t)),
@@ -18,13 +18,13 @@
 #include <optional>
 #include <vector>
 
-#include "flexarm/control/reference.hpp"
+#include "flexarm/control/joint_command.hpp"
 #include "flexarm/modal/modal.hpp"
 #include "flexarm/model/model.hpp"
 #include "flexarm/shaping/impulse_sequence.hpp"
 #include "flexarm/shaping/shaped_command.hpp"
 #include "flexarm/shaping/shapers.hpp"
-#include "flexarm/trajectory/joint_reference.hpp"
+#include "flexarm/trajectory/path_inverse_kinematics.hpp"
 
 namespace flexarm {
 
@@ -48,20 +48,20 @@ struct ModeSchedule {
 /// each configuration with the PD gains as joint impedance. Throws flexarm::InputError (with
 /// `key` as prefix) if a configuration has no oscillatory mode.
 ModeSchedule firstModeAlongReference(const Model& model,
-                                     const trajectory::JointReference& reference,
+                                     const trajectory::PathInverseKinematics& reference,
                                      const JointImpedance& impedance, double step,
                                      const std::string& key);
 
-class TrajectoryCommand final : public JointReference {
+class TrajectoryCommand final : public JointCommand {
  public:
   /// The unshaped command: theta_ref(t) itself.
-  explicit TrajectoryCommand(trajectory::JointReference reference);
+  explicit TrajectoryCommand(trajectory::PathInverseKinematics reference);
   /// Shaped with one fixed impulse sequence.
-  TrajectoryCommand(trajectory::JointReference reference, shaping::ImpulseSequence sequence);
+  TrajectoryCommand(trajectory::PathInverseKinematics reference, shaping::ImpulseSequence sequence);
   /// Shaped piece by piece between the trajectory's breakpoints, each piece with the shaper for
   /// the schedule's mean frequency over it; `spec` gives the type, tolerance, band and damping
   /// ratio (its frequency is ignored).
-  TrajectoryCommand(trajectory::JointReference reference, const shaping::ShaperSpec& spec,
+  TrajectoryCommand(trajectory::PathInverseKinematics reference, const shaping::ShaperSpec& spec,
                     ModeSchedule schedule);
 
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles, Eigen::Ref<Eigen::VectorXd> rates,
@@ -71,7 +71,7 @@ class TrajectoryCommand final : public JointReference {
                Eigen::Ref<Eigen::VectorXd> accelerations) const;
   [[nodiscard]] std::vector<double> discontinuities() const override;
 
-  [[nodiscard]] const trajectory::JointReference& unshaped() const { return reference_; }
+  [[nodiscard]] const trajectory::PathInverseKinematics& unshaped() const { return reference_; }
   /// When the command comes to rest: the trajectory's end plus the longest shaper length.
   [[nodiscard]] double settleTime() const;
   /// The sequence that shapes the start of the command (empty when unshaped).
@@ -87,7 +87,7 @@ class TrajectoryCommand final : public JointReference {
   };
   // Adds piece D's value, rate and acceleration at time s to the buffers (D rests outside it).
   void addPiece(const Piece& piece, double s, double weight) const;
-  trajectory::JointReference reference_;
+  trajectory::PathInverseKinematics reference_;
   std::optional<shaping::ImpulseSequence> fixed_;
   std::optional<ModeSchedule> schedule_;
   std::vector<Piece> pieces_;  // auto: the command's pieces, each with its own sequence

@@ -44,13 +44,13 @@ struct JointSample {
 /// exact derivatives of θ_ref; for more links the followed configuration drifts from the
 /// minimum-norm flow within the nullspace by O(sample_step), and so do θ̇ and θ̈ from the
 /// derivatives of θ_ref.
-class JointReference {
+class PathInverseKinematics {
  public:
   /// Samples the trajectory (ReachCheckOptions::sample_step and every segment end) and throws
   /// flexarm::InputError at the first sample that is out of reach, too close to a singular
   /// configuration or not reachable continuously, e.g. "FILE: trajectory.segments[1]: the tip at
   /// t = 1.234 s, (0.95, 0.1) m, is out of reach (the arm reaches 1 m)".
-  JointReference(Trajectory trajectory, RigidArmKinematics arm,
+  PathInverseKinematics(Trajectory trajectory, RigidArmKinematics arm,
                  const ReachCheckOptions& options = {});
 
   /// θ_ref, θ̇_ref and θ̈_ref at time t (s) into vectors of jointCount() entries. Before 0 and
@@ -92,7 +92,7 @@ class JointReference {
                        RigidArmKinematics::TwoLinkPose* pose = nullptr) const;
 };
 
-/// Throws flexarm::InputError if the arm cannot follow `trajectory` (see JointReference); returns
+/// Throws flexarm::InputError if the arm cannot follow `trajectory` (see PathInverseKinematics); returns
 /// quietly otherwise.
 void checkReachable(const Trajectory& trajectory, const RigidArmKinematics& arm,
                     const ReachCheckOptions& options = {});

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "flexarm/common/error.hpp"
-#include "flexarm/trajectory/joint_reference.hpp"
+#include "flexarm/trajectory/path_inverse_kinematics.hpp"
 
 namespace flexarm::trajectory {
 namespace {
@@ -60,7 +60,7 @@ std::string checkMessage(const TrajectorySpec& spec, const std::vector<double>& 
   return "";
 }
 
-void expectReferenceFollowsTrajectory(const JointReference& reference, double fd_tolerance) {
+void expectReferenceFollowsTrajectory(const PathInverseKinematics& reference, double fd_tolerance) {
   const Trajectory& trajectory = reference.trajectory();
   const RigidArmKinematics& arm = reference.arm();
   const double h = 1e-6;
@@ -92,9 +92,9 @@ void expectReferenceFollowsTrajectory(const JointReference& reference, double fd
   }
 }
 
-TEST(JointReference, PaperTrajectoryOnTwoLinks) {
+TEST(PathInverseKinematics, PaperTrajectoryOnTwoLinks) {
   for (const Elbow elbow : {Elbow::up, Elbow::down}) {
-    const JointReference reference(Trajectory(paperTrajectory(elbow)),
+    const PathInverseKinematics reference(Trajectory(paperTrajectory(elbow)),
                                    RigidArmKinematics({0.5, 0.5}));
     expectReferenceFollowsTrajectory(reference, 1e-8);
     // The arm starts at the inverse kinematics of (0.9, 0) on the branch asked for …
@@ -115,10 +115,10 @@ TEST(JointReference, PaperTrajectoryOnTwoLinks) {
   }
 }
 
-TEST(JointReference, ThetaOneIsContinuousAllRoundTheBase) {
+TEST(PathInverseKinematics, ThetaOneIsContinuousAllRoundTheBase) {
   // A full circle about the base crosses atan2's branch cut on the −x axis.
   const TrajectorySpec spec{{0.6, 0.0}, Elbow::up, {arcSegment({0.0, 0.0}, 360.0, 4.0)}};
-  const JointReference reference{Trajectory(spec), RigidArmKinematics({0.5, 0.5})};
+  const PathInverseKinematics reference{Trajectory(spec), RigidArmKinematics({0.5, 0.5})};
   double previous = reference.at(0.0).theta(0);
   for (int j = 1; j <= 4000; ++j) {
     const double current = reference.at(4.0 * j / 4000.0 - 3.7e-4).theta(0);
@@ -128,16 +128,16 @@ TEST(JointReference, ThetaOneIsContinuousAllRoundTheBase) {
   EXPECT_NEAR(reference.at(4.0).theta(0) - reference.at(0.0).theta(0), 2 * kPi, 1e-12);
 }
 
-TEST(JointReference, ThreeLinksFollowContinuously) {
+TEST(PathInverseKinematics, ThreeLinksFollowContinuously) {
   const TrajectorySpec spec{
       {0.6, 0.1}, Elbow::up, {lineSegment({0.3, 0.5}, 1.0), arcSegment({0.2, 0.3}, -150.0, 1.5)}};
-  const JointReference reference{Trajectory(spec), RigidArmKinematics({0.4, 0.3, 0.2})};
+  const PathInverseKinematics reference{Trajectory(spec), RigidArmKinematics({0.4, 0.3, 0.2})};
   // The minimum-norm rates and their derivative match the derivatives of the followed
   // configuration to O(sample step), 1 ms here.
   expectReferenceFollowsTrajectory(reference, 1e-3);
   ReachCheckOptions fine;
   fine.sample_step = 1e-4;
-  const JointReference finer{Trajectory(spec), RigidArmKinematics({0.4, 0.3, 0.2}), fine};
+  const PathInverseKinematics finer{Trajectory(spec), RigidArmKinematics({0.4, 0.3, 0.2}), fine};
   expectReferenceFollowsTrajectory(finer, 1e-4);
   Eigen::VectorXd previous = reference.at(0.0).theta;
   for (int j = 1; j <= 2500; ++j) {
@@ -147,9 +147,9 @@ TEST(JointReference, ThreeLinksFollowContinuously) {
   }
 }
 
-TEST(JointReference, SingleLinkOnItsCircle) {
+TEST(PathInverseKinematics, SingleLinkOnItsCircle) {
   const TrajectorySpec spec{{0.0, -0.5}, Elbow::up, {arcSegment({0.0, 0.0}, 270.0, 2.0)}};
-  const JointReference reference{Trajectory(spec), RigidArmKinematics({0.5})};
+  const PathInverseKinematics reference{Trajectory(spec), RigidArmKinematics({0.5})};
   const JointSample middle = reference.at(1.0);
   EXPECT_NEAR(middle.theta(0), -kPi / 2 + 3 * kPi / 4, 1e-12);
   // Bang-bang: peak tangential speed 2 L / T over the radius.
@@ -159,7 +159,7 @@ TEST(JointReference, SingleLinkOnItsCircle) {
   EXPECT_NE(message.find("out of reach"), std::string::npos) << message;
 }
 
-TEST(JointReference, ReportsThePointOutOfReachWithItsTime) {
+TEST(PathInverseKinematics, ReportsThePointOutOfReachWithItsTime) {
   // Straight out from (0.9, 0) to (1.5, 0) in 0.2 s: |p| passes 1 m when the bang-bang law has
   // covered 0.1 m of 0.6 m, at τ = √(1/12).
   const TrajectorySpec spec{{0.9, 0.0},
@@ -178,7 +178,7 @@ TEST(JointReference, ReportsThePointOutOfReachWithItsTime) {
   EXPECT_LT((point - Trajectory(spec).at(t).position).norm(), 1e-5);
 }
 
-TEST(JointReference, ReportsThePointInsideTheInnerDisc) {
+TEST(PathInverseKinematics, ReportsThePointInsideTheInnerDisc) {
   const TrajectorySpec spec{{0.6, 0.0}, Elbow::up, {lineSegment({0.1, 0.0}, 1.0)}};
   const std::string message = checkMessage(spec, {0.6, 0.3});
   EXPECT_NE(message.find("trajectory.segments[0]: the tip at t = "), std::string::npos);
@@ -186,7 +186,7 @@ TEST(JointReference, ReportsThePointInsideTheInnerDisc) {
   EXPECT_LT(reportedPoint(message).norm(), 0.3);
 }
 
-TEST(JointReference, ReportsAPathThroughTheFoldedSingularity) {
+TEST(PathInverseKinematics, ReportsAPathThroughTheFoldedSingularity) {
   // Through the base with two equal links: the arm must fold back on itself (θ2 = ±π).
   const TrajectorySpec spec{{0.3, 0.0}, Elbow::up, {lineSegment({-0.3, 0.0}, 1.0)}};
   const std::string message = checkMessage(spec, {0.5, 0.5});
@@ -206,7 +206,7 @@ TEST(JointReference, ReportsAPathThroughTheFoldedSingularity) {
   EXPECT_LE(t, 0.5);
 }
 
-TEST(JointReference, ReportsAPathThatStretchesTheArm) {
+TEST(PathInverseKinematics, ReportsAPathThatStretchesTheArm) {
   const TrajectorySpec spec{{0.9, 0.0}, Elbow::up, {lineSegment({1.0, 0.0}, 1.0)}};
   const std::string message = checkMessage(spec, {0.5, 0.5});
   EXPECT_NE(message.find("trajectory.segments[0]"), std::string::npos);
@@ -214,7 +214,7 @@ TEST(JointReference, ReportsAPathThatStretchesTheArm) {
   EXPECT_GT(reportedTime(message), 0.9);
 }
 
-TEST(JointReference, TheKeyPathPrefixReachesTheMessage) {
+TEST(PathInverseKinematics, TheKeyPathPrefixReachesTheMessage) {
   const TrajectorySpec spec{{0.9, 0.0}, Elbow::up, {lineSegment({1.5, 0.0}, 1.0)}};
   try {
     checkReachable(Trajectory(spec, "scene.yaml: trajectory"), RigidArmKinematics({0.5, 0.5}));

@@ -1,4 +1,4 @@
-#include "flexarm/model/quadrature.hpp"
+#include "flexarm/common/quadrature.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "flexarm/reference/command.hpp"
+#include "flexarm/command/command.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -58,7 +58,7 @@ double ModeSchedule::meanDamping() const {
 }
 
 ModeSchedule firstModeAlongReference(const Model& model,
-                                     const trajectory::JointReference& reference,
+                                     const trajectory::PathInverseKinematics& reference,
                                      const JointImpedance& impedance, double step,
                                      const std::string& key) {
   ModeSchedule schedule;
@@ -83,7 +83,7 @@ ModeSchedule firstModeAlongReference(const Model& model,
   return schedule;
 }
 
-TrajectoryCommand::TrajectoryCommand(trajectory::JointReference reference)
+TrajectoryCommand::TrajectoryCommand(trajectory::PathInverseKinematics reference)
     : reference_(std::move(reference)) {
   const auto joints = static_cast<Eigen::Index>(reference_.jointCount());
   angles_ = Eigen::VectorXd::Zero(joints);
@@ -99,13 +99,13 @@ TrajectoryCommand::TrajectoryCommand(trajectory::JointReference reference)
   sum_accelerations_ = angles_;
 }
 
-TrajectoryCommand::TrajectoryCommand(trajectory::JointReference reference,
+TrajectoryCommand::TrajectoryCommand(trajectory::PathInverseKinematics reference,
                                      shaping::ImpulseSequence sequence)
     : TrajectoryCommand(std::move(reference)) {
   fixed_ = std::move(sequence);
 }
 
-TrajectoryCommand::TrajectoryCommand(trajectory::JointReference reference,
+TrajectoryCommand::TrajectoryCommand(trajectory::PathInverseKinematics reference,
                                      const shaping::ShaperSpec& spec, ModeSchedule schedule)
     : TrajectoryCommand(std::move(reference)) {
   schedule_ = std::move(schedule);

@@ -1,4 +1,4 @@
-#include "flexarm/trajectory/joint_reference.hpp"
+#include "flexarm/trajectory/path_inverse_kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +40,7 @@ std::vector<double> sampleTimesOf(const Trajectory& trajectory, double step) {
 
 }  // namespace
 
-JointReference::JointReference(Trajectory trajectory, RigidArmKinematics arm,
+PathInverseKinematics::PathInverseKinematics(Trajectory trajectory, RigidArmKinematics arm,
                                const ReachCheckOptions& options)
     : trajectory_(std::move(trajectory)), arm_(std::move(arm)) {
   if (!(options.sample_step > 0.0)) {
@@ -124,7 +124,7 @@ JointReference::JointReference(Trajectory trajectory, RigidArmKinematics arm,
   }
 }
 
-bool JointReference::configurationAt(const Eigen::Vector2d& tip, std::size_t sample_index,
+bool PathInverseKinematics::configurationAt(const Eigen::Vector2d& tip, std::size_t sample_index,
                                      Eigen::Ref<Eigen::VectorXd> theta,
                                      RigidArmKinematics::TwoLinkPose* pose) const {
   const auto column = static_cast<Eigen::Index>(sample_index);
@@ -154,7 +154,7 @@ bool JointReference::configurationAt(const Eigen::Vector2d& tip, std::size_t sam
   return false;
 }
 
-void JointReference::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta,
+void PathInverseKinematics::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta,
                               Eigen::Ref<Eigen::VectorXd> theta_rate,
                               Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
   const TipSample tip = trajectory_.at(t);
@@ -173,7 +173,7 @@ void JointReference::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta,
   arm_.minimumNormMotion(theta, tip.velocity, tip.acceleration, theta_rate, theta_acceleration);
 }
 
-JointSample JointReference::at(double t) const {
+JointSample PathInverseKinematics::at(double t) const {
   const auto joints = static_cast<Eigen::Index>(jointCount());
   JointSample sample{Eigen::VectorXd(joints), Eigen::VectorXd(joints), Eigen::VectorXd(joints)};
   evaluate(t, sample.theta, sample.theta_rate, sample.theta_acceleration);
@@ -182,7 +182,7 @@ JointSample JointReference::at(double t) const {
 
 void checkReachable(const Trajectory& trajectory, const RigidArmKinematics& arm,
                     const ReachCheckOptions& options) {
-  const JointReference reference(trajectory, arm, options);
+  const PathInverseKinematics reference(trajectory, arm, options);
 }
 
 }  // namespace flexarm::trajectory

@@ -6,9 +6,9 @@
 
 namespace flexarm {
 
-class JointReference {
+class JointCommand {
  public:
-  virtual ~JointReference() = default;
+  virtual ~JointCommand() = default;
   /// Commanded hub angles, rates and accelerations (each of size N) at time t.
   virtual void evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
                         Eigen::Ref<Eigen::VectorXd> rates,
@@ -18,9 +18,9 @@ class JointReference {
 };
 
 /// Holds fixed angles (rates and accelerations zero).
-class ConstantReference final : public JointReference {
+class HoldCommand final : public JointCommand {
  public:
-  explicit ConstantReference(Eigen::VectorXd angles) : angles_(std::move(angles)) {}
+  explicit HoldCommand(Eigen::VectorXd angles) : angles_(std::move(angles)) {}
   void evaluate(double /*t*/, Eigen::Ref<Eigen::VectorXd> angles, Eigen::Ref<Eigen::VectorXd> rates,
                 Eigen::Ref<Eigen::VectorXd> accelerations) const override {
     angles = angles_;

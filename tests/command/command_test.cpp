@@ -5,13 +5,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "flexarm/reference/command.hpp"
+#include "flexarm/command/command.hpp"
 #include "support/test_arms.hpp"
 
 namespace flexarm {
 namespace {
 
-trajectory::JointReference paperReference() {
+trajectory::PathInverseKinematics paperReference() {
   trajectory::TrajectorySpec spec;
   spec.start = {0.9, 0.0};
   trajectory::SegmentSpec arc;
@@ -24,7 +24,7 @@ trajectory::JointReference paperReference() {
   line.to = {0.9, 0.0};
   line.duration = 1.0;
   spec.segments = {arc, line};
-  return trajectory::JointReference(trajectory::Trajectory(spec),
+  return trajectory::PathInverseKinematics(trajectory::Trajectory(spec),
                                     trajectory::RigidArmKinematics({0.5, 0.5}));
 }
 
@@ -32,7 +32,7 @@ struct Sample {
   Eigen::VectorXd angles = Eigen::VectorXd::Zero(2), rates = Eigen::VectorXd::Zero(2),
                   accelerations = Eigen::VectorXd::Zero(2);
 };
-Sample at(const JointReference& command, double t) {
+Sample at(const JointCommand& command, double t) {
   Sample s;
   command.evaluate(t, s.angles, s.rates, s.accelerations);
   return s;
@@ -41,7 +41,7 @@ Sample at(const JointReference& command, double t) {
 TEST(TrajectoryCommand, FixedShaperIsTheConvolutionOfTheCommand) {
   const shaping::ImpulseSequence zvdd = shaping::designShaper("zvdd", 1.8, 0.02);
   const TrajectoryCommand shaped(paperReference(), zvdd);
-  const trajectory::JointReference unshaped = paperReference();
+  const trajectory::PathInverseKinematics unshaped = paperReference();
   for (double t : {0.05, 0.4, 1.0, 1.7, 2.2, 2.9, 3.1, 3.5}) {
     Eigen::VectorXd expected = Eigen::VectorXd::Zero(2);
     for (std::size_t i = 0; i < zvdd.amplitudes.size(); ++i) {
@@ -52,7 +52,7 @@ TEST(TrajectoryCommand, FixedShaperIsTheConvolutionOfTheCommand) {
 }
 
 TEST(TrajectoryCommand, ShapedCommandEndsExactlyWhereTheUnshapedOneEnds) {
-  const trajectory::JointReference unshaped = paperReference();
+  const trajectory::PathInverseKinematics unshaped = paperReference();
   const TrajectoryCommand fixed(paperReference(), shaping::designShaper("zvdd", 1.8, 0.02));
   ModeSchedule schedule;
   schedule.times = {0.0, 1.0, 2.0, 3.0};

@@ -1,5 +1,6 @@
 #pragma once
-// Gauss–Legendre quadrature, used once per model to compute the modal integrals of each link.
+// Gauss–Legendre quadrature: the modal integrals of each link (model) and the arc length of a
+// B-spline (trajectory) use the same rule.
 
 #include <vector>
 

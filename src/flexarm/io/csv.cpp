@@ -1,0 +1,46 @@
+#include "flexarm/io/csv.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace flexarm::io {
+namespace {
+// Lines formatted before the text goes to the stream (keeps the buffer small and the writes few).
+constexpr std::size_t kRowsPerWrite = 256;
+}  // namespace
+
+void appendNumber(std::string& text, double value) {
+  if (std::isnan(value)) {
+    return;
+  }
+  char buffer[32];  // the longest shortest form, "-2.2250738585072014e-308", has 24
+  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  text.append(buffer, result.ptr);
+}
+
+void writeCsv(std::ostream& out, const std::vector<std::string>& header, const double* values,
+              std::size_t rows) {
+  std::string text;
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    text += (k == 0 ? "" : ",") + header[k];
+  }
+  text += '\n';
+  const std::size_t columns = header.size();
+  for (std::size_t row = 0; row < rows; ++row) {
+    const double* line = values + row * columns;
+    for (std::size_t k = 0; k < columns; ++k) {
+      if (k > 0) {
+        text += ',';
+      }
+      appendNumber(text, line[k]);
+    }
+    text += '\n';
+    if ((row + 1) % kRowsPerWrite == 0) {
+      out.write(text.data(), static_cast<std::streamsize>(text.size()));
+      text.clear();
+    }
+  }
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+}
+
+}  // namespace flexarm::io

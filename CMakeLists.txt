@@ -113,7 +113,11 @@ include(CMakePackageConfigHelpers)
 install(TARGETS flexarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS flexarm_shared EXPORT flexarmTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY src/flexarm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+# The public headers; the two that expose a third-party library's types are the library's own
+# business (yaml-cpp's in the scenario reader, SUNDIALS' in the simulator), not the API.
+install(DIRECTORY src/flexarm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
+        PATTERN "cli" EXCLUDE PATTERN "yaml_reader.hpp" EXCLUDE
+        PATTERN "sundials_operations.hpp" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/include/flexarm/common/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flexarm/common)
 install(DIRECTORY scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/flexarm)

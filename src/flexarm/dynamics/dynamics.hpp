@@ -13,7 +13,7 @@
 // evaluation is O(N) (the mass matrix O(N^2), as it has N^2 blocks). Every function writes its
 // results into the workspace and allocates nothing.
 //
-// Conventions (shared/interface.md): q = [theta_1, d_11 .. d_1m, theta_2, ...]; theta_1 from the x
+// Conventions (docs/interface.md): q = [theta_1, d_11 .. d_1m, theta_2, ...]; theta_1 from the x
 // axis, theta_i from the tangent of link i-1 at its tip; gravity along -y.
 
 #include <Eigen/Core>

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# flexarm installed as a user would install it, and used with the build tree moved away:
+#   cmake --install build/release --prefix P, then, with build/release renamed,
+#   - examples/cpp built against P with find_package(flexarm) and run,
+#   - P/bin/flexarm --version and P/bin/flexarm reproduce (every study, report.html),
+#   - import flexarm from P with Debian's python3, and examples/python run,
+#   - no installed file names the source or the build tree.
+# Usage: tests/install/test_install.sh [BUILD_DIR]   (default build/release)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=$(cd "${1:-$root/build/release}" && pwd)
+work=$(mktemp -d /tmp/flexarm-install-test.XXXXXX)
+prefix=$work/prefix
+moved=$build.moved-by-install-test
+
+restore() {
+  if [[ -d $moved ]]; then
+    mv "$moved" "$build"
+  fi
+  rm -rf "$work"
+}
+trap restore EXIT
+
+fail() {
+  echo "test_install: FAILED: $*" >&2
+  exit 1
+}
+
+echo "test_install: installing into $prefix"
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+[[ -x $prefix/bin/flexarm ]] || fail "no $prefix/bin/flexarm"
+[[ -f $prefix/include/flexarm/flexarm.hpp ]] || fail "no public header"
+[[ -f $prefix/lib/cmake/flexarm/flexarmConfig.cmake ]] || fail "no CMake package"
+[[ -f $prefix/share/flexarm/scenarios/studies/2_semicircle.yaml ]] || fail "no study manifests"
+[[ -f $prefix/lib/python3/dist-packages/flexarm/__init__.py ]] || fail "no Python package"
+if grep -rIl -e "$root" -e "$build" "$prefix" > "$work/leaks.txt" ||
+   grep -rl -e "$root/src" -e "$build" "$prefix/bin" "$prefix/lib" >> "$work/leaks.txt"; then
+  fail "installed files name the source or build tree: $(sort -u "$work/leaks.txt" | tr '\n' ' ')"
+fi
+
+mv "$build" "$moved"
+cd "$work"
+
+echo "test_install: building examples/cpp against the prefix"
+cmake -S "$root/examples/cpp" -B "$work/example" -DCMAKE_PREFIX_PATH="$prefix" \
+  > "$work/example-configure.log"
+cmake --build "$work/example" > "$work/example-build.log"
+"$work/example/arm_example" "$prefix/share/flexarm/scenarios/semicircle_flexible.yaml" \
+  > "$work/example.out"
+grep -q "run: complete, 5001 rows" "$work/example.out" || fail "arm_example: $(cat "$work/example.out")"
+
+echo "test_install: flexarm --version and reproduce from the prefix"
+version=$("$prefix/bin/flexarm" --version)
+[[ $version == "flexarm "* ]] || fail "--version printed '$version'"
+"$prefix/bin/flexarm" reproduce -o "$work/reproduce" > "$work/reproduce.log" 2>&1 ||
+  fail "reproduce: $(tail -5 "$work/reproduce.log")"
+grep -q "figures and report in" "$work/reproduce.log" || fail "no report.html: $(tail -3 "$work/reproduce.log")"
+[[ -s $work/reproduce/report.html && -s $work/reproduce/report.md ]] || fail "no report"
+/usr/bin/python3 - "$work/reproduce/report.html" <<'PYTHON' || fail "report.html does not embed its figures"
+import re, sys
+page = open(sys.argv[1], encoding="utf-8").read()
+images = re.findall(r'<img [^>]*src="([^"]+)"', page)
+assert len(images) >= 10, len(images)
+assert all(src.startswith("data:image/") for src in images), [s[:40] for s in images]
+PYTHON
+
+echo "test_install: the Python package from the prefix"
+export PYTHONPATH=$prefix/lib/python3/dist-packages
+/usr/bin/python3 -c "import flexarm, sys; assert flexarm.__file__.startswith(sys.argv[1]), flexarm.__file__" \
+  "$prefix" || fail "import flexarm"
+/usr/bin/python3 "$root/examples/python/payload_study.py" > "$work/payload_study.out"
+[[ $(grep -c "peak deflection" "$work/payload_study.out") == 6 ]] ||
+  fail "payload_study.py: $(cat "$work/payload_study.out")"
+echo "test_install: ok ($version)"

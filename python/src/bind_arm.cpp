@@ -254,11 +254,11 @@ Result simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
   description.source = "simulate";
   description.model = &model;
   description.settings = settings;
-  StateHistory history(model, outputRowCount(settings));
+  RunRecorder recorder(description, RowStorage::kKeep);
   py::gil_scoped_release release;
   const auto start = std::chrono::steady_clock::now();
-  const SimulationOutcome outcome = simulate(model, *controller, q, v, settings, history);
-  Result result = deriveResult(description, history, outcome);
+  const SimulationOutcome outcome = simulate(model, *controller, q, v, settings, recorder);
+  Result result = recorder.finish(outcome);
   result.summary.compute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

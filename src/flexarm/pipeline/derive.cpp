@@ -1,89 +1,134 @@
 #include "flexarm/pipeline/derive.hpp"
 
-#include <optional>
+#include <algorithm>
+#include <cmath>
 
 #include "flexarm/dynamics/dynamics.hpp"
 
 namespace flexarm {
-Result deriveResult(const RunDescription& run, StateHistory& history,
-                    const SimulationOutcome& outcome) {
-  history.finish();
+
+RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
+    : run_(run), keep_rows_(storage == RowStorage::kKeep), workspace_(*run.model) {
   const Model& model = *run.model;
   const int links = model.linkCount();
-  const long rows = history.rows();
-  Result result;
-  result.source = run.source;
-  result.joint_indices = model.jointIndices();
-  result.coordinate_names = model.coordinateNames();
-  result.t = std::move(history.t);
-  result.q = std::move(history.q);
-  result.v = std::move(history.v);
-  result.torques = std::move(history.torques);
-  result.tip.resize(rows, 2);
-  result.tip_deflection.resize(rows, links);
-
-  const JointCommand* command = run.command;
-  const trajectory::Trajectory* path = run.path;
-  std::optional<TrackingMetrics> metrics;
-  if (command != nullptr) {
-    result.theta_ref.resize(rows, links);
+  deflections_ = Eigen::VectorXd::Zero(links);
+  angles_ = Eigen::VectorXd::Zero(links);
+  rates_ = Eigen::VectorXd::Zero(links);
+  accelerations_ = Eigen::VectorXd::Zero(links);
+  if (run.path != nullptr) {
+    metrics_.emplace(*run.path, run.settle_time, links);
   }
-  if (path != nullptr) {
-    result.tip_ref.resize(rows, 2);
-    metrics.emplace(*path, run.settle_time, links);
-  }
-
-  Summary& summary = result.summary;
+  result_.source = run.source;
+  result_.joint_indices = model.jointIndices();
+  result_.coordinate_names = model.coordinateNames();
+  Summary& summary = result_.summary;
   summary.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);
   summary.max_abs_torque = Eigen::VectorXd::Zero(links);
   summary.final_theta = Eigen::VectorXd::Zero(links);
-  Workspace workspace(model);
-  Eigen::VectorXd q(model.coordinateCount()), deflections(links);
-  Eigen::VectorXd angles(links), rates(links), accelerations(links);
-  for (long k = 0; k < rows; ++k) {
-    q = result.q.row(k).transpose();
-    tipDeflections(model, q, deflections);
-    const Eigen::Vector2d tip = tipPosition(model, workspace, q);
-    result.tip_deflection.row(k) = deflections.transpose();
-    result.tip.row(k) = tip.transpose();
-    summary.max_abs_tip_deflection = summary.max_abs_tip_deflection.cwiseMax(deflections.cwiseAbs());
-    for (int i = 0; i < links; ++i) {
-      summary.max_abs_torque(i) = std::max(summary.max_abs_torque(i), std::abs(result.torques(k, i)));
-      summary.final_theta(i) = q(result.joint_indices[static_cast<std::size_t>(i)]);
+  if (keep_rows_) {
+    // Sized once for the rows the settings ask for; a run stopped early is cut in finish().
+    const long rows = outputRowCount(run.settings);
+    const int n = model.coordinateCount();
+    result_.t.resize(rows);
+    result_.q.resize(rows, n);
+    result_.v.resize(rows, n);
+    result_.torques.resize(rows, links);
+    result_.tip.resize(rows, 2);
+    result_.tip_deflection.resize(rows, links);
+    if (run.command != nullptr) {
+      result_.theta_ref.resize(rows, links);
     }
-    summary.final_tip = tip;
-    const double t = result.t(k);
-    if (command != nullptr) {
-      command->evaluate(t, angles, rates, accelerations);
-      result.theta_ref.row(k) = angles.transpose();
-    }
-    if (path != nullptr) {
-      const Eigen::Vector2d desired = path->at(t).position;
-      result.tip_ref.row(k) = desired.transpose();
-      metrics->add(t, tip, deflections, desired);
+    if (run.path != nullptr) {
+      result_.tip_ref.resize(rows, 2);
     }
   }
+}
 
+void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                         const Eigen::VectorXd& torques) {
+  const Model& model = *run_.model;
+  tipDeflections(model, q, deflections_);
+  const Eigen::Vector2d tip = tipPosition(model, workspace_, q);
+  Summary& summary = result_.summary;
+  summary.max_abs_tip_deflection = summary.max_abs_tip_deflection.cwiseMax(deflections_.cwiseAbs());
+  for (int i = 0; i < model.linkCount(); ++i) {
+    summary.max_abs_torque(i) = std::max(summary.max_abs_torque(i), std::abs(torques(i)));
+    summary.final_theta(i) = q(result_.joint_indices[static_cast<std::size_t>(i)]);
+  }
+  summary.final_tip = tip;
+  if (run_.command != nullptr && keep_rows_) {
+    run_.command->evaluate(t, angles_, rates_, accelerations_);
+  }
+  Eigen::Vector2d desired = tip;
+  if (run_.path != nullptr) {
+    desired = run_.path->at(t).position;
+    metrics_->add(t, tip, deflections_, desired);
+  }
+  if (keep_rows_) {
+    storeRow(t, q, v, torques, tip, desired);
+  }
+  ++rows_;
+}
+
+void RunRecorder::storeRow(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                           const Eigen::VectorXd& torques, const Eigen::Vector2d& tip,
+                           const Eigen::Vector2d& desired) {
+  if (rows_ == result_.t.size()) {
+    // More rows than the settings said (never, for the simulator): grow by half.
+    const Eigen::Index capacity = std::max<Eigen::Index>(16, 3 * result_.t.size() / 2);
+    result_.t.conservativeResize(capacity);
+    for (Result::Rows* rows : {&result_.q, &result_.v, &result_.torques, &result_.tip,
+                               &result_.tip_deflection, &result_.theta_ref, &result_.tip_ref}) {
+      if (rows->cols() > 0) {
+        rows->conservativeResize(capacity, Eigen::NoChange);
+      }
+    }
+  }
+  result_.t(rows_) = t;
+  result_.q.row(rows_) = q.transpose();
+  result_.v.row(rows_) = v.transpose();
+  result_.torques.row(rows_) = torques.transpose();
+  result_.tip.row(rows_) = tip.transpose();
+  result_.tip_deflection.row(rows_) = deflections_.transpose();
+  if (run_.command != nullptr) {
+    result_.theta_ref.row(rows_) = angles_.transpose();
+  }
+  if (run_.path != nullptr) {
+    result_.tip_ref.row(rows_) = desired.transpose();
+  }
+}
+
+Result RunRecorder::finish(const SimulationOutcome& outcome) {
+  if (keep_rows_) {
+    result_.t.conservativeResize(rows_);
+    for (Result::Rows* rows : {&result_.q, &result_.v, &result_.torques, &result_.tip,
+                               &result_.tip_deflection, &result_.theta_ref, &result_.tip_ref}) {
+      if (rows->cols() > 0) {
+        rows->conservativeResize(rows_, Eigen::NoChange);
+      }
+    }
+  }
+  Summary& summary = result_.summary;
   summary.complete = outcome.complete;
   summary.time_reached = outcome.time_reached;
   summary.message = outcome.message;
   summary.rows = outcome.rows;
-  summary.method = run.settings.method;
-  summary.rtol = run.settings.rtol;
-  summary.atol = run.settings.atol;
+  summary.method = run_.settings.method;
+  summary.rtol = run_.settings.rtol;
+  summary.atol = run_.settings.atol;
   summary.steps = outcome.steps;
   summary.rhs_evaluations = outcome.rhs_evaluations;
   summary.jacobian_evaluations = outcome.jacobian_evaluations;
-  if (path != nullptr) {
+  if (run_.path != nullptr) {
     summary.has_trajectory = true;
-    summary.trajectory_duration = path->duration();
-    summary.settle_time = run.settle_time;
-    summary.segment_types = run.segment_types;
-    summary.tracking = metrics->segments();
-    summary.residual = metrics->residual();
-    summary.shaper = run.shaper;
+    summary.trajectory_duration = run_.path->duration();
+    summary.settle_time = run_.settle_time;
+    summary.segment_types = run_.segment_types;
+    summary.tracking = metrics_->segments();
+    summary.residual = metrics_->residual();
+    summary.shaper = run_.shaper;
   }
-  return result;
+  return std::move(result_);
 }
 
 }  // namespace flexarm

@@ -1,14 +1,19 @@
 #pragma once
-// The stage after the simulation: one pass over its rows computes what is derived from the state
-// (tip deflections, the tip, the command and the desired tip) and the figures of merit (peaks,
-// tracking errors, residual vibration), and makes the Result.
+// The stage after the integrator: for each row the simulator produces, what is derived from the
+// state (tip deflections, the tip, the command and the desired tip) and the figures of merit
+// (peaks, tracking errors, residual vibration), in one pass, as the rows arrive. It keeps the rows
+// for a Result (flexarm run, Python) or only the figures (a sweep's runs).
 
+#include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "flexarm/control/joint_command.hpp"
+#include "flexarm/dynamics/workspace.hpp"
 #include "flexarm/model/model.hpp"
 #include "flexarm/pipeline/result.hpp"
+#include "flexarm/pipeline/tracking_metrics.hpp"
 #include "flexarm/simulate/simulator.hpp"
 #include "flexarm/trajectory/trajectory.hpp"
 
@@ -28,8 +33,31 @@ struct RunDescription {
   std::vector<std::string> segment_types;  // per segment of the path
 };
 
-/// The Result of a finished simulation (its rows in `history`, which is emptied).
-Result deriveResult(const RunDescription& run, StateHistory& history,
-                    const SimulationOutcome& outcome);
+/// Whether a Result keeps its rows or only its figures.
+enum class RowStorage { kKeep, kFiguresOnly };
+
+/// The sink the simulator writes into. Each row is completed and its figures gathered as it is
+/// recorded; finish() makes the Result. The model, command and path the description points to
+/// must outlive the recorder.
+class RunRecorder final : public SampleSink {
+ public:
+  RunRecorder(const RunDescription& run, RowStorage storage);
+  void record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+              const Eigen::VectorXd& torques) override;
+  /// The Result, with the simulation's outcome; the recorder is spent.
+  Result finish(const SimulationOutcome& outcome);
+
+ private:
+  void storeRow(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                const Eigen::VectorXd& torques, const Eigen::Vector2d& tip,
+                const Eigen::Vector2d& desired);
+  RunDescription run_;
+  const bool keep_rows_;
+  Workspace workspace_;
+  Eigen::VectorXd deflections_, angles_, rates_, accelerations_;
+  std::optional<TrackingMetrics> metrics_;
+  long rows_ = 0;
+  Result result_;
+};
 
 }  // namespace flexarm

@@ -1,7 +1,7 @@
 #pragma once
 // The first stage of a run: from a scenario to the pieces the simulation needs, each built once.
 //   scenario -> model, initial state -> command (the path's inverse kinematics, shaped) ->
-//   controller -> (simulate, then pipeline/derive.hpp)
+//   controller -> (simulate into pipeline/derive.hpp's RunRecorder)
 
 #include <Eigen/Core>
 #include <memory>
@@ -40,7 +40,7 @@ class RunPlan {
   ShaperFigures shaper;
   std::vector<std::string> segment_types;  // per trajectory segment ("arc", "line", ...)
 
-  /// What deriveResult needs to know of this run.
+  /// What the RunRecorder needs to know of this run.
   [[nodiscard]] RunDescription description() const;
 };
 

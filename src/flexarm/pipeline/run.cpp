@@ -12,13 +12,13 @@
 
 namespace flexarm {
 
-Result runScenario(const Scenario& scenario) {
+Result runScenario(const Scenario& scenario, RowStorage storage) {
   const auto start = std::chrono::steady_clock::now();
   const RunPlan plan(scenario);
-  StateHistory history(plan.model, outputRowCount(plan.settings));
+  RunRecorder recorder(plan.description(), storage);
   const SimulationOutcome outcome =
-      simulate(plan.model, *plan.controller, plan.q0, plan.v0, plan.settings, history);
-  Result result = deriveResult(plan.description(), history, outcome);
+      simulate(plan.model, *plan.controller, plan.q0, plan.v0, plan.settings, recorder);
+  Result result = recorder.finish(outcome);
   result.summary.compute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

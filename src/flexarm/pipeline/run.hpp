@@ -1,7 +1,7 @@
 #pragma once
 // One run from top to bottom, data flowing one way:
-//   scenario -> RunPlan (model, command, controller) -> simulate (rows into a StateHistory) ->
-//   deriveResult (derived rows and figures of merit, one pass) -> Result -> writers.
+//   scenario -> RunPlan (model, command, controller) -> simulate, its rows into a RunRecorder
+//   (derived rows and figures of merit, in one pass as they come) -> Result -> writers.
 // `flexarm run`, `flexarm reproduce`, sweeps and the Python package all go through here.
 
 #include <filesystem>
@@ -10,14 +10,16 @@
 #include <vector>
 
 #include "flexarm/io/scenario.hpp"
+#include "flexarm/pipeline/derive.hpp"
 #include "flexarm/pipeline/result.hpp"
 
 namespace flexarm {
 
-/// Simulates a scenario in memory: its rows and figures. Bad input throws flexarm::InputError
-/// before anything is simulated; a run that diverges or whose integrator fails returns with
+/// Simulates a scenario in memory: its rows and figures (only the figures with
+/// RowStorage::kFiguresOnly, as a sweep needs). Bad input throws flexarm::InputError before
+/// anything is simulated; a run that diverges or whose integrator fails returns with
 /// summary.complete false and the rows up to then.
-Result runScenario(const Scenario& scenario);
+Result runScenario(const Scenario& scenario, RowStorage storage = RowStorage::kKeep);
 
 /// Loads (with overrides), validates and simulates a scenario file.
 Result runScenarioFile(const std::string& scenario_path,

@@ -448,37 +448,4 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
   return outcome;
 }
 
-StateHistory::StateHistory(const Model& model, long expected_rows)
-    : t(Eigen::VectorXd::Zero(std::max(1L, expected_rows))),
-      q(Rows::Zero(t.size(), model.coordinateCount())),
-      v(Rows::Zero(t.size(), model.coordinateCount())),
-      torques(Rows::Zero(t.size(), model.linkCount())) {}
-
-void StateHistory::grow() {
-  const Eigen::Index capacity = 2 * t.size();
-  t.conservativeResize(capacity);
-  q.conservativeResize(capacity, Eigen::NoChange);
-  v.conservativeResize(capacity, Eigen::NoChange);
-  torques.conservativeResize(capacity, Eigen::NoChange);
-}
-
-void StateHistory::record(double time, const Eigen::VectorXd& state_q, const Eigen::VectorXd& state_v,
-                          const Eigen::VectorXd& joint_torques) {
-  if (rows_ == t.size()) {
-    grow();
-  }
-  t(rows_) = time;
-  q.row(rows_) = state_q.transpose();
-  v.row(rows_) = state_v.transpose();
-  torques.row(rows_) = joint_torques.transpose();
-  ++rows_;
-}
-
-void StateHistory::finish() {
-  t.conservativeResize(rows_);
-  q.conservativeResize(rows_, Eigen::NoChange);
-  v.conservativeResize(rows_, Eigen::NoChange);
-  torques.conservativeResize(rows_, Eigen::NoChange);
-}
-
 }  // namespace flexarm

@@ -45,25 +45,4 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
                            const Eigen::VectorXd& v0, const SimulationSettings& settings,
                            SampleSink& sink);
 
-/// The rows of a simulation in memory: a SampleSink that stores them in matrices sized once for
-/// the expected number of rows (one row per output time; row-major, so that a row is contiguous).
-class StateHistory final : public SampleSink {
- public:
-  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  StateHistory(const Model& model, long expected_rows);
-  void record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-              const Eigen::VectorXd& torques) override;
-  /// The rows recorded; the matrices are cut to them (call once the simulation has ended).
-  void finish();
-  [[nodiscard]] long rows() const { return rows_; }
-
-  Eigen::VectorXd t;  // (rows)
-  Rows q, v;          // (rows, n)
-  Rows torques;       // (rows, N)
-
- private:
-  void grow();
-  long rows_ = 0;
-};
-
 }  // namespace flexarm

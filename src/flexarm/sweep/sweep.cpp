@@ -578,7 +578,7 @@ std::string runRow(const Prepared& prepared, std::uint64_t index) {
   try {
     const Scenario scenario =
         parseScenario(prepared.scenario_text, spec.scenario.string(), runOverrides(spec, index));
-    const flexarm::Result result = runScenario(scenario);
+    const flexarm::Result result = runScenario(scenario, RowStorage::kFiguresOnly);
     return row(spec, layout, index, values, &result.summary, elapsed(),
                result.summary.complete ? "" : result.summary.message);
   } catch (const std::exception& failure) {

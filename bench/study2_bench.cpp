@@ -3,9 +3,10 @@
 // overrides {simulation.duration: 3.0, simulation.rtol, simulation.atol}.
 //
 //   BM_Study2Simulate/k  the simulate() call alone, the rows kept in memory;
-//   BM_Study2Evaluate/k  runScenario(): model, command (inverse kinematics of the path),
-//                        controller, simulation, derived rows, tracking metrics and summary, no
-//                        files;
+//   BM_Study2Evaluate/k  runScenario() for the figures only, as a sweep's run: model, command
+//                        (inverse kinematics of the path), controller, simulation, tracking
+//                        metrics and summary;
+//   BM_Study2InMemory/k  runScenario() keeping the rows (the Result fa.run returns), no files;
 // with rtol = 10^(-k/2), atol = rtol / 100 (k = 0: the simulator's default tolerances). Counters:
 // the error against a run at rtol 1e-11, atol 1e-13: the largest hub-angle difference over the
 // rows (rad) and the largest tip-deflection difference relative to the largest tip deflection;
@@ -129,20 +130,28 @@ void BM_Study2Simulate(benchmark::State& bench) {
   bench.counters["complete"] = outcome.complete ? 1.0 : 0.0;
 }
 
-void BM_Study2Evaluate(benchmark::State& bench) {
+void runInMemory(benchmark::State& bench, RowStorage storage) {
   const double rtol = rtolOf(bench.range(0));
   const Scenario scenario = study2(rtol, rtol * 1e-2);
   Result result;
   for (auto _ : bench) {
-    result = runScenario(scenario);
+    result = runScenario(scenario, storage);
     benchmark::DoNotOptimize(result.summary.final_tip.data());
   }
   bench.counters["steps"] = static_cast<double>(result.summary.steps);
   bench.counters["complete"] = result.summary.complete ? 1.0 : 0.0;
 }
 
+void BM_Study2Evaluate(benchmark::State& bench) {
+  runInMemory(bench, RowStorage::kFiguresOnly);
+}
+void BM_Study2InMemory(benchmark::State& bench) {
+  runInMemory(bench, RowStorage::kKeep);
+}
+
 BENCHMARK(BM_Study2Simulate)->Arg(0)->DenseRange(4, 20, 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Study2Evaluate)->Arg(0)->DenseRange(4, 20, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Study2InMemory)->Arg(0)->DenseRange(4, 20, 1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace flexarm::bench

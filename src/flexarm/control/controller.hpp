@@ -32,6 +32,13 @@ class Controller {
   /// The command the law follows, if it follows one (its discontinuities restart the integrator).
   [[nodiscard]] virtual const JointCommand* command() const { return nullptr; }
 
+  /// Whether the law reads the modal coordinates and their rates (a deflection feedback, a full
+  /// state feedback, a user's law) or the hub angles and rates alone. The simulator's Newton
+  /// Jacobian differences the law over the components it reads; a law that says false and reads
+  /// them anyway gets a Jacobian without that feedback (slower Newton iterations, the same
+  /// solution).
+  [[nodiscard]] virtual bool readsDeflections() const { return true; }
+
   /// Symmetric limits |tau_i| <= limit_i (N m, one per joint); an empty vector removes them.
   void setTorqueLimit(const Eigen::VectorXd& limit);
   /// A digital controller sampling at `hz` (0: continuous). The simulator evaluates it at the
@@ -57,6 +64,7 @@ class Controller {
 class ZeroTorque final : public Controller {
  public:
   using Controller::Controller;
+  [[nodiscard]] bool readsDeflections() const override { return false; }
 
  protected:
   void computeTorques(double, const Eigen::Ref<const Eigen::VectorXd>&,
@@ -75,6 +83,7 @@ class PdController final : public Controller {
   PdController(const Model& model, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd,
                const JointCommand& command, Feedforward feedforward = Feedforward::kNone);
   [[nodiscard]] const JointCommand* command() const override { return &command_; }
+  [[nodiscard]] bool readsDeflections() const override { return false; }
 
  protected:
   void computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -22,16 +22,20 @@ NewtonJacobianWorkspace::NewtonJacobianWorkspace(const Model& model)
 
 namespace {
 
-// forces(:, k) -= dtau/dx_k on the joint rows, by forward differences over every state component
-// (q then v, in scratch.q, scratch.v). Increments of relative size sqrt(eps), with a floor of
-// 1e-3 of the coordinate's unit so that a coordinate at zero (a hub at rest, an undeformed link)
-// is still perturbed. A column the controller does not read is exactly zero.
+// forces(:, k) -= dtau/dx_k on the joint rows, by forward differences over the state components
+// the law reads (q then v, in scratch.q, scratch.v): all of them, or the hub angles and rates
+// alone. Increments of relative size sqrt(eps), with a floor of 1e-3 of the coordinate's unit so
+// that a coordinate at zero (a hub at rest, an undeformed link) is still perturbed.
 void subtractFeedback(const Model& model, Controller& controller, double t,
                       NewtonJacobianWorkspace& scratch) {
   const int n = model.coordinateCount();
   const std::vector<int>& joints = model.jointIndices();
+  const bool all = controller.readsDeflections();
   controller.jointTorques(t, scratch.q, scratch.v, scratch.base_torques);
   for (int k = 0; k < 2 * n; ++k) {
+    if (!all && std::find(joints.begin(), joints.end(), k % n) == joints.end()) {
+      continue;
+    }
     double& component = k < n ? scratch.q(k) : scratch.v(k - n);
     const double saved = component;
     component =

@@ -29,8 +29,8 @@ struct NewtonJacobianWorkspace {
 /// with BDF's step sizes they change I - gamma J by a few parts in a hundred at most, which the
 /// Newton iterations absorb (tests/simulate/newton_jacobian_test.cpp). Exact at rest without
 /// gravity. dtau/dx is taken by forward differences of Controller::jointTorques over every state
-/// component, so that any law is included whatever it reads; it is zero when `torques_held` (a
-/// sampled controller, whose torques are constant between samples).
+/// component the law reads (Controller::readsDeflections), so that any law is included; it is
+/// zero when `torques_held` (a sampled controller, whose torques are constant between samples).
 void newtonJacobian(const Model& model, Workspace& workspace, Controller& controller, double t,
                     const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Ref<const Eigen::VectorXd>& v, bool torques_held,

@@ -8,16 +8,17 @@
 #include "flexarm/common/error.hpp"
 #include "flexarm/common/version.hpp"
 
-int main(int argc, char** argv) {
+// Every exception is caught below; only the streams writing the message could still throw.
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
   CLI::App app{"flexarm: simulation and control of planar serial arms with flexible links"};
-  app.set_version_flag("--version", std::string("flexarm ") + flexarm::kVersion);
-  app.require_subcommand(1);
-  flexarm::cli::registerRunCommand(app);
-  flexarm::cli::registerModesCommand(app);
-  flexarm::cli::registerShaperCommand(app);
-  flexarm::cli::registerReproduceCommand(app);
-  flexarm::cli::registerSweepCommand(app);
   try {
+    app.set_version_flag("--version", std::string("flexarm ") + flexarm::kVersion);
+    app.require_subcommand(1);
+    flexarm::cli::registerRunCommand(app);
+    flexarm::cli::registerModesCommand(app);
+    flexarm::cli::registerShaperCommand(app);
+    flexarm::cli::registerReproduceCommand(app);
+    flexarm::cli::registerSweepCommand(app);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "flexarm: internal error: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    std::cerr << "flexarm: internal error\n";
     return 1;
   }
   return 0;

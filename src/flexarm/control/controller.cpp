@@ -37,9 +37,9 @@ void Controller::setSampleRate(double hz) {
   sample_period_ = hz > 0.0 ? 1.0 / hz : 0.0;
 }
 
-PdController::PdController(const Model& model, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd,
+PdController::PdController(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
                            const JointCommand& command, Feedforward feedforward)
-    : Controller(model), kp_(kp), kd_(kd), command_(command) {
+    : Controller(model), kp_(std::move(kp)), kd_(std::move(kd)), command_(command) {
   const int joints = model.linkCount();
   angles_ = Eigen::VectorXd::Zero(joints);
   rates_ = Eigen::VectorXd::Zero(joints);

@@ -80,7 +80,7 @@ class ZeroTorque final : public Controller {
 class PdController final : public Controller {
  public:
   /// `command` must outlive the controller.
-  PdController(const Model& model, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd,
+  PdController(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
                const JointCommand& command, Feedforward feedforward = Feedforward::kNone);
   [[nodiscard]] const JointCommand* command() const override { return &command_; }
   [[nodiscard]] bool readsDeflections() const override { return false; }

@@ -53,7 +53,7 @@ struct ClosedLoop {
   Workspace workspace;
   Eigen::VectorXd q, v, torques, applied;
   bool zero_order_hold = false;  // torques held between samples instead of evaluated
-  int n = 0;
+  Eigen::Index n = 0;
   NewtonJacobianWorkspace jacobian_scratch;
   // An exception from the controller (a user's law), kept to be rethrown once CVODE has returned:
   // it must not cross CVODE's C frames.
@@ -114,7 +114,7 @@ int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   if (status != 0) {
     return status;
   }
-  for (int k = 0; k < 2 * loop->n; ++k) {
+  for (Eigen::Index k = 0; k < 2 * loop->n; ++k) {
     if (!std::isfinite(N_VGetArrayPointer(ydot)[k])) {
       return 1;  // recoverable: CVODE retries with a smaller step
     }
@@ -138,13 +138,13 @@ int jacobianFunction(sunrealtype t, N_Vector y, N_Vector /*ydot*/, SUNMatrix jac
 // [B, C]] (B = -gamma A_q, C = I - gamma A_v), x_v = (C + gamma B)^-1 (b_v - B b_q) and
 // x_q = b_q + gamma x_v. It relies on the exact [0, I] top rows that jacobianFunction writes.
 struct SchurSolver {
-  int n = 0;
+  Eigen::Index n = 0;
   Eigen::MatrixXd complement, complement_inverse, lower_left;
   Eigen::PartialPivLU<Eigen::MatrixXd> factor;
   Eigen::VectorXd rhs;
   double gamma = 0.0;
 
-  explicit SchurSolver(int coordinates)
+  explicit SchurSolver(Eigen::Index coordinates)
       : n(coordinates),
         complement(Eigen::MatrixXd::Zero(n, n)),
         complement_inverse(Eigen::MatrixXd::Zero(n, n)),
@@ -171,17 +171,17 @@ struct SchurSolver {
   int solve(N_Vector x, N_Vector b) {
     const double* right = N_VGetArrayPointer(b);
     double* solution = N_VGetArrayPointer(x);
-    for (int r = 0; r < n; ++r) {
+    for (Eigen::Index r = 0; r < n; ++r) {
       double sum = right[n + r];
-      for (int k = 0; k < n; ++k) {
+      for (Eigen::Index k = 0; k < n; ++k) {
         sum -= lower_left(r, k) * right[k];
       }
       rhs(r) = sum;
     }
     bool finite = true;
-    for (int r = 0; r < n; ++r) {
+    for (Eigen::Index r = 0; r < n; ++r) {
       double sum = 0.0;
-      for (int k = 0; k < n; ++k) {
+      for (Eigen::Index k = 0; k < n; ++k) {
         sum += complement_inverse(r, k) * rhs(k);
       }
       solution[n + r] = sum;
@@ -217,7 +217,7 @@ class Integrator {
  public:
   Integrator(ClosedLoop& loop, SchurSolver& schur, const SimulationSettings& settings,
              const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
-    const int n = loop.n;
+    const Eigen::Index n = loop.n;
     check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
     state_ = checkCreated(N_VNew_Serial(2 * n, context_), "N_VNew_Serial");
     detail::useLeanVectorOperations(state_);
@@ -355,8 +355,7 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
                            const Eigen::VectorXd& v0, const SimulationSettings& settings,
                            SampleSink& sink) {
   ClosedLoop loop(model, controller);
-  const int n = loop.n;
-  SchurSolver schur(n);
+  SchurSolver schur(loop.n);
   Integrator integrator(loop, schur, settings, q0, v0);
   double* y = integrator.y();
   void* memory = integrator.memory();

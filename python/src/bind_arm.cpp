@@ -15,12 +15,12 @@
 #include "flexarm/common/error.hpp"
 #include "flexarm/control/controller.hpp"
 #include "flexarm/control/joint_command.hpp"
-#include "flexarm/pipeline/derive.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/dynamics/workspace.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/modal/modal.hpp"
 #include "flexarm/model/model.hpp"
+#include "flexarm/pipeline/derive.hpp"
 #include "flexarm/pipeline/run.hpp"
 #include "flexarm/simulate/simulator.hpp"
 
@@ -201,9 +201,8 @@ py::dict modesToDict(const ModalAnalysis& analysis) {
 Result simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
                    std::optional<Eigen::VectorXd> v0, double duration, double output_step,
                    std::optional<Eigen::VectorXd> kp, std::optional<Eigen::VectorXd> kd,
-                   std::optional<Eigen::VectorXd> hold,
-                   std::optional<Eigen::VectorXd> torque_limit, double sample_rate, double rtol,
-                   double atol, const std::string& method) {
+                   std::optional<Eigen::VectorXd> hold, std::optional<Eigen::VectorXd> torque_limit,
+                   double sample_rate, double rtol, double atol, const std::string& method) {
   const Model& model = arm.model();
   const int n = model.coordinateCount();
   const Eigen::VectorXd q = q0 ? *q0 : Eigen::VectorXd::Zero(n);

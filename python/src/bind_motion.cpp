@@ -17,8 +17,8 @@
 #include "flexarm/shaping/residual_vibration.hpp"
 #include "flexarm/shaping/shaped_command.hpp"
 #include "flexarm/shaping/shapers.hpp"
-#include "flexarm/trajectory/path_inverse_kinematics.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
+#include "flexarm/trajectory/path_inverse_kinematics.hpp"
 #include "flexarm/trajectory/spec.hpp"
 #include "flexarm/trajectory/trajectory.hpp"
 
@@ -191,7 +191,8 @@ py::dict evaluateTrajectory(const Trajectory& trajectory, const DoubleArray& t) 
   return result;
 }
 
-py::dict evaluatePathInverseKinematics(const trajectory::PathInverseKinematics& reference, const DoubleArray& t) {
+py::dict evaluatePathInverseKinematics(const trajectory::PathInverseKinematics& reference,
+                                       const DoubleArray& t) {
   const std::vector<double> times = timesOf(t);
   const auto rows = static_cast<Eigen::Index>(times.size());
   const auto joints = static_cast<Eigen::Index>(reference.jointCount());
@@ -417,7 +418,8 @@ void bindMotion(py::module_& m) {
            "theta, theta_rate, theta_acceleration at time(s) t: (len(t), N) arrays.")
       .def_property_readonly("initial_configuration",
                              &trajectory::PathInverseKinematics::initialConfiguration)
-      .def_property_readonly("final_configuration", &trajectory::PathInverseKinematics::finalConfiguration)
+      .def_property_readonly("final_configuration",
+                             &trajectory::PathInverseKinematics::finalConfiguration)
       .def_property_readonly("smallest_singularity_measure",
                              &trajectory::PathInverseKinematics::smallestSingularityMeasure);
 }

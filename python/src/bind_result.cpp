@@ -29,7 +29,8 @@ py::object array(const Rows& rows) {
   return py::cast(Eigen::MatrixXd(rows));
 }
 
-std::vector<ScenarioOverride> overridesFrom(const std::vector<std::pair<std::string, std::string>>& given) {
+std::vector<ScenarioOverride> overridesFrom(
+    const std::vector<std::pair<std::string, std::string>>& given) {
   std::vector<ScenarioOverride> overrides;
   for (const auto& [key, value] : given) {
     overrides.push_back({key, value});
@@ -55,8 +56,7 @@ void bindResult(py::module_& m) {
       .def_readonly("coordinate_names", &Result::coordinate_names)
       .def_readonly("joint_indices", &Result::joint_indices)
       .def_readonly("source", &Result::source)
-      .def_property_readonly("summary_json",
-                             [](const Result& r) { return summaryJson(r.summary); })
+      .def_property_readonly("summary_json", [](const Result& r) { return summaryJson(r.summary); })
       .def(
           "table",
           [](const Result& r) {

@@ -10,7 +10,8 @@
 namespace flexarm {
 
 unsigned threadCount(unsigned requested, std::size_t jobs) {
-  const unsigned wanted = requested > 0 ? requested : std::max(1U, std::thread::hardware_concurrency());
+  const unsigned wanted =
+      requested > 0 ? requested : std::max(1U, std::thread::hardware_concurrency());
   return static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(wanted, jobs)));
 }
 

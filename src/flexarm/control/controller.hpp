@@ -27,7 +27,8 @@ class Controller {
   /// The joint torques (size N) at time t for the state (q, v): the law, clipped to the torque
   /// limits. Does not allocate.
   void jointTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> torques);
+                    const Eigen::Ref<const Eigen::VectorXd>& v,
+                    Eigen::Ref<Eigen::VectorXd> torques);
 
   /// The command the law follows, if it follows one (its discontinuities restart the integrator).
   [[nodiscard]] virtual const JointCommand* command() const { return nullptr; }

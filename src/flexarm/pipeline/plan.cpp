@@ -63,7 +63,8 @@ std::unique_ptr<TrajectoryCommand> buildCommand(const Scenario& scenario, Shaper
     schedule.prepare();
     figures.frequency_hz = schedule.frequency_hz.front();
     figures.damping_ratio = damping;
-    figures.lowest_hz = *std::min_element(schedule.frequency_hz.begin(), schedule.frequency_hz.end());
+    figures.lowest_hz =
+        *std::min_element(schedule.frequency_hz.begin(), schedule.frequency_hz.end());
     figures.highest_hz =
         *std::max_element(schedule.frequency_hz.begin(), schedule.frequency_hz.end());
     auto command = std::make_unique<TrajectoryCommand>(

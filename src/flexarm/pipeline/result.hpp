@@ -30,7 +30,7 @@ struct ShaperFigures {
 struct Summary {
   bool complete = false;
   double time_reached = 0.0;
-  std::string message;  // why the run stopped early; empty when complete
+  std::string message;                     // why the run stopped early; empty when complete
   Eigen::VectorXd max_abs_tip_deflection;  // per link
   Eigen::VectorXd max_abs_torque;          // per joint
   Eigen::VectorXd final_theta;
@@ -57,13 +57,13 @@ struct Summary {
 /// A run's rows and figures. Matrices are row-major, one row per output time.
 struct Result {
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Eigen::VectorXd t;      // (rows)
-  Rows q, v;              // (rows, n): generalised coordinates and rates
-  Rows torques;           // (rows, N): the joint torques in effect
-  Rows tip;               // (rows, 2): the last link's tip, deflection included
-  Rows tip_deflection;    // (rows, N): u_i(L_i)
-  Rows theta_ref;         // (rows, N), with a trajectory: the hub-angle command (after shaping)
-  Rows tip_ref;           // (rows, 2), with a trajectory: the desired tip path (unshaped)
+  Eigen::VectorXd t;    // (rows)
+  Rows q, v;            // (rows, n): generalised coordinates and rates
+  Rows torques;         // (rows, N): the joint torques in effect
+  Rows tip;             // (rows, 2): the last link's tip, deflection included
+  Rows tip_deflection;  // (rows, N): u_i(L_i)
+  Rows theta_ref;       // (rows, N), with a trajectory: the hub-angle command (after shaping)
+  Rows tip_ref;         // (rows, 2), with a trajectory: the desired tip path (unshaped)
   std::vector<int> joint_indices;             // index of theta_i in q
   std::vector<std::string> coordinate_names;  // theta_1, d_1_1, ..., per column of q
   Summary summary;

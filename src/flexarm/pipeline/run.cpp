@@ -46,9 +46,8 @@ void writeOutputs(const Result& result, const std::filesystem::path& folder) {
 void printRunReport(const Result& result, const std::filesystem::path& folder, std::ostream& out) {
   const Summary& summary = result.summary;
   out << result.source << ": " << (summary.complete ? "complete" : "INCOMPLETE") << ", "
-      << summary.rows << " rows to t = " << summary.time_reached << " s in "
-      << std::setprecision(3) << summary.compute_seconds * 1e3 << " ms (" << summary.steps
-      << " steps)\n";
+      << summary.rows << " rows to t = " << summary.time_reached << " s in " << std::setprecision(3)
+      << summary.compute_seconds * 1e3 << " ms (" << summary.steps << " steps)\n";
   out << "  max |tip deflection| [mm]:";
   for (Eigen::Index i = 0; i < summary.max_abs_tip_deflection.size(); ++i) {
     out << " link " << i + 1 << " " << std::setprecision(4)
@@ -65,8 +64,7 @@ void printRunReport(const Result& result, const std::filesystem::path& folder, s
         << " mm of the end point";
   }
   if (summary.shaper.active() && summary.shaper.delay_s > 0.0) {
-    out << "\n  delay added by shaping: " << std::setprecision(4) << summary.shaper.delay_s
-        << " s";
+    out << "\n  delay added by shaping: " << std::setprecision(4) << summary.shaper.delay_s << " s";
   }
   out << "\n  outputs: " << (folder / "timeseries.csv").string() << ", "
       << (folder / "summary.json").string() << "\n";

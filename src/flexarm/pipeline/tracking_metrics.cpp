@@ -77,8 +77,7 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
   std::size_t best_index = closest_;
   auto measure = [&](std::size_t k) {
     double fraction = 0.0;
-    const double squared =
-        squaredDistanceToChord(point, polyline_[k], polyline_[k + 1], fraction);
+    const double squared = squaredDistanceToChord(point, polyline_[k], polyline_[k + 1], fraction);
     if (squared < best_squared || (squared == best_squared && k < best_index)) {
       best_squared = squared;
       best = std::sqrt(squared);

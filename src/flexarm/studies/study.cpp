@@ -13,11 +13,11 @@
 #include <sstream>
 
 #include "flexarm/common/error.hpp"
+#include "flexarm/common/parallel_for.hpp"
 #include "flexarm/io/atomic_file.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/io/yaml_reader.hpp"
 #include "flexarm/modal/modal.hpp"
-#include "flexarm/common/parallel_for.hpp"
 #include "flexarm/pipeline/run.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
 
@@ -307,8 +307,8 @@ void runJob(Job& job) {
                {"shaper", scenario.shaper.type},
                {"rigid", rigid}};
   if (result.summary.complete == job.run->expect_divergence) {
-    job.error = result.summary.complete ? "expected to diverge, but completed"
-                                        : result.summary.message;
+    job.error =
+        result.summary.complete ? "expected to diverge, but completed" : result.summary.message;
   }
 }
 
@@ -449,8 +449,8 @@ void runJobs(std::vector<Job>& jobs, unsigned threads, std::ostream& log) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begun).count();
     const std::lock_guard lock(log_mutex);
     log << "  " << job.study->name << "/" << job.run->name << ": "
-        << (job.error.empty() ? "ok" : "FAILED: " + job.error) << " (" << std::setprecision(3)
-        << ms << " ms)\n";
+        << (job.error.empty() ? "ok" : "FAILED: " + job.error) << " (" << std::setprecision(3) << ms
+        << " ms)\n";
   });
 }
 

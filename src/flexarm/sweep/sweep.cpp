@@ -15,10 +15,10 @@
 #include <sstream>
 
 #include "flexarm/common/error.hpp"
+#include "flexarm/common/parallel_for.hpp"
 #include "flexarm/io/atomic_file.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/io/yaml_reader.hpp"
-#include "flexarm/common/parallel_for.hpp"
 #include "flexarm/pipeline/run.hpp"
 
 namespace flexarm::sweep {
@@ -718,7 +718,8 @@ Result run(const Spec& spec, const Options& options) {
   if (options.progress) {
     options.progress(finished, total);
   }
-  result.threads = partial.pending.empty() ? 0 : threadCount(options.threads, partial.pending.size());
+  result.threads =
+      partial.pending.empty() ? 0 : threadCount(options.threads, partial.pending.size());
   parallelFor(partial.pending.size(), options.threads, [&](std::size_t k) {
     const std::string line = runRow(prepared, partial.pending[k]);
     const bool complete = rowComplete(line, spec.parameters.size());

@@ -124,8 +124,8 @@ std::string partialStamp(const Prepared& prepared, Shard shard);
 
 /// What an interrupted sweep left.
 struct Partial {
-  std::uint64_t resumed = 0;     // rows found and kept
-  std::uint64_t incomplete = 0;  // of those, with complete = 0
+  std::uint64_t resumed = 0;           // rows found and kept
+  std::uint64_t incomplete = 0;        // of those, with complete = 0
   std::vector<std::uint64_t> pending;  // the indices of `range` still to run, ascending
 };
 /// Opens the partial file of a sweep (creating it with the stamp and header), keeps its whole

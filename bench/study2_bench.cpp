@@ -21,7 +21,7 @@
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/pipeline/run.hpp"
-#include "flexarm/command/command.hpp"
+#include "flexarm/command/commands.hpp"
 #include "flexarm/simulate/simulator.hpp"
 
 namespace flexarm::bench {
@@ -62,7 +62,7 @@ Scenario study2(double rtol, double atol) {
 struct Study2Run {
   Scenario scenario;
   Model model;
-  TrajectoryCommand command;
+  PathCommand command;
   Eigen::VectorXd q0, v0;
   explicit Study2Run(Scenario s)
       : scenario(std::move(s)),

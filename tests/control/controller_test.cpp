@@ -13,6 +13,7 @@ namespace {
 // A reference moving as known polynomials, so that rates and accelerations are exact.
 class PolynomialReference final : public JointCommand {
  public:
+  [[nodiscard]] int jointCount() const override { return 2; }
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles, Eigen::Ref<Eigen::VectorXd> rates,
                 Eigen::Ref<Eigen::VectorXd> accelerations) const override {
     angles << 0.3 + 0.5 * t * t, -0.8 + 0.2 * t;

@@ -129,7 +129,7 @@ TEST(TrajectorySpecErrors, UnknownNames) {
     FAIL();
   } catch (const InputError& error) {
     EXPECT_STREQ(error.what(),
-                 "scene.yaml: trajectory.segments[2].type: expected line, arc or bspline, got "
+                 "scene.yaml: trajectory.segments[2].type: expected line, arc, bspline, joint or spin_up, got "
                  "'spiral'");
   }
   EXPECT_THROW(parseTimingLaw("linear", "k"), InputError);

@@ -1,2 +1,3 @@
-# Joint controllers and the references they follow.
-flexarm_add_concern(control SOURCES controller.cpp DEPENDS flexarm_dynamics)
+# Controllers (PD, PD with deflection feedback, state feedback and its LQR design) and the joint
+# commands they follow.
+flexarm_add_concern(control SOURCES controller.cpp lqr.cpp DEPENDS flexarm_dynamics flexarm_modal)

@@ -1,10 +1,13 @@
 #pragma once
-// Controllers: the joint torques as a function of time and state. Every controller has the same
-// actuator options, applied after its law: symmetric torque limits and a sampling period (the
-// simulator holds the torques between samples, a zero-order hold). The laws:
+// Controllers: the joint torques as a function of time and state (docs/control.md). Every
+// controller has the same actuator options, applied after its law: symmetric torque limits and a
+// sampling period (the simulator holds the torques between samples, a zero-order hold). The laws:
 //  - ZeroTorque: free joints;
-//  - PdController: PD on the hub angles (paper eq. 16), optionally with the rigid arm's inverse
-//    dynamics of the command as feed-forward.
+//  - PdController: PD on the hub angles (paper eq. 16);
+//  - PdDeflectionController: PD plus feedback of each link's tip deflection and its rate;
+//  - StateFeedbackController: tau = tau_ref - K (x - x_ref), x = [q, v] (an LQR gain, say);
+// each following a JointCommand, optionally with the rigid arm's inverse dynamics of the command
+// as feed-forward.
 
 #include <Eigen/Core>
 #include <memory>
@@ -13,13 +16,15 @@
 #include "flexarm/control/joint_command.hpp"
 #include "flexarm/control/settings.hpp"
 #include "flexarm/dynamics/workspace.hpp"
+#include "flexarm/modal/modal.hpp"
 #include "flexarm/model/model.hpp"
 
 namespace flexarm {
 
 class Controller {
  public:
-  explicit Controller(const Model& model);
+  /// A law that follows `command` (which must outlive it), or none (null).
+  explicit Controller(const Model& model, const JointCommand* command = nullptr);
   virtual ~Controller() = default;
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
@@ -27,11 +32,15 @@ class Controller {
   /// The joint torques (size N) at time t for the state (q, v): the law, clipped to the torque
   /// limits. Does not allocate.
   void jointTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const Eigen::Ref<const Eigen::VectorXd>& v,
-                    Eigen::Ref<Eigen::VectorXd> torques);
+                    const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> torques);
 
   /// The command the law follows, if it follows one (its discontinuities restart the integrator).
-  [[nodiscard]] virtual const JointCommand* command() const { return nullptr; }
+  [[nodiscard]] const JointCommand* command() const {
+    return sampler_ ? &sampler_->command() : nullptr;
+  }
+  /// The commanded hub angles at t (zero without a command), for the outputs; uses the value the
+  /// law has just sampled when t is its last time.
+  void commandedAngles(double t, Eigen::Ref<Eigen::VectorXd> angles);
 
   /// Whether the law reads the modal coordinates and their rates (a deflection feedback, a full
   /// state feedback, a user's law) or the hub angles and rates alone. The simulator's Newton
@@ -47,24 +56,36 @@ class Controller {
   void setSampleRate(double hz);
   /// 1 / sample rate, s; 0 for a continuous controller.
   [[nodiscard]] double samplePeriod() const { return sample_period_; }
+  /// Adds the torques the rigid arm (the same links, hubs, payload and gravity, no modes) needs
+  /// to follow the command exactly (needs a command).
+  void addRigidFeedforward();
 
  protected:
-  /// The law itself, before the limits.
+  /// The law itself, before the feed-forward and the limits.
   virtual void computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                               const Eigen::Ref<const Eigen::VectorXd>& v,
                               Eigen::Ref<Eigen::VectorXd> torques) = 0;
   [[nodiscard]] const Model& model() const { return model_; }
+  /// The command sampled at t (angles(), rates(), accelerations()); needs a command.
+  const CommandSampler& commandAt(double t) {
+    sampler_->at(t);
+    return *sampler_;
+  }
 
  private:
   const Model& model_;
+  std::optional<CommandSampler> sampler_;
   Eigen::VectorXd torque_limit_;
   double sample_period_ = 0.0;
+  // The feed-forward's rigid arm and its workspace.
+  std::optional<Model> rigid_model_;
+  std::unique_ptr<Workspace> rigid_workspace_;
 };
 
 /// Free joints: no torque.
 class ZeroTorque final : public Controller {
  public:
-  using Controller::Controller;
+  explicit ZeroTorque(const Model& model) : Controller(model) {}
   [[nodiscard]] bool readsDeflections() const override { return false; }
 
  protected:
@@ -75,15 +96,11 @@ class ZeroTorque final : public Controller {
   }
 };
 
-/// Eq. 16: tau = Kp (theta_d - theta) + Kd (theta_d' - theta') on the hub angles and rates alone,
-/// plus, with Feedforward::kRigidInverseDynamics, the torques the rigid arm (the same links, hubs
-/// and payload without modes) needs to follow the command exactly.
+/// Eq. 16: tau = Kp (theta_d - theta) + Kd (theta_d' - theta') on the hub angles and rates alone.
 class PdController final : public Controller {
  public:
-  /// `command` must outlive the controller.
   PdController(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
                const JointCommand& command, Feedforward feedforward = Feedforward::kNone);
-  [[nodiscard]] const JointCommand* command() const override { return &command_; }
   [[nodiscard]] bool readsDeflections() const override { return false; }
 
  protected:
@@ -93,15 +110,58 @@ class PdController final : public Controller {
 
  private:
   Eigen::VectorXd kp_, kd_;
-  const JointCommand& command_;
-  std::optional<Model> rigid_model_;
-  std::unique_ptr<Workspace> rigid_workspace_;
-  Eigen::VectorXd angles_, rates_, accelerations_;
 };
 
-/// The controller a scenario's settings describe, following `command` (which must outlive it),
-/// with the settings' torque limits and sample rate.
+/// PD plus deflection feedback, joint by joint:
+///   tau_i = Kp_i (theta_d,i - theta_i) + Kd_i (theta_d,i' - theta_i') - Ku_i u_i(L_i)
+///           - Kv_i u_i'(L_i),
+/// u_i(L_i) the tip deflection of link i (what strain gauges along the link measure, through its
+/// mode shapes) and u_i' its rate. Kv > 0 damps the link's modes; docs/control.md has the modal
+/// analysis of the paper's arm.
+class PdDeflectionController final : public Controller {
+ public:
+  PdDeflectionController(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
+                         Eigen::VectorXd deflection_gain, Eigen::VectorXd deflection_rate_gain,
+                         const JointCommand& command);
+
+ protected:
+  void computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& v,
+                      Eigen::Ref<Eigen::VectorXd> torques) override;
+
+ private:
+  Eigen::VectorXd kp_, kd_, ku_, kv_;
+};
+
+/// Full-state feedback tau = tau_ref - K (x - x_ref), x = [q, v] (2n), K of N x 2n. With a
+/// command, x_ref's hub angles and rates follow it (its other entries stay those given).
+class StateFeedbackController final : public Controller {
+ public:
+  StateFeedbackController(const Model& model, Eigen::MatrixXd gain, Eigen::VectorXd reference,
+                          Eigen::VectorXd reference_torques, const JointCommand* command = nullptr);
+
+ protected:
+  void computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& v,
+                      Eigen::Ref<Eigen::VectorXd> torques) override;
+
+ private:
+  Eigen::MatrixXd gain_;
+  Eigen::VectorXd reference_, reference_torques_, error_;
+};
+
+/// The linear feedback of a law (modal/modal.hpp's JointFeedback): what the closed-loop modes of
+/// an `auto` shaper are computed with. An LQR gain is designed at `linearised_at` as by
+/// makeController.
+JointFeedback linearFeedback(const Model& model, const ControllerSettings& settings,
+                             const Eigen::VectorXd& linearised_at);
+
+/// The controller a scenario's settings describe (any law but kPrescribed), following `command`
+/// (which must outlive it), with the settings' feed-forward, torque limits and sample rate. An
+/// LQR gain is designed on the arm linearised at rest at `linearised_at` (hub angles; empty: the
+/// command's angles at t = 0).
 std::unique_ptr<Controller> makeController(const Model& model, const ControllerSettings& settings,
-                                           const JointCommand& command);
+                                           const JointCommand& command,
+                                           const Eigen::VectorXd& linearised_at = {});
 
 }  // namespace flexarm

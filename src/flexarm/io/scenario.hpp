@@ -11,6 +11,7 @@
 #include "flexarm/model/model.hpp"
 #include "flexarm/shaping/shapers.hpp"
 #include "flexarm/simulate/settings.hpp"
+#include "flexarm/trajectory/joint_trajectory.hpp"
 #include "flexarm/trajectory/path_inverse_kinematics.hpp"
 #include "flexarm/trajectory/spec.hpp"
 
@@ -21,13 +22,24 @@ struct InitialConditions {
   Eigen::VectorXd dtheta;                        // rad/s, size N
   std::vector<Eigen::VectorXd> deflection;       // modal coordinates d_ij (m), per link
   std::vector<Eigen::VectorXd> deflection_rate;  // m/s, per link
+  /// Start at the static equilibrium under gravity and the controller (deflections and, under
+  /// PD, the hub angles' sag included) instead of the undeformed arm.
+  bool equilibrium = false;
 };
+
+/// How shaped parts of a command follow each other (command/shaped_command.hpp).
+enum class ShaperScheme { kOverlapped, kSequential };
 
 /// The `shaper:` block: command shaping of the hub-angle command.
 struct ShaperSettings {
   std::string type = "none";            // none, or a type of `flexarm shaper`
-  std::optional<double> frequency_hz;   // absent: auto (the first closed-loop mode along the path)
-  std::optional<double> damping_ratio;  // absent: auto (that mode's damping ratio)
+  /// The closed-loop modes to shape (1 the lowest); one shaper per mode, convolved.
+  std::vector<int> modes = {1};
+  std::optional<double> frequency_hz;   // one frequency for every part (mode 1); absent: auto
+  /// Or one entry per segment (or one for all), each a frequency per mode in `modes`, Hz.
+  std::vector<std::vector<double>> segment_frequencies_hz;
+  std::optional<double> damping_ratio;  // absent: auto (each mode's damping ratio)
+  ShaperScheme scheme = ShaperScheme::kOverlapped;
   double tolerance = 0.05;              // EI family and si: the vibration tolerance
   double band_low = 0.8;                // si: the band of frequency ratios to cover
   double band_high = 1.2;
@@ -38,7 +50,12 @@ struct ShaperSettings {
   /// frequency 10 % too high, to study a mistuned shaper.
   double frequency_scale = 1.0;
   [[nodiscard]] bool active() const { return type != "none"; }
-  [[nodiscard]] bool automatic() const { return !frequency_hz || !damping_ratio; }
+  /// Whether the frequencies are given (else they follow the modes along the path).
+  [[nodiscard]] bool frequenciesGiven() const {
+    return frequency_hz.has_value() || !segment_frequencies_hz.empty();
+  }
+  /// Whether anything (a frequency or the damping) comes from the closed-loop modes.
+  [[nodiscard]] bool automatic() const { return !frequenciesGiven() || !damping_ratio; }
 };
 
 struct Scenario {
@@ -52,6 +69,8 @@ struct Scenario {
   /// The joint reference the loader built to check the trajectory (reach, singularities), kept so
   /// that a run does not build it again; trajectoryReference() returns a copy of it.
   std::shared_ptr<const trajectory::PathInverseKinematics> checked_reference;
+  /// The same for a joint-space trajectory (moves and spin-ups).
+  std::shared_ptr<const trajectory::JointTrajectory> checked_joint_trajectory;
 };
 
 /// Reads and validates a scenario file. Throws flexarm::InputError with one line
@@ -65,6 +84,10 @@ Scenario parseScenario(const std::string& text, const std::string& source,
 /// The rigid arm's joint reference for the scenario's trajectory (which must be present): checks
 /// reach and singularities, throwing flexarm::InputError naming the file, segment, time and point.
 trajectory::PathInverseKinematics trajectoryReference(const Scenario& scenario);
+
+/// The joint-space trajectory of the scenario's joint moves (trajectory.segments of type joint or
+/// spin_up), from trajectory.start_theta or the inverse kinematics of trajectory.start.
+trajectory::JointTrajectory jointTrajectory(const Scenario& scenario);
 
 /// The shaping library's design request for the scenario's shaper at a frequency and damping.
 shaping::ShaperSpec shaperSpec(const ShaperSettings& shaper, double frequency_hz,

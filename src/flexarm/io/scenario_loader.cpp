@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -170,7 +171,15 @@ InitialConditions readInitial(const YamlReader& reader, const YAML::Node& node,
   if (node) {
     reader.allowOnly(
         node, "initial",
-        {"theta", "theta_deg", "dtheta", "dtheta_deg", "deflection", "deflection_rate"});
+        {"theta", "theta_deg", "dtheta", "dtheta_deg", "deflection", "deflection_rate",
+         "equilibrium"});
+    if (node["equilibrium"]) {
+      const YAML::Node flag = node["equilibrium"];
+      if (!flag.IsScalar() || (flag.Scalar() != "true" && flag.Scalar() != "false")) {
+        reader.fail("initial.equilibrium", "true or false", flag);
+      }
+      initial.equilibrium = flag.Scalar() == "true";
+    }
     if (auto theta = readAngles(reader, node, "initial", "theta", links)) {
       initial.theta = *theta;
     }
@@ -183,21 +192,113 @@ InitialConditions readInitial(const YamlReader& reader, const YAML::Node& node,
   return initial;
 }
 
+Eigen::VectorXd readNonNegativeList(const YamlReader& reader, const YAML::Node& node,
+                                    const std::string& key, std::size_t size, const char* what) {
+  Eigen::VectorXd values = toVector(reader.numbers(node, key, size));
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    if (values(i) < 0.0) {
+      reader.fail(indexed(key, static_cast<std::size_t>(i)), std::string("a non-negative ") + what,
+                  node[static_cast<std::size_t>(i)]);
+    }
+  }
+  return values;
+}
+
+LqrWeights readLqrWeights(const YamlReader& reader, const YAML::Node& node, std::size_t links) {
+  const std::string key = "control.lqr_weights";
+  if (!node) {
+    reader.fail(key,
+                "the LQR weights (theta, and optionally tip_deflection, dtheta, "
+                "tip_deflection_rate, modal, torque)",
+                node);
+  }
+  reader.allowOnly(node, key,
+                   {"theta", "tip_deflection", "dtheta", "tip_deflection_rate", "modal", "torque"});
+  LqrWeights weights;
+  const auto list = [&](const char* name, const char* what) {
+    return node[name] ? readNonNegativeList(reader, node[name], key + "." + name, links, what)
+                      : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(links)).eval();
+  };
+  weights.theta = readNonNegativeList(reader, node["theta"], key + ".theta", links,
+                                      "weight in 1/rad^2");
+  weights.tip_deflection = list("tip_deflection", "weight in 1/m^2");
+  weights.dtheta = list("dtheta", "weight in s^2/rad^2");
+  weights.tip_deflection_rate = list("tip_deflection_rate", "weight in s^2/m^2");
+  if (node["modal"]) {
+    weights.modal = reader.nonNegative(node["modal"], key + ".modal");
+  }
+  weights.torque = node["torque"]
+                       ? readNonNegativeList(reader, node["torque"], key + ".torque", links,
+                                             "weight in 1/(N m)^2")
+                       : Eigen::VectorXd::Ones(static_cast<Eigen::Index>(links)).eval();
+  for (Eigen::Index i = 0; i < weights.torque.size(); ++i) {
+    if (weights.torque(i) <= 0.0) {
+      reader.fail(indexed(key + ".torque", static_cast<std::size_t>(i)),
+                  "a positive weight (R must be positive definite)", node["torque"][i]);
+    }
+  }
+  return weights;
+}
+
 ControllerSettings readControl(const YamlReader& reader, const YAML::Node& node,
                                std::size_t links) {
-  reader.allowOnly(node, "control", {"kp", "kd", "feedforward", "torque_limit", "sample_rate"});
+  reader.allowOnly(node, "control",
+                   {"type", "kp", "kd", "feedforward", "torque_limit", "sample_rate",
+                    "deflection_gain", "deflection_rate_gain", "lqr_weights"});
   ControllerSettings control;
-  control.kp = toVector(reader.numbers(node["kp"], "control.kp", links));
-  control.kd = toVector(reader.numbers(node["kd"], "control.kd", links));
-  for (Eigen::Index i = 0; i < control.kp.size(); ++i) {
-    if (control.kp(i) < 0.0) {
-      reader.fail(indexed("control.kp", static_cast<std::size_t>(i)), "a non-negative gain",
-                  node["kp"][static_cast<std::size_t>(i)]);
+  const std::string type = node["type"] ? reader.text(node["type"], "control.type") : "pd";
+  if (type == "pd") {
+    control.law = ControlLaw::kPd;
+  } else if (type == "pd_deflection") {
+    control.law = ControlLaw::kPdDeflection;
+  } else if (type == "lqr") {
+    control.law = ControlLaw::kLqr;
+  } else if (type == "prescribed") {
+    control.law = ControlLaw::kPrescribed;
+  } else {
+    reader.fail("control.type", "pd, pd_deflection, lqr or prescribed", node["type"]);
+  }
+  // Keys that belong to another law are refused rather than ignored.
+  const auto onlyFor = [&](const char* name, bool allowed, const char* laws) {
+    if (node[name] && !allowed) {
+      reader.fail(std::string("control.") + name,
+                  std::string("only with control.type ") + laws + " (this is " + type + ")");
     }
-    if (control.kd(i) < 0.0) {
-      reader.fail(indexed("control.kd", static_cast<std::size_t>(i)), "a non-negative gain",
-                  node["kd"][static_cast<std::size_t>(i)]);
+  };
+  const bool pd_law = control.law == ControlLaw::kPd || control.law == ControlLaw::kPdDeflection;
+  onlyFor("kp", pd_law, "pd or pd_deflection");
+  onlyFor("kd", pd_law, "pd or pd_deflection");
+  onlyFor("deflection_gain", control.law == ControlLaw::kPdDeflection, "pd_deflection");
+  onlyFor("deflection_rate_gain", control.law == ControlLaw::kPdDeflection, "pd_deflection");
+  onlyFor("lqr_weights", control.law == ControlLaw::kLqr, "lqr");
+  const bool law = control.law != ControlLaw::kPrescribed;
+  onlyFor("feedforward", law, "pd, pd_deflection or lqr");
+  onlyFor("torque_limit", law, "pd, pd_deflection or lqr");
+  onlyFor("sample_rate", law, "pd, pd_deflection or lqr");
+  if (pd_law) {
+    control.kp = toVector(reader.numbers(node["kp"], "control.kp", links));
+    control.kd = toVector(reader.numbers(node["kd"], "control.kd", links));
+    for (Eigen::Index i = 0; i < control.kp.size(); ++i) {
+      if (control.kp(i) < 0.0) {
+        reader.fail(indexed("control.kp", static_cast<std::size_t>(i)), "a non-negative gain",
+                    node["kp"][static_cast<std::size_t>(i)]);
+      }
+      if (control.kd(i) < 0.0) {
+        reader.fail(indexed("control.kd", static_cast<std::size_t>(i)), "a non-negative gain",
+                    node["kd"][static_cast<std::size_t>(i)]);
+      }
     }
+  }
+  if (control.law == ControlLaw::kPdDeflection) {
+    const auto gains = [&](const char* name) {
+      return node[name] ? toVector(reader.numbers(node[name], std::string("control.") + name, links))
+                        : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(links)).eval();
+    };
+    control.deflection_gain = gains("deflection_gain");
+    control.deflection_rate_gain = gains("deflection_rate_gain");
+  }
+  if (control.law == ControlLaw::kLqr) {
+    control.lqr = readLqrWeights(reader, node["lqr_weights"], links);
   }
   if (node["feedforward"]) {
     const std::string kind = reader.text(node["feedforward"], "control.feedforward");
@@ -276,7 +377,7 @@ Eigen::Vector2d readPoint(const YamlReader& reader, const YAML::Node& node,
 }
 
 trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& node,
-                                    const std::string& key) {
+                                    const std::string& key, std::size_t joints) {
   trajectory::SegmentSpec segment;
   reader.requireMap(node, key);
   const std::string type = reader.text(node["type"], key + ".type");
@@ -320,6 +421,26 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
       }
       break;
     }
+    case trajectory::SegmentType::joint: {
+      reader.allowOnly(node, key,
+                       {"type", "to", "to_deg", "duration", "timing", "acceleration_fraction"});
+      std::optional<Eigen::VectorXd> target = readAngles(reader, node, key, "to", joints);
+      if (!target) {
+        reader.fail(key + ".to", "the hub angles to move to, one per joint (or to_deg)", node["to"]);
+      }
+      segment.joint_target = *target;
+      break;
+    }
+    case trajectory::SegmentType::spin_up: {
+      reader.allowOnly(node, key, {"type", "rate", "rate_deg", "duration"});
+      std::optional<Eigen::VectorXd> rate = readAngles(reader, node, key, "rate", joints);
+      if (!rate) {
+        reader.fail(key + ".rate", "the hub rates to reach in rad/s, one per joint (or rate_deg)",
+                    node["rate"]);
+      }
+      segment.joint_rate = *rate;
+      break;
+    }
   }
   segment.duration = reader.positive(node["duration"], key + ".duration");
   if (node["timing"]) {
@@ -333,10 +454,19 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
   return segment;
 }
 
-trajectory::TrajectorySpec readTrajectory(const YamlReader& reader, const YAML::Node& node) {
-  reader.allowOnly(node, "trajectory", {"start", "elbow", "segments"});
+trajectory::TrajectorySpec readTrajectory(const YamlReader& reader, const YAML::Node& node,
+                                          std::size_t joints) {
+  reader.allowOnly(node, "trajectory",
+                   {"start", "start_theta", "start_theta_deg", "elbow", "segments"});
   trajectory::TrajectorySpec spec;
-  spec.start = readPoint(reader, node["start"], "trajectory.start");
+  if (std::optional<Eigen::VectorXd> start_theta =
+          readAngles(reader, node, "trajectory", "start_theta", joints)) {
+    spec.start_theta = *start_theta;
+  }
+  spec.start_given = node["start"].IsDefined();
+  if (spec.start_given || spec.start_theta.size() == 0) {
+    spec.start = readPoint(reader, node["start"], "trajectory.start");
+  }
   if (node["elbow"]) {
     spec.elbow = trajectory::parseElbow(reader.text(node["elbow"], "trajectory.elbow"),
                                         reader.source() + ": trajectory.elbow");
@@ -349,15 +479,16 @@ trajectory::TrajectorySpec readTrajectory(const YamlReader& reader, const YAML::
     reader.fail("trajectory.segments", "at most 10000 segments", segments);
   }
   for (std::size_t k = 0; k < segments.size(); ++k) {
-    spec.segments.push_back(readSegment(reader, segments[k], indexed("trajectory.segments", k)));
+    spec.segments.push_back(
+        readSegment(reader, segments[k], indexed("trajectory.segments", k), joints));
   }
   return spec;
 }
 
 ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
-  reader.allowOnly(
-      node, "shaper",
-      {"type", "frequency", "damping", "tolerance", "band", "design_payload", "frequency_scale"});
+  reader.allowOnly(node, "shaper",
+                   {"type", "frequency", "damping", "tolerance", "band", "design_payload",
+                    "frequency_scale", "modes", "scheme"});
   ShaperSettings shaper;
   shaper.type = reader.text(node["type"], "shaper.type");
   if (shaper.type != "none" && !shaping::isKnownShaperType(shaper.type)) {
@@ -374,9 +505,77 @@ ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
     }
     return reader.number(value, key);
   };
-  shaper.frequency_hz = automaticOr("frequency", "shaper.frequency");
-  if (shaper.frequency_hz && *shaper.frequency_hz <= 0.0) {
-    reader.fail("shaper.frequency", "a positive frequency in Hz or auto", node["frequency"]);
+  if (const YAML::Node modes = node["modes"]) {
+    if (!modes.IsSequence() || modes.size() == 0 || modes.size() > 8) {
+      reader.fail("shaper.modes", "a list of 1 to 8 closed-loop mode numbers (1 the lowest)", modes);
+    }
+    shaper.modes.clear();
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      const int mode = reader.integer(modes[k], indexed("shaper.modes", k), 1, 64);
+      if (std::find(shaper.modes.begin(), shaper.modes.end(), mode) != shaper.modes.end()) {
+        reader.fail(indexed("shaper.modes", k), "a mode not listed twice", modes[k]);
+      }
+      shaper.modes.push_back(mode);
+    }
+  }
+  const std::size_t mode_count = shaper.modes.size();
+  if (node["scheme"]) {
+    const std::string scheme = reader.text(node["scheme"], "shaper.scheme");
+    if (scheme == "overlapped") {
+      shaper.scheme = ShaperScheme::kOverlapped;
+    } else if (scheme == "sequential") {
+      shaper.scheme = ShaperScheme::kSequential;
+    } else {
+      reader.fail("shaper.scheme", "overlapped or sequential", node["scheme"]);
+    }
+  }
+  const YAML::Node frequency = node["frequency"];
+  const auto positiveFrequency = [&](const YAML::Node& value, const std::string& key) {
+    const double f = reader.number(value, key);
+    if (!(f > 0.0)) {
+      reader.fail(key, "a positive frequency in Hz", value);
+    }
+    return f;
+  };
+  if (frequency && frequency.IsSequence()) {
+    // One entry per segment (or one for all): a frequency, or a list with one per mode.
+    if (frequency.size() == 0) {
+      reader.fail("shaper.frequency", "a frequency in Hz, auto, or a list with one per segment",
+                  frequency);
+    }
+    for (std::size_t k = 0; k < frequency.size(); ++k) {
+      const std::string key = indexed("shaper.frequency", k);
+      std::vector<double> per_mode;
+      if (frequency[k].IsSequence()) {
+        if (frequency[k].size() != mode_count) {
+          reader.fail(key, "a list of " + std::to_string(mode_count) +
+                               " frequencies in Hz, one per mode of shaper.modes",
+                      frequency[k]);
+        }
+        for (std::size_t m = 0; m < mode_count; ++m) {
+          per_mode.push_back(positiveFrequency(frequency[k][m], indexed(key, m)));
+        }
+      } else {
+        if (mode_count != 1) {
+          reader.fail(key, "a list of " + std::to_string(mode_count) +
+                               " frequencies in Hz, one per mode of shaper.modes",
+                      frequency[k]);
+        }
+        per_mode.push_back(positiveFrequency(frequency[k], key));
+      }
+      shaper.segment_frequencies_hz.push_back(per_mode);
+    }
+  } else {
+    shaper.frequency_hz = automaticOr("frequency", "shaper.frequency");
+    if (shaper.frequency_hz && *shaper.frequency_hz <= 0.0) {
+      reader.fail("shaper.frequency", "a positive frequency in Hz or auto", node["frequency"]);
+    }
+    if (shaper.frequency_hz && mode_count != 1) {
+      reader.fail("shaper.frequency",
+                  "auto, or a list of frequencies per mode of shaper.modes ([[f1, f2, ...]]), "
+                  "for more than one mode",
+                  frequency);
+    }
   }
   shaper.damping_ratio = automaticOr("damping", "shaper.damping");
   if (shaper.damping_ratio && (*shaper.damping_ratio < 0.0 || *shaper.damping_ratio >= 1.0)) {
@@ -403,6 +602,46 @@ ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
     shaper.design_payload = reader.nonNegative(node["design_payload"], "shaper.design_payload");
   }
   return shaper;
+}
+
+// What the shaper block needs of the rest of the scenario, and its designs tried when they are
+// given in numbers (a design that does not exist is refused before anything is simulated).
+void checkShaper(const YamlReader& reader, const YAML::Node& node, const Scenario& scenario) {
+  const ShaperSettings& shaper = scenario.shaper;
+  if (!shaper.active()) {
+    return;
+  }
+  const std::size_t segments = scenario.trajectory->segments.size();
+  if (shaper.segment_frequencies_hz.size() > 1 && shaper.segment_frequencies_hz.size() != segments) {
+    reader.fail("shaper.frequency",
+                "a list with one entry per trajectory segment (" + std::to_string(segments) +
+                    "), or one for all",
+                node["frequency"]);
+  }
+  for (const trajectory::SegmentSpec& segment : scenario.trajectory->segments) {
+    if (segment.type == trajectory::SegmentType::spin_up) {
+      reader.fail("shaper",
+                  "a command that comes to rest: a spin-up keeps turning, and a shaper's delayed "
+                  "copies of it would not add up to it");
+    }
+  }
+  if (scenario.control && scenario.control->law == ControlLaw::kPrescribed && shaper.automatic()) {
+    reader.fail("shaper.frequency",
+                "frequencies and damping in numbers: with prescribed joints there are no "
+                "closed-loop modes for auto to follow");
+  }
+  if (!shaper.automatic()) {
+    for (const auto& per_mode : shaper.segment_frequencies_hz) {
+      for (const double frequency : per_mode) {
+        (void)shaping::designShaper(
+            shaperSpec(shaper, frequency * shaper.frequency_scale, *shaper.damping_ratio));
+      }
+    }
+    if (shaper.frequency_hz) {
+      (void)shaping::designShaper(shaperSpec(
+          shaper, *shaper.frequency_hz * shaper.frequency_scale, *shaper.damping_ratio));
+    }
+  }
 }
 
 }  // namespace
@@ -439,7 +678,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     }
     scenario.simulation = readSimulation(reader, root["simulation"]);
     if (root["trajectory"]) {
-      scenario.trajectory = readTrajectory(reader, root["trajectory"]);
+      scenario.trajectory = readTrajectory(reader, root["trajectory"], scenario.arm.links.size());
       const YAML::Node initial = root["initial"];
       if (initial && (initial["theta"] || initial["theta_deg"] || initial["dtheta"] ||
                       initial["dtheta_deg"])) {
@@ -466,19 +705,29 @@ Scenario parseScenario(const std::string& text, const std::string& source,
       throw InputError(source + ": " + error.what());
     }
     if (scenario.trajectory) {
-      // The path's geometry, its reach and its singularities, before anything is simulated.
-      scenario.checked_reference =
-          std::make_shared<const trajectory::PathInverseKinematics>(trajectoryReference(scenario));
-      scenario.initial.theta = scenario.checked_reference->initialConfiguration();
-    }
-    if (scenario.shaper.active() && !scenario.shaper.automatic()) {
-      try {
-        (void)shaping::designShaper(shaperSpec(
-            scenario.shaper, *scenario.shaper.frequency_hz * scenario.shaper.frequency_scale,
-            *scenario.shaper.damping_ratio));
-      } catch (const InputError& error) {
-        throw InputError(source + ": shaper: " + error.what());
+      // The path's geometry, its reach and its singularities (or the joint moves), before
+      // anything is simulated.
+      if (scenario.trajectory->jointSpace()) {
+        scenario.checked_joint_trajectory =
+            std::make_shared<const trajectory::JointTrajectory>(jointTrajectory(scenario));
+        scenario.initial.theta = scenario.checked_joint_trajectory->startConfiguration();
+      } else {
+        scenario.checked_reference = std::make_shared<const trajectory::PathInverseKinematics>(
+            trajectoryReference(scenario));
+        scenario.initial.theta = scenario.checked_reference->initialConfiguration();
       }
+    }
+    try {
+      checkShaper(reader, root["shaper"], scenario);
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      throw InputError(message.rfind(source, 0) == 0 ? message
+                                                     : source + ": shaper: " + message);
+    }
+    if (scenario.initial.equilibrium && !scenario.control) {
+      reader.fail("initial.equilibrium",
+                  "a controller (or control.type: prescribed) to hold the arm: free joints have "
+                  "no static equilibrium to start from");
     }
     return scenario;
   } catch (const YAML::Exception& error) {
@@ -509,17 +758,73 @@ Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverrid
   return parseScenario(text, path, overrides);
 }
 
-trajectory::PathInverseKinematics trajectoryReference(const Scenario& scenario) {
-  if (scenario.checked_reference) {
-    return *scenario.checked_reference;
-  }
+namespace {
+
+trajectory::RigidArmKinematics rigidArm(const Scenario& scenario) {
   std::vector<double> lengths;
   for (const LinkParameters& link : scenario.arm.links) {
     lengths.push_back(link.length);
   }
-  return trajectory::PathInverseKinematics(
-      trajectory::Trajectory(*scenario.trajectory, scenario.source + ": trajectory"),
-      trajectory::RigidArmKinematics(lengths));
+  return trajectory::RigidArmKinematics(lengths);
+}
+
+std::string formatAngles(const Eigen::VectorXd& theta) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "[";
+  for (Eigen::Index i = 0; i < theta.size(); ++i) {
+    out << (i == 0 ? "" : ", ") << theta(i) * 180.0 / std::numbers::pi;
+  }
+  out << "] deg";
+  return out.str();
+}
+
+}  // namespace
+
+trajectory::PathInverseKinematics trajectoryReference(const Scenario& scenario) {
+  if (scenario.checked_reference) {
+    return *scenario.checked_reference;
+  }
+  const trajectory::RigidArmKinematics arm = rigidArm(scenario);
+  trajectory::TrajectorySpec spec = *scenario.trajectory;
+  const std::string key = scenario.source + ": trajectory";
+  trajectory::ReachCheckOptions options;
+  if (spec.start_theta.size() > 0) {
+    // The given hub angles start the path: their tip must be the path's start (or is it).
+    const Eigen::Vector2d tip = arm.tipPosition(spec.start_theta);
+    if (!spec.start_given) {
+      spec.start = tip;
+    } else if ((tip - spec.start).norm() > 1e-6 * arm.reach()) {
+      std::ostringstream message;
+      message << key << ".start_theta: the tip of " << formatAngles(spec.start_theta) << " is at ("
+              << tip.x() << ", " << tip.y() << ") m, not at trajectory.start (" << spec.start.x()
+              << ", " << spec.start.y() << ") m";
+      throw InputError(message.str());
+    }
+    if (arm.linkCount() == 2) {
+      // Two links: the branch of the closed form is the one the given angles are on.
+      spec.elbow = spec.start_theta(1) <= 0.0 ? trajectory::Elbow::up : trajectory::Elbow::down;
+    }
+    options.initial_seed = spec.start_theta;
+  }
+  return trajectory::PathInverseKinematics(trajectory::Trajectory(spec, key), arm, options);
+}
+
+trajectory::JointTrajectory jointTrajectory(const Scenario& scenario) {
+  if (scenario.checked_joint_trajectory) {
+    return *scenario.checked_joint_trajectory;
+  }
+  const trajectory::TrajectorySpec& spec = *scenario.trajectory;
+  const std::string key = scenario.source + ": trajectory";
+  Eigen::VectorXd start = spec.start_theta;
+  if (start.size() == 0) {
+    // The start from a tip point: the rigid arm's inverse kinematics on the elbow's branch.
+    start = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(scenario.arm.links.size()));
+    if (!rigidArm(scenario).initialConfiguration(spec.start, spec.elbow, start)) {
+      throw InputError(key + ".start: the arm cannot reach this point");
+    }
+  }
+  return trajectory::JointTrajectory(start, spec.segments, key);
 }
 
 shaping::ShaperSpec shaperSpec(const ShaperSettings& shaper, double frequency_hz,

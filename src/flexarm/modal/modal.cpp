@@ -53,19 +53,15 @@ MatrixXd tangentStiffness(const Model& model, Workspace& ws, const VectorXd& q,
   return 0.5 * (stiffness + stiffness.transpose());
 }
 
-}  // namespace
-
-ModalAnalysis closedLoopModes(const Model& model, Workspace& ws,
-                              const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
-                              const JointImpedance& impedance) {
+// The static equilibrium near `commanded` (hub angles) by Newton's method: all coordinates under
+// PD control; only the deflections (hub angles held where they are put) for free joints.
+VectorXd staticEquilibrium(const Model& model, Workspace& ws, const VectorXd& commanded,
+                           const JointImpedance& impedance) {
   const int n = model.coordinateCount();
-  const VectorXd commanded = hub_angles;
   VectorXd q = VectorXd::Zero(n);
   for (int i = 0; i < model.linkCount(); ++i) {
     q(model.jointIndices()[static_cast<std::size_t>(i)]) = commanded(i);
   }
-  // Static equilibrium by Newton's method: all coordinates under PD control; only the deflections
-  // (hub angles held where they are put) for free joints.
   std::vector<int> unknowns;
   for (const LinkModel& link : model.links()) {
     for (int j = hasImpedance(impedance) ? 0 : 1; j <= link.modes; ++j) {
@@ -95,19 +91,93 @@ ModalAnalysis closedLoopModes(const Model& model, Workspace& ws,
       }
     }
   }
+  return q;
+}
 
-  const MatrixXd stiffness = tangentStiffness(model, ws, q, commanded, impedance);
+ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
+                      const MatrixXd& stiffness, const MatrixXd& damping);
+
+MatrixXd modalDamping(const Model& model) {
+  const int n = model.coordinateCount();
   MatrixXd damping = MatrixXd::Zero(n, n);
   for (const LinkModel& link : model.links()) {
     const int o = link.coordinate_offset;
     damping.block(o + 1, o + 1, link.modes, link.modes) = link.modal_damping;
   }
+  return damping;
+}
+
+}  // namespace
+
+LinearizedArm linearizeAtRest(const Model& model, Workspace& ws,
+                              const Eigen::Ref<const Eigen::VectorXd>& hub_angles) {
+  const int n = model.coordinateCount();
+  const int joints = model.linkCount();
+  const JointImpedance free;
+  LinearizedArm arm;
+  arm.equilibrium = staticEquilibrium(model, ws, hub_angles, free);
+  arm.stiffness = tangentStiffness(model, ws, arm.equilibrium, hub_angles, free);
+  arm.damping = modalDamping(model);
+  massMatrix(model, ws, arm.equilibrium);
+  arm.mass = ws.mass_matrix;
+  // The joint torques that hold the arm there: gravity's generalised force on the hub angles.
+  gravityForces(model, ws, arm.equilibrium);
+  arm.holding_torques.resize(joints);
+  for (int i = 0; i < joints; ++i) {
+    arm.holding_torques(i) = ws.generalized_forces(model.jointIndices()[static_cast<std::size_t>(i)]);
+  }
+  const Eigen::LLT<MatrixXd> factor(arm.mass);
+  MatrixXd selection = MatrixXd::Zero(n, joints);
+  for (int i = 0; i < joints; ++i) {
+    selection(model.jointIndices()[static_cast<std::size_t>(i)], i) = 1.0;
+  }
+  arm.A = MatrixXd::Zero(2 * n, 2 * n);
+  arm.A.topRightCorner(n, n).setIdentity();
+  arm.A.bottomLeftCorner(n, n) = -factor.solve(arm.stiffness);
+  arm.A.bottomRightCorner(n, n) = -factor.solve(arm.damping);
+  arm.B = MatrixXd::Zero(2 * n, joints);
+  arm.B.bottomRows(n) = factor.solve(selection);
+  return arm;
+}
+
+ModalAnalysis closedLoopModes(const Model& model, Workspace& ws,
+                              const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
+                              const JointImpedance& impedance) {
+  const VectorXd commanded = hub_angles;
+  const VectorXd q = staticEquilibrium(model, ws, commanded, impedance);
+
+  const MatrixXd stiffness = tangentStiffness(model, ws, q, commanded, impedance);
+  MatrixXd damping = modalDamping(model);
   if (hasImpedance(impedance)) {
     for (int i = 0; i < model.linkCount(); ++i) {
       const int o = model.jointIndices()[static_cast<std::size_t>(i)];
       damping(o, o) += impedance.damping(i);
     }
   }
+  return modesOf(model, ws, q, stiffness, damping);
+}
+
+ModalAnalysis feedbackModes(const Model& model, Workspace& ws,
+                            const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
+                            const JointFeedback& feedback) {
+  const JointImpedance held;  // hub angles held by the reference torques
+  const VectorXd commanded = hub_angles;
+  const VectorXd q = staticEquilibrium(model, ws, commanded, held);
+  MatrixXd stiffness = tangentStiffness(model, ws, q, commanded, held);
+  MatrixXd damping = modalDamping(model);
+  for (int i = 0; i < model.linkCount(); ++i) {
+    const int o = model.jointIndices()[static_cast<std::size_t>(i)];
+    stiffness.row(o) += feedback.position.row(i);
+    damping.row(o) += feedback.rate.row(i);
+  }
+  return modesOf(model, ws, q, stiffness, damping);
+}
+
+namespace {
+
+ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
+                      const MatrixXd& stiffness, const MatrixXd& damping) {
+  const int n = model.coordinateCount();
   massMatrix(model, ws, q);
   const MatrixXd mass = ws.mass_matrix;
   const Eigen::LLT<MatrixXd> factor(mass);
@@ -136,6 +206,8 @@ ModalAnalysis closedLoopModes(const Model& model, Workspace& ws,
             [](double a, double b) { return std::abs(a) < std::abs(b); });
   return analysis;
 }
+
+}  // namespace
 
 Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& ws,
                                    const Eigen::Ref<const Eigen::VectorXd>& hub_angles) {

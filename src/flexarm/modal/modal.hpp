@@ -43,6 +43,35 @@ ModalAnalysis closedLoopModes(const Model& model, Workspace& workspace,
                               const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
                               const JointImpedance& impedance);
 
+/// A linear feedback of the whole state on the joint torques, tau = tau_0 - position (q - q_0) -
+/// rate v (each N x n): a PD law is diagonal on the hub angles; a deflection or full-state
+/// feedback has entries on the modal coordinates too (and need not be symmetric).
+struct JointFeedback {
+  Eigen::MatrixXd position;  // N m per unit of each coordinate
+  Eigen::MatrixXd rate;
+};
+
+/// The modes of the arm under a linear feedback that holds it at rest at `hub_angles`:
+/// M q'' + (D + S rate) q' + (K + S position) q = 0 (S puts the torques on the hub-angle rows)
+/// about the static equilibrium of the deflections under gravity with the hub angles held (the
+/// feedback's reference torques hold them).
+ModalAnalysis feedbackModes(const Model& model, Workspace& workspace,
+                            const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
+                            const JointFeedback& feedback);
+
+/// The arm linearised at rest at hub angles held fixed by joint torques (no controller), about the
+/// static equilibrium of its deflections (under gravity; undeformed without): for x = [q, v] -
+/// [equilibrium, 0] and tau - holding_torques, x' = A x + B tau, A = [[0, I], [-M^-1 K, -M^-1 D]],
+/// B = [[0], [M^-1 S]] (S puts the joint torques on the hub-angle rows).
+struct LinearizedArm {
+  Eigen::MatrixXd A, B;            // 2n x 2n, 2n x N
+  Eigen::MatrixXd mass, stiffness, damping;  // M, K (gravity's included), D at the equilibrium
+  Eigen::VectorXd equilibrium;     // q
+  Eigen::VectorXd holding_torques;  // N m, per joint: gravity's torques there
+};
+LinearizedArm linearizeAtRest(const Model& model, Workspace& workspace,
+                              const Eigen::Ref<const Eigen::VectorXd>& hub_angles);
+
 /// Natural frequencies (rad/s, ascending) of the undamped arm with every joint held fixed at
 /// `hub_angles` and no gravity: the generalised eigenproblem of the elastic block of K and M.
 Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& workspace,

@@ -17,6 +17,16 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
   accelerations_ = Eigen::VectorXd::Zero(links);
   if (run.path != nullptr) {
     metrics_.emplace(*run.path, run.settle_time, links);
+  } else if (run.command != nullptr) {
+    // Joint moves: the desired tip is the rigid arm's at the unshaped angles, to the end point.
+    std::vector<double> lengths;
+    for (const LinkModel& link : model.links()) {
+      lengths.push_back(link.parameters.length);
+    }
+    rigid_arm_.emplace(lengths);
+    run.unshaped->evaluate(run.unshaped->restTime(), angles_, rates_, accelerations_);
+    metrics_.emplace(run.unshaped->partTimes(), rigid_arm_->tipPosition(angles_),
+                     run.settle_time, links);
   }
   result_.source = run.source;
   result_.joint_indices = model.jointIndices();
@@ -38,7 +48,7 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
     if (run.command != nullptr) {
       result_.theta_ref.resize(rows, links);
     }
-    if (run.path != nullptr) {
+    if (run.command != nullptr) {
       result_.tip_ref.resize(rows, 2);
     }
   }
@@ -56,13 +66,23 @@ void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::Vector
     summary.final_theta(i) = q(result_.joint_indices[static_cast<std::size_t>(i)]);
   }
   summary.final_tip = tip;
-  if (run_.command != nullptr && keep_rows_) {
-    run_.command->evaluate(t, angles_, rates_, accelerations_);
-  }
   Eigen::Vector2d desired = tip;
   if (run_.path != nullptr) {
     desired = run_.path->at(t).position;
+  } else if (rigid_arm_) {
+    run_.unshaped->evaluate(t, angles_, rates_, accelerations_);
+    desired = rigid_arm_->tipPosition(angles_);
+  }
+  if (metrics_) {
     metrics_->add(t, tip, deflections_, desired);
+  }
+  if (run_.command != nullptr && keep_rows_) {
+    // The command the controller has just sampled at this time (or the prescribed motion's).
+    if (run_.controller != nullptr) {
+      run_.controller->commandedAngles(t, angles_);
+    } else {
+      run_.command->evaluate(t, angles_, rates_, accelerations_);
+    }
   }
   if (keep_rows_) {
     storeRow(t, q, v, torques, tip, desired);
@@ -93,7 +113,7 @@ void RunRecorder::storeRow(double t, const Eigen::VectorXd& q, const Eigen::Vect
   if (run_.command != nullptr) {
     result_.theta_ref.row(rows_) = angles_.transpose();
   }
-  if (run_.path != nullptr) {
+  if (run_.command != nullptr) {
     result_.tip_ref.row(rows_) = desired.transpose();
   }
 }
@@ -119,9 +139,9 @@ Result RunRecorder::finish(const SimulationOutcome& outcome) {
   summary.steps = outcome.steps;
   summary.rhs_evaluations = outcome.rhs_evaluations;
   summary.jacobian_evaluations = outcome.jacobian_evaluations;
-  if (run_.path != nullptr) {
+  if (metrics_) {
     summary.has_trajectory = true;
-    summary.trajectory_duration = run_.path->duration();
+    summary.trajectory_duration = run_.unshaped->restTime();
     summary.settle_time = run_.settle_time;
     summary.segment_types = run_.segment_types;
     summary.tracking = metrics_->segments();

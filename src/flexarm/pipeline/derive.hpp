@@ -9,12 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/control/controller.hpp"
 #include "flexarm/control/joint_command.hpp"
 #include "flexarm/dynamics/workspace.hpp"
 #include "flexarm/model/model.hpp"
 #include "flexarm/pipeline/result.hpp"
 #include "flexarm/pipeline/tracking_metrics.hpp"
 #include "flexarm/simulate/simulator.hpp"
+#include "flexarm/trajectory/kinematics.hpp"
 #include "flexarm/trajectory/trajectory.hpp"
 
 namespace flexarm {
@@ -24,9 +26,14 @@ struct RunDescription {
   std::string source;  // where the run came from, for messages
   const Model* model = nullptr;
   SimulationSettings settings;
-  /// The command the controller followed, if it is to be recorded (theta_ref columns).
+  /// With a trajectory: the command the joints followed (theta_ref columns), its unshaped form,
+  /// and the controller that sampled it (whose last sample the rows reuse; null when the joints
+  /// were prescribed).
   const JointCommand* command = nullptr;
-  /// The tip path it follows, if any: x_ref, y_ref, and the tracking and residual figures.
+  const JointCommand* unshaped = nullptr;
+  Controller* controller = nullptr;
+  /// The tip path it follows, if any: x_ref, y_ref, and the distance to the path. Without one (joint
+  /// moves) the desired tip is the rigid arm's tip at the unshaped command's angles.
   const trajectory::Trajectory* path = nullptr;
   double settle_time = 0.0;  // when the command comes to rest (the residual is measured after)
   ShaperFigures shaper;
@@ -55,6 +62,7 @@ class RunRecorder final : public SampleSink {
   const bool keep_rows_;
   Workspace workspace_;
   Eigen::VectorXd deflections_, angles_, rates_, accelerations_;
+  std::optional<trajectory::RigidArmKinematics> rigid_arm_;  // joint moves: the desired tip
   std::optional<TrackingMetrics> metrics_;
   long rows_ = 0;
   Result result_;

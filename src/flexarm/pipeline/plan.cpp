@@ -1,13 +1,19 @@
 #include "flexarm/pipeline/plan.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
+#include "flexarm/command/mode_schedule.hpp"
 #include "flexarm/common/error.hpp"
+#include "flexarm/dynamics/dynamics.hpp"
+#include "flexarm/simulate/simulator.hpp"
 
 namespace flexarm {
 namespace {
 
-// The step at which `auto` samples the closed-loop mode along the path: the frequency changes
+// The step at which `auto` samples the closed-loop modes along the command: the frequency changes
 // smoothly with the configuration, and a cubic spline through 20 ms samples follows it to far
 // better than the shapers' insensitivity.
 constexpr double kModeScheduleStep = 0.02;
@@ -21,57 +27,148 @@ Model designModel(const Scenario& scenario) {
   return Model::build(parameters);
 }
 
-void describeSequence(const shaping::ImpulseSequence& sequence, ShaperFigures& figures) {
-  figures.impulses = sequence.amplitudes.size();
-  figures.length_s = sequence.length();
-  figures.delay_s = sequence.centroid();
+// The unshaped command of the scenario: its trajectory's, or the initial hub angles held.
+std::shared_ptr<const JointCommand> unshapedCommand(const Scenario& scenario) {
+  if (!scenario.trajectory) {
+    return std::make_shared<HoldCommand>(scenario.initial.theta);
+  }
+  if (scenario.trajectory->jointSpace()) {
+    return std::make_shared<JointMovesCommand>(jointTrajectory(scenario));
+  }
+  return std::make_shared<PathCommand>(trajectoryReference(scenario));
 }
 
-// The reference stage: inverse kinematics of the path, shaped as the scenario says.
-std::unique_ptr<TrajectoryCommand> buildCommand(const Scenario& scenario, ShaperFigures& figures) {
-  trajectory::PathInverseKinematics reference = trajectoryReference(scenario);
+// The closed-loop modes along the command that `auto` designs for, one schedule per mode shaped.
+std::vector<ModeSchedule> modeSchedules(const Scenario& scenario, const JointCommand& command,
+                                        const std::string& key) {
+  const ControllerSettings& control = *scenario.control;
+  const Model model = designModel(scenario);
+  if (control.law == ControlLaw::kPd) {
+    const JointImpedance impedance{control.kp, control.kd};
+    return modesAlongCommand(model, command, impedance, kModeScheduleStep, scenario.shaper.modes,
+                             key);
+  }
+  // Another law: its linear feedback, the LQR gain designed at the start as the controller's.
+  Eigen::VectorXd start(command.jointCount()), rates(command.jointCount()),
+      accelerations(command.jointCount());
+  command.evaluate(0.0, start, rates, accelerations);
+  const JointFeedback feedback = linearFeedback(model, control, start);
+  std::vector<ModeSchedule> schedules(scenario.shaper.modes.size());
+  Workspace workspace(model);
+  const double end = command.restTime();
+  const auto samples = static_cast<long>(std::ceil(end / kModeScheduleStep - 1e-9));
+  for (long k = 0; k <= samples; ++k) {
+    const double t = std::min(end, static_cast<double>(k) * kModeScheduleStep);
+    command.evaluate(t, start, rates, accelerations);
+    const ModalAnalysis analysis = feedbackModes(model, workspace, start, feedback);
+    for (std::size_t m = 0; m < schedules.size(); ++m) {
+      const auto number = static_cast<std::size_t>(scenario.shaper.modes[m]);
+      if (number > analysis.modes.size()) {
+        throw InputError(key + ": auto found " + std::to_string(analysis.modes.size()) +
+                         " oscillatory closed-loop modes at t = " + std::to_string(t) +
+                         " s, not a mode " + std::to_string(number) +
+                         "; give the shaper a frequency and damping");
+      }
+      schedules[m].times.push_back(t);
+      schedules[m].frequency_hz.push_back(analysis.modes[number - 1].frequency_hz);
+      schedules[m].damping_ratio.push_back(analysis.modes[number - 1].damping_ratio);
+    }
+  }
+  for (ModeSchedule& schedule : schedules) {
+    schedule.prepare();
+  }
+  return schedules;
+}
+
+// The frequency (Hz) of mode m on part k: given, or the mean of its schedule over the part.
+double partFrequency(const ShaperSettings& shaper, const std::vector<ModeSchedule>& schedules,
+                     std::size_t part, std::size_t mode, double begin, double end) {
+  if (!shaper.segment_frequencies_hz.empty()) {
+    const auto& given = shaper.segment_frequencies_hz.size() == 1
+                            ? shaper.segment_frequencies_hz.front()
+                            : shaper.segment_frequencies_hz[part];
+    return given[mode] * shaper.frequency_scale;
+  }
+  if (shaper.frequency_hz && mode == 0) {
+    return *shaper.frequency_hz * shaper.frequency_scale;
+  }
+  return schedules[mode].meanFrequency(begin, end);  // already scaled
+}
+
+// The command shaped as the scenario's shaper says, and what was designed, into `figures`.
+std::shared_ptr<const JointCommand> shapeCommand(const Scenario& scenario,
+                                                 std::shared_ptr<const JointCommand> unshaped,
+                                                 ShaperFigures& figures) {
   const ShaperSettings& shaper = scenario.shaper;
   figures.type = shaper.type;
   if (!shaper.active()) {
-    return std::make_unique<TrajectoryCommand>(std::move(reference));
+    return unshaped;
   }
-  figures.automatic = !shaper.frequency_hz.has_value();
+  figures.automatic = !shaper.frequenciesGiven();
+  figures.modes = shaper.modes;
+  figures.scheme = shaper.scheme == ShaperScheme::kSequential ? "sequential" : "overlapped";
   const std::string key = scenario.source + ": shaper";
   try {
-    auto fixed = [&](double frequency, double damping) {
-      figures.frequency_hz = frequency;
-      figures.damping_ratio = damping;
-      figures.lowest_hz = figures.highest_hz = frequency;
-      auto command = std::make_unique<TrajectoryCommand>(
-          std::move(reference), shaping::designShaper(shaperSpec(shaper, frequency, damping)));
-      describeSequence(command->sequenceAtStart(), figures);
-      return command;
+    // The modes along the command, when anything is automatic.
+    std::vector<ModeSchedule> schedules;
+    if (shaper.automatic()) {
+      schedules = modeSchedules(scenario, *unshaped, key + ".frequency");
+      for (ModeSchedule& schedule : schedules) {
+        for (double& frequency : schedule.frequency_hz) {
+          frequency *= shaper.frequency_scale;
+        }
+        schedule.prepare();
+      }
+    }
+    const auto damping = [&](std::size_t mode) {
+      return shaper.damping_ratio ? *shaper.damping_ratio : schedules[mode].meanDamping();
     };
-    if (!shaper.automatic()) {
-      return fixed(*shaper.frequency_hz * shaper.frequency_scale, *shaper.damping_ratio);
+    // One shaper for the whole command when one fixed frequency shapes one mode overlapped;
+    // otherwise one per part (segment), each for its own frequencies.
+    const bool whole = shaper.frequency_hz && shaper.modes.size() == 1 &&
+                       shaper.scheme == ShaperScheme::kOverlapped;
+    const std::vector<double> parts =
+        whole ? std::vector<double>{0.0, unshaped->restTime()} : unshaped->partTimes();
+    std::vector<shaping::ImpulseSequence> sequences;
+    figures.lowest_hz = std::numeric_limits<double>::infinity();
+    figures.highest_hz = 0.0;
+    for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+      shaping::ImpulseSequence sequence;
+      std::vector<double> frequencies;
+      for (std::size_t m = 0; m < shaper.modes.size(); ++m) {
+        const double frequency = partFrequency(shaper, schedules, k, m, parts[k], parts[k + 1]);
+        frequencies.push_back(frequency);
+        const shaping::ImpulseSequence design =
+            shaping::designShaper(shaperSpec(shaper, frequency, damping(m)));
+        sequence = m == 0 ? design : shaping::convolve(sequence, design);
+      }
+      figures.part_frequencies_hz.push_back(frequencies);
+      sequences.push_back(std::move(sequence));
     }
-    const JointImpedance impedance{scenario.control->kp, scenario.control->kd};
-    ModeSchedule schedule = firstModeAlongReference(designModel(scenario), reference, impedance,
-                                                    kModeScheduleStep, key + ".frequency");
-    const double damping = shaper.damping_ratio ? *shaper.damping_ratio : schedule.meanDamping();
-    if (shaper.frequency_hz) {
-      return fixed(*shaper.frequency_hz * shaper.frequency_scale, damping);
+    // The range of the first mode's frequency designed for: along the path when automatic.
+    if (figures.automatic && !schedules.empty()) {
+      const std::vector<double>& along = schedules.front().frequency_hz;
+      figures.frequency_hz = along.front();
+      figures.lowest_hz = *std::min_element(along.begin(), along.end());
+      figures.highest_hz = *std::max_element(along.begin(), along.end());
+    } else {
+      for (const std::vector<double>& frequencies : figures.part_frequencies_hz) {
+        figures.lowest_hz = std::min(figures.lowest_hz, frequencies.front());
+        figures.highest_hz = std::max(figures.highest_hz, frequencies.front());
+      }
+      figures.frequency_hz = figures.part_frequencies_hz.front().front();
     }
-    for (double& frequency : schedule.frequency_hz) {
-      frequency *= shaper.frequency_scale;
-    }
-    schedule.prepare();
-    figures.frequency_hz = schedule.frequency_hz.front();
-    figures.damping_ratio = damping;
-    figures.lowest_hz =
-        *std::min_element(schedule.frequency_hz.begin(), schedule.frequency_hz.end());
-    figures.highest_hz =
-        *std::max_element(schedule.frequency_hz.begin(), schedule.frequency_hz.end());
-    auto command = std::make_unique<TrajectoryCommand>(
-        std::move(reference), shaperSpec(shaper, schedule.frequency_hz.front(), damping),
-        std::move(schedule));
-    describeSequence(command->sequenceAtStart(), figures);
-    return command;
+    figures.damping_ratio = damping(0);
+    std::shared_ptr<const JointCommand> shaped =
+        whole ? shapeWhole(unshaped, sequences.front())
+              : shapeParts(unshaped, sequences,
+                           shaper.scheme == ShaperScheme::kSequential ? ShapingScheme::kSequential
+                                                                      : ShapingScheme::kOverlapped);
+    figures.impulses = sequences.front().size();
+    figures.length_s = sequences.front().length();
+    figures.delay_s = sequences.front().centroid();
+    figures.added_motion_time = shaped->restTime() - unshaped->restTime();
+    return shaped;
   } catch (const InputError& error) {
     const std::string message = error.what();
     if (message.rfind(scenario.source, 0) == 0) {
@@ -79,6 +176,79 @@ std::unique_ptr<TrajectoryCommand> buildCommand(const Scenario& scenario, Shaper
     }
     throw InputError(key + ": " + message);
   }
+}
+
+// The residual of the equations of motion at rest at q: r = ID(q, 0, 0) - S tau(0, q, 0) (the
+// generalised forces not balanced), for the equilibrium start.
+Eigen::VectorXd staticResidual(const Model& model, Workspace& workspace, Controller* controller,
+                               const Eigen::VectorXd& q) {
+  const int n = model.coordinateCount();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  inverseDynamics(model, workspace, q, zero, zero);
+  Eigen::VectorXd residual = workspace.generalized_forces;
+  if (controller != nullptr) {
+    Eigen::VectorXd torques(model.linkCount());
+    controller->jointTorques(0.0, q, zero, torques);
+    for (int i = 0; i < model.linkCount(); ++i) {
+      residual(model.jointIndices()[static_cast<std::size_t>(i)]) -= torques(i);
+    }
+  }
+  return residual;
+}
+
+// The static equilibrium nearest the start under gravity and the controller: every coordinate
+// with a controller; the deflections alone with the joints prescribed (held at the command's start
+// angles). Newton's method on the residual with a finite-difference Jacobian.
+Eigen::VectorXd equilibriumStart(const Model& model, Controller* controller,
+                                 const Eigen::VectorXd& start, const std::string& source) {
+  const int n = model.coordinateCount();
+  Workspace workspace(model);
+  std::vector<int> unknowns;
+  for (const LinkModel& link : model.links()) {
+    for (int j = controller != nullptr ? 0 : 1; j <= link.modes; ++j) {
+      unknowns.push_back(link.coordinate_offset + j);
+    }
+  }
+  const auto count = static_cast<Eigen::Index>(unknowns.size());
+  Eigen::VectorXd q = start;
+  // The scale of the forces: gravity's on the arm as it starts (or 1 without gravity).
+  const double scale = std::max(1.0, staticResidual(model, workspace, controller, start).norm());
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const Eigen::VectorXd residual = staticResidual(model, workspace, controller, q);
+    Eigen::VectorXd reduced(count);
+    for (Eigen::Index r = 0; r < count; ++r) {
+      reduced(r) = residual(unknowns[static_cast<std::size_t>(r)]);
+    }
+    if (reduced.norm() <= 1e-13 * scale) {
+      return q;
+    }
+    Eigen::MatrixXd jacobian(count, count);
+    for (Eigen::Index c = 0; c < count; ++c) {
+      const int k = unknowns[static_cast<std::size_t>(c)];
+      const double h = 1e-7 * std::max(1e-3, std::abs(q(k)));
+      Eigen::VectorXd plus = q, minus = q;
+      plus(k) += h;
+      minus(k) -= h;
+      const Eigen::VectorXd difference =
+          (staticResidual(model, workspace, controller, plus) -
+           staticResidual(model, workspace, controller, minus)) /
+          (2.0 * h);
+      for (Eigen::Index r = 0; r < count; ++r) {
+        jacobian(r, c) = difference(unknowns[static_cast<std::size_t>(r)]);
+      }
+    }
+    const Eigen::VectorXd step = jacobian.fullPivLu().solve(reduced);
+    for (Eigen::Index r = 0; r < count; ++r) {
+      q(unknowns[static_cast<std::size_t>(r)]) -= step(r);
+    }
+    if (!q.allFinite()) {
+      break;
+    }
+  }
+  (void)n;
+  throw InputError(source +
+                   ": initial.equilibrium: no static equilibrium found near the start (the "
+                   "controller does not hold the arm against gravity there?)");
 }
 
 }  // namespace
@@ -90,23 +260,30 @@ RunPlan::RunPlan(const Scenario& scenario)
                      ": simulation.duration: expected a positive duration in s, got nothing");
   }
   initialState(scenario, model, q0, v0);
-  // The command: the shaped trajectory, or, without a trajectory, the initial hub angles.
-  const JointCommand* command = nullptr;
-  if (scenario.trajectory) {
-    trajectory_command = buildCommand(scenario, shaper);
-    command = trajectory_command.get();
+  has_trajectory = scenario.trajectory.has_value();
+  if (has_trajectory) {
     for (const trajectory::SegmentSpec& segment : scenario.trajectory->segments) {
       segment_types.emplace_back(trajectory::toString(segment.type));
     }
-  } else {
-    hold_command = std::make_unique<HoldCommand>(scenario.initial.theta);
-    command = hold_command.get();
   }
-  if (scenario.control) {
-    controller = makeController(model, *scenario.control, *command);
-  } else {
+  unshaped = unshapedCommand(scenario);
+  command = shapeCommand(scenario, unshaped, shaper);
+  prescribed = scenario.control && scenario.control->law == ControlLaw::kPrescribed;
+  if (!scenario.control) {
     controller = std::make_unique<ZeroTorque>(model);
+  } else if (!prescribed) {
+    controller = makeController(model, *scenario.control, *command, scenario.initial.theta);
   }
+  if (scenario.initial.equilibrium) {
+    q0 = equilibriumStart(model, controller.get(), q0, scenario.source);
+  }
+}
+
+SimulationOutcome RunPlan::simulate(SampleSink& sink) const {
+  if (prescribed) {
+    return simulatePrescribed(model, *command, q0, v0, settings, sink);
+  }
+  return flexarm::simulate(model, *controller, q0, v0, settings, sink);
 }
 
 RunDescription RunPlan::description() const {
@@ -114,10 +291,12 @@ RunDescription RunPlan::description() const {
   run.source = source;
   run.model = &model;
   run.settings = settings;
-  if (trajectory_command) {
-    run.command = trajectory_command.get();
-    run.path = &trajectory_command->unshaped().trajectory();
-    run.settle_time = trajectory_command->settleTime();
+  if (has_trajectory) {
+    run.command = command.get();
+    run.unshaped = unshaped.get();
+    run.controller = controller.get();
+    run.path = command->tipPath();
+    run.settle_time = command->restTime();
     run.shaper = shaper;
     run.segment_types = segment_types;
   }

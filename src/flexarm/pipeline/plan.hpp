@@ -1,14 +1,16 @@
 #pragma once
 // The first stage of a run: from a scenario to the pieces the simulation needs, each built once.
-//   scenario -> model, initial state -> command (the path's inverse kinematics, shaped) ->
-//   controller -> (simulate into pipeline/derive.hpp's RunRecorder)
+//   scenario -> model, initial state -> command (a tip path's inverse kinematics or joint moves,
+//   shaped) -> controller (or prescribed joints) -> (simulate into pipeline/derive.hpp's
+//   RunRecorder)
 
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "flexarm/command/command.hpp"
+#include "flexarm/command/commands.hpp"
+#include "flexarm/command/shaped_command.hpp"
 #include "flexarm/control/controller.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/model/model.hpp"
@@ -21,22 +23,29 @@ namespace flexarm {
 /// refers to the model and the command.
 class RunPlan {
  public:
-  /// Builds the model, the initial state, the command and the controller. Throws
+  /// Builds the model, the command, the controller and the initial state. Throws
   /// flexarm::InputError naming the scenario and the key for anything the scenario loader could
-  /// not check on its own (a shaper's `auto` frequency without an oscillatory mode, say).
+  /// not check on its own (a shaper's `auto` frequency without an oscillatory mode, an equilibrium
+  /// that cannot be found, say).
   explicit RunPlan(const Scenario& scenario);
   RunPlan(const RunPlan&) = delete;
   RunPlan& operator=(const RunPlan&) = delete;
+
+  /// Simulates the plan into `sink` (with the controller, or the joints prescribed).
+  SimulationOutcome simulate(SampleSink& sink) const;
 
   std::string source;  // the scenario file, for messages
   Model model;
   Eigen::VectorXd q0, v0;
   SimulationSettings settings;
-  /// With a trajectory: the hub-angle command of its path, shaped (else null).
-  std::unique_ptr<TrajectoryCommand> trajectory_command;
-  /// Without a trajectory: the initial hub angles, held.
-  std::unique_ptr<HoldCommand> hold_command;
+  /// The unshaped command: the trajectory's (a tip path or joint moves), or the held angles.
+  std::shared_ptr<const JointCommand> unshaped;
+  /// The command the joints follow: `unshaped`, or it shaped.
+  std::shared_ptr<const JointCommand> command;
+  /// The torque law (null when the joints are prescribed).
   std::unique_ptr<Controller> controller;
+  bool prescribed = false;
+  bool has_trajectory = false;
   ShaperFigures shaper;
   std::vector<std::string> segment_types;  // per trajectory segment ("arc", "line", ...)
 

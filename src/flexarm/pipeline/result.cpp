@@ -25,6 +25,10 @@ ordered_json shaperJson(const ShaperFigures& shaper) {
   out["impulses"] = shaper.impulses;
   out["length_s"] = shaper.length_s;
   out["delay_s"] = shaper.delay_s;
+  out["modes"] = shaper.modes;
+  out["scheme"] = shaper.scheme;
+  out["added_motion_time"] = shaper.added_motion_time;
+  out["part_frequencies_hz"] = shaper.part_frequencies_hz;
   return out;
 }
 

@@ -23,6 +23,13 @@ struct ShaperFigures {
   std::size_t impulses = 0;  // of the sequence that shapes the start
   double length_s = 0.0;     // its last impulse's time
   double delay_s = 0.0;      // its centroid
+  std::vector<int> modes;    // the closed-loop modes shaped (1 the lowest)
+  std::string scheme = "overlapped";
+  /// How much later the shaped command comes to rest than the unshaped one, s (the paper's
+  /// "time delay").
+  double added_motion_time = 0.0;
+  /// Per shaped part (a segment, or the whole command): the frequencies designed for, per mode.
+  std::vector<std::vector<double>> part_frequencies_hz;
   [[nodiscard]] bool active() const { return type != "none"; }
 };
 

@@ -16,8 +16,7 @@ Result runScenario(const Scenario& scenario, RowStorage storage) {
   const auto start = std::chrono::steady_clock::now();
   const RunPlan plan(scenario);
   RunRecorder recorder(plan.description(), storage);
-  const SimulationOutcome outcome =
-      simulate(plan.model, *plan.controller, plan.q0, plan.v0, plan.settings, recorder);
+  const SimulationOutcome outcome = plan.simulate(recorder);
   Result result = recorder.finish(outcome);
   result.summary.compute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

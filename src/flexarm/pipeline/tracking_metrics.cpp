@@ -27,9 +27,23 @@ double squaredDistanceToChord(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 
 }  // namespace
 
+TrackingMetrics::TrackingMetrics(std::vector<double> segment_times, const Eigen::Vector2d& end,
+                                 double settle_time, int links)
+    : trajectory_(nullptr),
+      segment_times_(std::move(segment_times)),
+      end_(end),
+      settle_time_(settle_time) {
+  segments_.resize(segment_times_.size() - 1);
+  residual_.from_time = settle_time;
+  residual_.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);
+}
+
 TrackingMetrics::TrackingMetrics(const trajectory::Trajectory& trajectory, double settle_time,
                                  int links)
-    : trajectory_(trajectory), settle_time_(settle_time) {
+    : trajectory_(&trajectory),
+      segment_times_(trajectory.segmentTimes()),
+      end_(trajectory.end()),
+      settle_time_(settle_time) {
   const std::size_t count = trajectory.segmentCount();
   segments_.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
@@ -128,10 +142,10 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
   // The chord's end vertex is on the next segment's start when the chord ends a segment.
   const bool ends_segment = chord_segment_[best_index + 1] != segment;
   const double s_end =
-      ends_segment ? trajectory::pathLength(trajectory_.path(segment)) : vertex_s_[best_index + 1];
+      ends_segment ? trajectory::pathLength(trajectory_->path(segment)) : vertex_s_[best_index + 1];
   // The path's distance near s on `on`; negative when none was found.
   const auto near = [&](std::size_t on, double s) {
-    return trajectory::distanceNear(trajectory_.path(on), point, s).value_or(-1.0);
+    return trajectory::distanceNear(trajectory_->path(on), point, s).value_or(-1.0);
   };
   double distance = near(segment, s_start + best_fraction * (s_end - s_start));
   const auto consider = [&distance](double across) {
@@ -143,7 +157,7 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
     consider(near(segment + 1, 0.0));
   }
   if (best_index > 0 && chord_segment_[best_index - 1] != segment) {
-    consider(near(segment - 1, trajectory::pathLength(trajectory_.path(segment - 1))));
+    consider(near(segment - 1, trajectory::pathLength(trajectory_->path(segment - 1))));
   }
   // The polyline's vertices lie on the path, so the path is never farther than the nearest vertex
   // (to round-off). A refinement that failed (a B-spline, the point beyond its centre of
@@ -155,7 +169,7 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
   if (distance >= 0.0 && distance <= vertex * (1.0 + 1e-12)) {
     return distance;
   }
-  const trajectory::Path& path = trajectory_.path(segment);
+  const trajectory::Path& path = trajectory_->path(segment);
   const double length = trajectory::pathLength(path);
   const double chord = s_end - s_start;
   const double from = std::max(0.0, s_start - chord);
@@ -171,25 +185,27 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
 
 void TrackingMetrics::add(double t, const Eigen::Vector2d& tip, const Eigen::VectorXd& deflections,
                           const Eigen::Vector2d& desired) {
-  const double to_path = distanceToPath(tip);
+  // The larger, a figure not yet measured (NaN) taking the new value.
+  const auto larger = [](double figure, double value) {
+    return std::isnan(figure) ? value : std::max(figure, value);
+  };
   if (t <= settle_time_) {
     // The segment the command is on at t; the time after the last segment (while a shaped
     // command settles) counts for the last segment.
-    const std::vector<double>& times = trajectory_.segmentTimes();
     std::size_t segment = 0;
-    while (segment + 1 < segments_.size() && t >= times[segment + 1]) {
+    while (segment + 1 < segments_.size() && t >= segment_times_[segment + 1]) {
       ++segment;
     }
     SegmentTracking& figures = segments_[segment];
-    figures.max_error_time_aligned =
-        std::max(figures.max_error_time_aligned, (tip - desired).norm());
-    figures.max_error_to_path = std::max(figures.max_error_to_path, to_path);
+    figures.max_error_time_aligned = larger(figures.max_error_time_aligned, (tip - desired).norm());
+    if (trajectory_ != nullptr) {
+      figures.max_error_to_path = larger(figures.max_error_to_path, distanceToPath(tip));
+    }
   } else {
     residual_.measured = true;
     residual_.max_abs_tip_deflection =
         residual_.max_abs_tip_deflection.cwiseMax(deflections.cwiseAbs());
-    residual_.max_tip_distance =
-        std::max(residual_.max_tip_distance, (tip - trajectory_.end()).norm());
+    residual_.max_tip_distance = std::max(residual_.max_tip_distance, (tip - end_).norm());
   }
 }
 

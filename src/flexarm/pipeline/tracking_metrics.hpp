@@ -5,15 +5,18 @@
 // rest (peak |tip deflection| per link, peak distance of the tip from the path's end point).
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "flexarm/trajectory/trajectory.hpp"
 
 namespace flexarm {
 
+/// Figures not measured (a segment the run never reached; the distance to the path of a joint
+/// move, which has no geometric path) are NaN: null in summary.json, empty in CSV files.
 struct SegmentTracking {
-  double max_error_time_aligned = 0.0;  // m
-  double max_error_to_path = 0.0;       // m
+  double max_error_time_aligned = std::numeric_limits<double>::quiet_NaN();  // m
+  double max_error_to_path = std::numeric_limits<double>::quiet_NaN();       // m
 };
 
 struct ResidualVibration {
@@ -27,6 +30,10 @@ class TrackingMetrics {
  public:
   /// `settle_time`: when the command comes to rest (the residual is measured from then on).
   TrackingMetrics(const trajectory::Trajectory& trajectory, double settle_time, int links);
+  /// Without a geometric path (joint moves): the segments' times and the tip's final point; the
+  /// distance to the path is not measured.
+  TrackingMetrics(std::vector<double> segment_times, const Eigen::Vector2d& end, double settle_time,
+                  int links);
 
   /// One output row: time, tip position, tip deflections, desired tip position at t.
   void add(double t, const Eigen::Vector2d& tip, const Eigen::VectorXd& deflections,
@@ -42,7 +49,9 @@ class TrackingMetrics {
   // arcs, Newton's method on a B-spline).
   double distanceToPath(const Eigen::Vector2d& point);
 
-  const trajectory::Trajectory& trajectory_;
+  const trajectory::Trajectory* trajectory_;  // null: no geometric path
+  std::vector<double> segment_times_;
+  Eigen::Vector2d end_ = Eigen::Vector2d::Zero();
   double settle_time_;
   std::vector<Eigen::Vector2d> polyline_;   // vertices along the whole path
   std::vector<double> vertex_s_;            // each vertex's arc length on its chord's segment

@@ -46,55 +46,36 @@ Pointer checkCreated(Pointer pointer, const char* call) {
   return pointer;
 }
 
-// Everything the right-hand side needs, allocated once per run.
-struct ClosedLoop {
-  const Model& model;
-  Controller& controller;
-  Workspace workspace;
-  Eigen::VectorXd q, v, torques, applied;
-  bool zero_order_hold = false;  // torques held between samples instead of evaluated
-  Eigen::Index n = 0;
-  NewtonJacobianWorkspace jacobian_scratch;
-  // An exception from the controller (a user's law), kept to be rethrown once CVODE has returned:
-  // it must not cross CVODE's C frames.
-  std::exception_ptr failure;
+// The equations CVODE integrates, y = [x; x'] with x the integrated coordinates (all of q for a
+// controlled arm; the modal coordinates alone when the joints are prescribed), and the rows the
+// sink receives. Everything is allocated once per run.
+class System {
+ public:
+  System(const Model& model, Eigen::Index size)
+      : q(Eigen::VectorXd::Zero(model.coordinateCount())),
+        v(Eigen::VectorXd::Zero(model.coordinateCount())),
+        torques(Eigen::VectorXd::Zero(model.linkCount())),
+        model_(model),
+        size_(size) {}
+  virtual ~System() = default;
+  System(const System&) = delete;
+  System& operator=(const System&) = delete;
 
-  ClosedLoop(const Model& m, Controller& c)
-      : model(m), controller(c), workspace(m), n(m.coordinateCount()), jacobian_scratch(m) {
-    q = Eigen::VectorXd::Zero(n);
-    v = Eigen::VectorXd::Zero(n);
-    applied = Eigen::VectorXd::Zero(n);
-    torques = Eigen::VectorXd::Zero(m.linkCount());
-  }
+  [[nodiscard]] Eigen::Index size() const { return size_; }
+  virtual void derivative(double t, const double* y, double* ydot) = 0;
+  virtual void jacobian(double t, const double* y, double* columns) = 0;
+  /// The whole state and the joint torques at t for y, into q, v, torques (for the sink and the
+  /// divergence check).
+  virtual void makeRow(double t, const double* y) = 0;
+  /// A zero-order-hold sample at t, where the integration restarts (nothing by default).
+  virtual void sample(double /*t*/) {}
+  /// The row at t = 0 (a sampled controller takes its first sample there).
+  virtual void start(const double* y) { makeRow(0.0, y); }
+  [[nodiscard]] virtual double samplePeriod() const { return 0.0; }
+  [[nodiscard]] virtual std::vector<double> discontinuities() const = 0;
 
-  void load(const double* y) {
-    q = Eigen::Map<const Eigen::VectorXd>(y, n);
-    v = Eigen::Map<const Eigen::VectorXd>(y + n, n);
-  }
-
-  void updateTorques(double t) { controller.jointTorques(t, q, v, torques); }
-
-  void derivative(double t, const double* y, double* ydot) {
-    load(y);
-    if (!zero_order_hold) {
-      updateTorques(t);
-    }
-    const std::vector<int>& joints = model.jointIndices();
-    for (int i = 0; i < model.linkCount(); ++i) {
-      applied(joints[static_cast<std::size_t>(i)]) = torques(i);
-    }
-    forwardDynamics(model, workspace, q, v, applied);
-    Eigen::Map<Eigen::VectorXd>(ydot, n) = v;
-    Eigen::Map<Eigen::VectorXd>(ydot + n, n) = workspace.accelerations;
-  }
-
-  void jacobian(double t, const double* y, double* columns) {
-    const Eigen::Map<const Eigen::VectorXd> state(y, 2 * n);
-    newtonJacobian(model, workspace, controller, t, state.head(n), state.tail(n), zero_order_hold,
-                   jacobian_scratch, Eigen::Map<Eigen::MatrixXd>(columns, 2 * n, 2 * n));
-  }
-
-  // Runs a callback's work, turning an exception into CVODE's unrecoverable failure (-1).
+  // Runs a callback's work, turning an exception into CVODE's unrecoverable failure (-1): it must
+  // not cross CVODE's C frames, and is rethrown once CVODE has returned.
   template <class Work>
   int guarded(Work work) {
     try {
@@ -105,16 +86,227 @@ struct ClosedLoop {
       return -1;
     }
   }
+
+  std::exception_ptr failure;
+  Eigen::VectorXd q, v, torques;  // the last row made
+
+ protected:
+  [[nodiscard]] const Model& model() const { return model_; }
+
+ private:
+  const Model& model_;
+  Eigen::Index size_;
+};
+
+// The arm under a torque law: x = q, y' = [v; a(t, q, v)] by the O(N) forward dynamics.
+class ClosedLoop final : public System {
+ public:
+  ClosedLoop(const Model& m, Controller& c)
+      : System(m, m.coordinateCount()),
+        controller_(c),
+        workspace_(m),
+        applied_(Eigen::VectorXd::Zero(m.coordinateCount())),
+        jacobian_scratch_(m),
+        zero_order_hold_(c.samplePeriod() > 0.0) {}
+
+  void derivative(double t, const double* y, double* ydot) override {
+    load(y);
+    if (!zero_order_hold_) {
+      controller_.jointTorques(t, q, v, torques);
+    }
+    const std::vector<int>& joints = model().jointIndices();
+    for (int i = 0; i < model().linkCount(); ++i) {
+      applied_(joints[static_cast<std::size_t>(i)]) = torques(i);
+    }
+    forwardDynamics(model(), workspace_, q, v, applied_);
+    const Eigen::Index n = size();
+    Eigen::Map<Eigen::VectorXd>(ydot, n) = v;
+    Eigen::Map<Eigen::VectorXd>(ydot + n, n) = workspace_.accelerations;
+  }
+
+  void jacobian(double t, const double* y, double* columns) override {
+    const Eigen::Index n = size();
+    const Eigen::Map<const Eigen::VectorXd> state(y, 2 * n);
+    newtonJacobian(model(), workspace_, controller_, t, state.head(n), state.tail(n),
+                   zero_order_hold_, jacobian_scratch_,
+                   Eigen::Map<Eigen::MatrixXd>(columns, 2 * n, 2 * n));
+  }
+
+  void makeRow(double t, const double* y) override {
+    load(y);
+    if (!zero_order_hold_) {
+      controller_.jointTorques(t, q, v, torques);  // the torques of the state recorded
+    }
+  }
+
+  // The new torque is in effect from t on, so a row at t records it (the rows of one sample
+  // period all show the same torque).
+  void sample(double t) override {
+    if (zero_order_hold_) {
+      const double samples = t / controller_.samplePeriod();
+      if (std::abs(samples - std::round(samples)) < 1e-6) {
+        controller_.jointTorques(t, q, v, torques);
+      }
+    }
+  }
+  [[nodiscard]] double samplePeriod() const override { return controller_.samplePeriod(); }
+  [[nodiscard]] std::vector<double> discontinuities() const override {
+    const JointCommand* command = controller_.command();
+    return command != nullptr ? command->discontinuities() : std::vector<double>{};
+  }
+
+  void start(const double* y) override {
+    load(y);
+    controller_.jointTorques(0.0, q, v, torques);
+  }
+
+ private:
+  void load(const double* y) {
+    const Eigen::Index n = size();
+    q = Eigen::Map<const Eigen::VectorXd>(y, n);
+    v = Eigen::Map<const Eigen::VectorXd>(y + n, n);
+  }
+
+  Controller& controller_;
+  Workspace workspace_;
+  Eigen::VectorXd applied_;
+  NewtonJacobianWorkspace jacobian_scratch_;
+  bool zero_order_hold_;
+};
+
+// The arm whose joints follow a command exactly: x = the modal coordinates d, q = [theta(t), d].
+// The elastic rows of M q'' + h + g + K q + D q' = Q (no generalised force on them) give
+//   M_dd d'' = -r_d,  r = ID(q, v, [theta''(t), 0]) = M [theta''; 0] + h + g + K q + D q',
+// and the joint torques are the hub-angle rows of ID(q, v, [theta'', d'']).
+class PrescribedJoints final : public System {
+ public:
+  PrescribedJoints(const Model& m, const JointCommand& motion)
+      : System(m, m.coordinateCount() - m.linkCount()),
+        motion_(motion),
+        workspace_(m),
+        angles_(Eigen::VectorXd::Zero(m.linkCount())),
+        rates_(Eigen::VectorXd::Zero(m.linkCount())),
+        joint_accelerations_(Eigen::VectorXd::Zero(m.linkCount())),
+        accelerations_(Eigen::VectorXd::Zero(m.coordinateCount())),
+        elastic_mass_(Eigen::MatrixXd::Zero(size(), size())),
+        elastic_forces_(Eigen::VectorXd::Zero(size())),
+        factor_(Eigen::MatrixXd::Identity(size(), size())) {
+    for (const LinkModel& link : m.links()) {
+      for (int j = 1; j <= link.modes; ++j) {
+        elastic_.push_back(link.coordinate_offset + j);
+      }
+    }
+  }
+
+  void derivative(double t, const double* y, double* ydot) override {
+    solveElastic(t, y);
+    const Eigen::Index m = size();
+    for (Eigen::Index k = 0; k < m; ++k) {
+      ydot[k] = y[m + k];
+      ydot[m + k] = accelerations_(elastic_[static_cast<std::size_t>(k)]);
+    }
+  }
+
+  // The stiff part, as for the controlled arm: [0, I; -M_dd^-1 K_dd, -M_dd^-1 D_dd].
+  void jacobian(double t, const double* y, double* columns) override {
+    load(t, y);
+    massMatrix(model(), workspace_, q);
+    gatherElasticMass();
+    const Eigen::Index m = size();
+    Eigen::Map<Eigen::MatrixXd> jacobian(columns, 2 * m, 2 * m);
+    jacobian.setZero();
+    jacobian.topRightCorner(m, m).setIdentity();
+    Eigen::Index row = 0;
+    for (const LinkModel& link : model().links()) {
+      jacobian.block(m + row, row, link.modes, link.modes) = -link.modal_stiffness;
+      jacobian.block(m + row, m + row, link.modes, link.modes) = -link.modal_damping;
+      row += link.modes;
+    }
+    factor_.compute(elastic_mass_);
+    auto bottom = jacobian.bottomRows(m);
+    factor_.solveInPlace(bottom);
+  }
+
+  void makeRow(double t, const double* y) override {
+    solveElastic(t, y);
+    // The torques that drive the joints so: the hub-angle rows of the inverse dynamics.
+    inverseDynamics(model(), workspace_, q, v, accelerations_);
+    const std::vector<int>& joints = model().jointIndices();
+    for (int i = 0; i < model().linkCount(); ++i) {
+      torques(i) = workspace_.generalized_forces(joints[static_cast<std::size_t>(i)]);
+    }
+  }
+
+  [[nodiscard]] std::vector<double> discontinuities() const override {
+    return motion_.discontinuities();
+  }
+
+ private:
+  void load(double t, const double* y) {
+    motion_.evaluate(t, angles_, rates_, joint_accelerations_);
+    const std::vector<int>& joints = model().jointIndices();
+    for (int i = 0; i < model().linkCount(); ++i) {
+      const auto o = static_cast<Eigen::Index>(joints[static_cast<std::size_t>(i)]);
+      q(o) = angles_(i);
+      v(o) = rates_(i);
+    }
+    const Eigen::Index m = size();
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const auto o = static_cast<Eigen::Index>(elastic_[static_cast<std::size_t>(k)]);
+      q(o) = y[k];
+      v(o) = y[m + k];
+    }
+  }
+
+  void gatherElasticMass() {
+    const Eigen::Index m = size();
+    for (Eigen::Index r = 0; r < m; ++r) {
+      for (Eigen::Index c = 0; c < m; ++c) {
+        elastic_mass_(r, c) = workspace_.mass_matrix(elastic_[static_cast<std::size_t>(r)],
+                                                     elastic_[static_cast<std::size_t>(c)]);
+      }
+    }
+  }
+
+  // q, v at t and the full acceleration [theta''(t), d''] into accelerations_.
+  void solveElastic(double t, const double* y) {
+    load(t, y);
+    accelerations_.setZero();
+    const std::vector<int>& joints = model().jointIndices();
+    for (int i = 0; i < model().linkCount(); ++i) {
+      accelerations_(joints[static_cast<std::size_t>(i)]) = joint_accelerations_(i);
+    }
+    inverseDynamics(model(), workspace_, q, v, accelerations_);
+    const Eigen::Index m = size();
+    for (Eigen::Index k = 0; k < m; ++k) {
+      elastic_forces_(k) = -workspace_.generalized_forces(elastic_[static_cast<std::size_t>(k)]);
+    }
+    massMatrix(model(), workspace_, q);
+    gatherElasticMass();
+    factor_.compute(elastic_mass_);
+    factor_.solveInPlace(elastic_forces_);
+    for (Eigen::Index k = 0; k < m; ++k) {
+      accelerations_(elastic_[static_cast<std::size_t>(k)]) = elastic_forces_(k);
+    }
+  }
+
+  const JointCommand& motion_;
+  Workspace workspace_;
+  std::vector<int> elastic_;   // indices of the modal coordinates in q
+  Eigen::VectorXd angles_, rates_, joint_accelerations_, accelerations_;
+  Eigen::MatrixXd elastic_mass_;
+  Eigen::VectorXd elastic_forces_;
+  Eigen::LLT<Eigen::MatrixXd> factor_;
 };
 
 int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto* loop = static_cast<ClosedLoop*>(user_data);
-  const int status =
-      loop->guarded([&] { loop->derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
+  auto* system = static_cast<System*>(user_data);
+  const int status = system->guarded(
+      [&] { system->derivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
   if (status != 0) {
     return status;
   }
-  for (Eigen::Index k = 0; k < 2 * loop->n; ++k) {
+  for (Eigen::Index k = 0; k < 2 * system->size(); ++k) {
     if (!std::isfinite(N_VGetArrayPointer(ydot)[k])) {
       return 1;  // recoverable: CVODE retries with a smaller step
     }
@@ -124,13 +316,14 @@ int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
 
 int jacobianFunction(sunrealtype t, N_Vector y, N_Vector /*ydot*/, SUNMatrix jac, void* user_data,
                      N_Vector, N_Vector, N_Vector) {
-  auto* loop = static_cast<ClosedLoop*>(user_data);
+  auto* system = static_cast<System*>(user_data);
   double* columns = SUNDenseMatrix_Data(jac);
-  const int status = loop->guarded([&] { loop->jacobian(t, N_VGetArrayPointer(y), columns); });
+  const int status = system->guarded([&] { system->jacobian(t, N_VGetArrayPointer(y), columns); });
   if (status != 0) {
     return status;
   }
-  return Eigen::Map<Eigen::MatrixXd>(columns, 2 * loop->n, 2 * loop->n).allFinite() ? 0 : 1;
+  const Eigen::Index size = 2 * system->size();
+  return Eigen::Map<Eigen::MatrixXd>(columns, size, size).allFinite() ? 0 : 1;
 }
 
 // The Newton systems of BDF, (I - gamma J) x = b with J = [[0, I], [A_q, A_v]], solved through
@@ -215,14 +408,14 @@ SUNLinearSolver makeSchurSolver(SchurSolver& schur, SUNContext context) {
 // The CVODE objects of one run, set up from the settings, every call checked; freed in reverse.
 class Integrator {
  public:
-  Integrator(ClosedLoop& loop, SchurSolver& schur, const SimulationSettings& settings,
-             const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
-    const Eigen::Index n = loop.n;
+  Integrator(System& system, SchurSolver& schur, const SimulationSettings& settings,
+             const Eigen::VectorXd& x0, const Eigen::VectorXd& x0_rates) {
+    const Eigen::Index n = system.size();
     check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
     state_ = checkCreated(N_VNew_Serial(2 * n, context_), "N_VNew_Serial");
     detail::useLeanVectorOperations(state_);
-    Eigen::Map<Eigen::VectorXd>(y(), n) = q0;
-    Eigen::Map<Eigen::VectorXd>(y() + n, n) = v0;
+    Eigen::Map<Eigen::VectorXd>(y(), n) = x0;
+    Eigen::Map<Eigen::VectorXd>(y() + n, n) = x0_rates;
     jacobian_ = checkCreated(SUNDenseMatrix(2 * n, 2 * n, context_), "SUNDenseMatrix");
     detail::useLeanDenseMatrixOperations(jacobian_);
     solver_ = makeSchurSolver(schur, context_);
@@ -235,7 +428,7 @@ class Integrator {
           "CVodeSetErrHandlerFn");
     check(CVodeInit(memory_, rightHandSide, 0.0, state_), "CVodeInit");
     check(CVodeSStolerances(memory_, settings.rtol, settings.atol), "CVodeSStolerances");
-    check(CVodeSetUserData(memory_, &loop), "CVodeSetUserData");
+    check(CVodeSetUserData(memory_, &system), "CVodeSetUserData");
     check(CVodeSetLinearSolver(memory_, solver_, jacobian_), "CVodeSetLinearSolver");
     check(CVodeSetJacFn(memory_, jacobianFunction), "CVodeSetJacFn");
     // Tuned on the paper's stiff PD arm (docs/performance.md): at loose tolerances (long steps), a
@@ -299,16 +492,14 @@ class Integrator {
 };
 
 // The sorted, distinct times in (0, end) where the integration must stop and restart, then end.
-std::vector<double> restartTimes(const Controller& controller, double end) {
+std::vector<double> restartTimes(const System& system, double end) {
   std::vector<double> times;
-  if (const JointCommand* command = controller.command()) {
-    for (double t : command->discontinuities()) {
-      if (t > 0.0 && t < end) {
-        times.push_back(t);
-      }
+  for (double t : system.discontinuities()) {
+    if (t > 0.0 && t < end) {
+      times.push_back(t);
     }
   }
-  const double period = controller.samplePeriod();
+  const double period = system.samplePeriod();
   if (period > 0.0) {
     const auto samples = static_cast<long>(std::floor(end / period));
     for (long k = 1; k <= samples; ++k) {
@@ -351,24 +542,24 @@ long outputRowCount(const SimulationSettings& settings) {
   return static_cast<long>(std::floor(settings.duration / settings.output_step + 1e-9)) + 1;
 }
 
-SimulationOutcome simulate(const Model& model, Controller& controller, const Eigen::VectorXd& q0,
-                           const Eigen::VectorXd& v0, const SimulationSettings& settings,
-                           SampleSink& sink) {
-  ClosedLoop loop(model, controller);
-  SchurSolver schur(loop.n);
-  Integrator integrator(loop, schur, settings, q0, v0);
+namespace {
+
+// The integration of a system from (x0, x0') to settings.duration, rows to the sink.
+SimulationOutcome integrate(const Model& model, System& system, const Eigen::VectorXd& x0,
+                            const Eigen::VectorXd& x0_rates, const SimulationSettings& settings,
+                            SampleSink& sink) {
+  SchurSolver schur(system.size());
+  Integrator integrator(system, schur, settings, x0, x0_rates);
   double* y = integrator.y();
   void* memory = integrator.memory();
 
   SimulationOutcome outcome;
-  loop.zero_order_hold = controller.samplePeriod() > 0.0;
-  loop.load(y);
-  loop.updateTorques(0.0);
-  sink.record(0.0, loop.q, loop.v, loop.torques);
+  system.start(y);
+  sink.record(0.0, system.q, system.v, system.torques);
   outcome.rows = 1;
 
   const long rows = outputRowCount(settings);
-  const std::vector<double> restarts = restartTimes(controller, settings.duration);
+  const std::vector<double> restarts = restartTimes(system, settings.duration);
   const double time_scale = 1e-12 * std::max(1.0, settings.duration);
   std::size_t next_restart = 0;
   check(CVodeSetStopTime(memory, restarts[next_restart]), "CVodeSetStopTime");
@@ -394,7 +585,7 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
     }
     check(CVodeSetMaxNumSteps(memory, remaining), "CVodeSetMaxNumSteps");
     const int flag = CVode(memory, target, integrator.state(), &t, CV_NORMAL);
-    if (loop.failure) {
+    if (system.failure) {
       break;  // the controller threw: rethrown below, after the statistics
     }
     if (flag == CV_TOO_MUCH_WORK) {
@@ -406,26 +597,21 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
       fail("the integrator failed (" + flagName(flag) + ")");
       break;
     }
-    loop.load(y);
-    if (diverged(model, loop.q, loop.v)) {
+    // The row's state, and its torques at the row's time (not those of the last step).
+    if (system.guarded([&] { system.makeRow(row_in_segment ? t_row : t, y); }) != 0) {
+      break;
+    }
+    if (diverged(model, system.q, system.v)) {
       fail("the simulation diverged (a deflection exceeded its link's length)");
       break;
     }
     const bool at_restart = std::abs(t - segment_end) <= time_scale;
     const bool restarting = at_restart && next_restart + 1 < restarts.size();
-    // A zero-order-hold sample here: the new torque is in effect from t on, so a row at t records
-    // it (the rows of one sample period all show the same torque).
-    if (restarting && loop.zero_order_hold) {
-      const double samples = t / controller.samplePeriod();
-      if (std::abs(samples - std::round(samples)) < 1e-6) {
-        loop.updateTorques(t);
-      }
+    if (restarting && system.guarded([&] { system.sample(t); }) != 0) {
+      break;
     }
     if (row_in_segment) {
-      if (!loop.zero_order_hold) {
-        loop.updateTorques(t_row);  // the torques of the state recorded, not of the last step
-      }
-      sink.record(t_row, loop.q, loop.v, loop.torques);
+      sink.record(t_row, system.q, system.v, system.torques);
       ++row;
       outcome.rows = row;
     }
@@ -441,10 +627,50 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
   outcome.time_reached = t;
   outcome.complete = row >= rows;
   integrator.addStatistics(outcome);
-  if (loop.failure) {
-    std::rethrow_exception(loop.failure);
+  if (system.failure) {
+    std::rethrow_exception(system.failure);
   }
   return outcome;
+}
+
+}  // namespace
+
+SimulationOutcome simulate(const Model& model, Controller& controller, const Eigen::VectorXd& q0,
+                           const Eigen::VectorXd& v0, const SimulationSettings& settings,
+                           SampleSink& sink) {
+  ClosedLoop loop(model, controller);
+  return integrate(model, loop, q0, v0, settings, sink);
+}
+
+SimulationOutcome simulatePrescribed(const Model& model, const JointCommand& motion,
+                                     const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
+                                     const SimulationSettings& settings, SampleSink& sink) {
+  PrescribedJoints system(model, motion);
+  if (system.size() == 0) {
+    // Rigid links: nothing to integrate, every row is the motion and its inverse dynamics.
+    SimulationOutcome outcome;
+    const long rows = outputRowCount(settings);
+    for (long row = 0; row < rows; ++row) {
+      const double t = std::min(static_cast<double>(row) * settings.output_step, settings.duration);
+      system.makeRow(t, nullptr);
+      sink.record(t, system.q, system.v, system.torques);
+      outcome.time_reached = t;
+      outcome.rows = row + 1;
+    }
+    outcome.complete = true;
+    return outcome;
+  }
+  // The integrated state: the modal coordinates of q0, v0 (their hub angles are the motion's).
+  Eigen::VectorXd d0(system.size()), d0_rates(system.size());
+  Eigen::Index k = 0;
+  for (const LinkModel& link : model.links()) {
+    for (int j = 1; j <= link.modes; ++j) {
+      d0(k) = q0(link.coordinate_offset + j);
+      d0_rates(k) = v0(link.coordinate_offset + j);
+      ++k;
+    }
+  }
+  return integrate(model, system, d0, d0_rates, settings, sink);
 }
 
 }  // namespace flexarm

@@ -3,6 +3,7 @@
 flexarm_add_concern(trajectory SOURCES
   bspline.cpp
   path_inverse_kinematics.cpp
+  joint_trajectory.cpp
   kinematics.cpp
   path.cpp
   spec.cpp

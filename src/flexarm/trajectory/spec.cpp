@@ -28,10 +28,12 @@ Enum parseEnum(std::string_view text, const std::string& key_path,
   throw InputError(key_path + ": expected " + expected + ", got '" + std::string(text) + "'");
 }
 
-constexpr std::array<std::pair<std::string_view, SegmentType>, 3> kSegmentTypeSpellings{{
+constexpr std::array<std::pair<std::string_view, SegmentType>, 5> kSegmentTypeSpellings{{
     {"line", SegmentType::line},
     {"arc", SegmentType::arc},
     {"bspline", SegmentType::bspline},
+    {"joint", SegmentType::joint},
+    {"spin_up", SegmentType::spin_up},
 }};
 
 constexpr std::array<std::pair<std::string_view, TimingLaw>, 3> kTimingLawSpellings{{

@@ -11,8 +11,15 @@
 
 namespace flexarm::trajectory {
 
-/// The geometric kind of one segment of the tip path.
-enum class SegmentType { line, arc, bspline };
+/// The kind of one segment: a tip path (line, arc, bspline), or a joint-space move (joint: the hub
+/// angles to targets under a timing law; spin_up: the hub rates to targets, the rate rising as
+/// the spin-up manoeuvre of Kane, Ryan and Banerjee 1987). A trajectory is made of one family.
+enum class SegmentType { line, arc, bspline, joint, spin_up };
+
+/// Whether a segment type moves the joints directly rather than the tip along a path.
+[[nodiscard]] constexpr bool isJointSegment(SegmentType type) {
+  return type == SegmentType::joint || type == SegmentType::spin_up;
+}
 
 /// How the arc length along a segment advances with time, rest to rest (docs/trajectory.md).
 enum class TimingLaw { bang_bang, trapezoidal, quintic };
@@ -44,6 +51,11 @@ struct SegmentSpec {
   /// bspline: at least degree + 1 points, m; the first is the segment's start.
   std::vector<Eigen::Vector2d> control_points;
 
+  /// joint: the hub angles at the segment's end, rad (one per joint).
+  Eigen::VectorXd joint_target;
+  /// spin_up: the hub rates at the segment's end, rad/s (one per joint); they are kept after it.
+  Eigen::VectorXd joint_rate;
+
   /// Time to travel the segment, s, > 0.
   double duration = 0.0;
   TimingLaw timing = TimingLaw::bang_bang;
@@ -57,6 +69,14 @@ struct TrajectorySpec {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< m
   Elbow elbow = Elbow::up;
   std::vector<SegmentSpec> segments;  ///< at least one
+  /// The hub angles to start from, rad (empty: from `start` and `elbow`); for a tip path the
+  /// configuration its inverse kinematics continues from (checked against `start`).
+  Eigen::VectorXd start_theta;
+  bool start_given = true;  ///< false when only start_theta gives the start (start is then its tip)
+  /// Whether the segments are joint-space moves (joint, spin_up) rather than tip paths.
+  [[nodiscard]] bool jointSpace() const {
+    return !segments.empty() && isJointSegment(segments.front().type);
+  }
 };
 
 // Parsers for the loader: each returns the enumerator a scenario spells `text`, or throws

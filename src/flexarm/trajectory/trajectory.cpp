@@ -83,8 +83,13 @@ Path buildPath(const SegmentSpec& spec, const Eigen::Vector2d& start, const std:
         throw InputError(key + ".control_points: " + error.what());
       }
     }
+    case SegmentType::joint:
+    case SegmentType::spin_up:
+      break;
   }
-  throw InputError(key + ".type: expected line, arc or bspline");
+  throw InputError(key +
+                   ".type: expected line, arc or bspline (joint moves and tip paths are not "
+                   "mixed in one trajectory)");
 }
 
 SegmentTiming buildTiming(const SegmentSpec& spec, double length, const std::string& key) {

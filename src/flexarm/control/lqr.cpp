@@ -1,0 +1,113 @@
+#include "flexarm/control/lqr.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <complex>
+#include <sstream>
+
+#include "flexarm/common/error.hpp"
+#include "flexarm/dynamics/workspace.hpp"
+#include "flexarm/modal/modal.hpp"
+
+namespace flexarm {
+
+RiccatiSolution solveContinuousRiccati(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                       const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
+  const Eigen::Index m = A.rows();
+  const Eigen::LLT<Eigen::MatrixXd> r_factor(R);
+  if (r_factor.info() != Eigen::Success) {
+    throw InputError("lqr: the torque weights R must be positive definite");
+  }
+  const Eigen::MatrixXd r_inverse_bt = r_factor.solve(B.transpose());
+  Eigen::MatrixXd hamiltonian(2 * m, 2 * m);
+  hamiltonian << A, -B * r_inverse_bt, -Q, -A.transpose();
+  const Eigen::ComplexEigenSolver<Eigen::MatrixXd> solver(hamiltonian, true);
+  if (solver.info() != Eigen::Success) {
+    throw InputError("lqr: the Hamiltonian's eigenvalues were not found");
+  }
+  // The eigenvalues come in pairs (lambda, -lambda); the stable half spans the solution. An
+  // eigenvalue on the imaginary axis means the Riccati equation has no stabilising solution.
+  const double scale = std::max(1.0, solver.eigenvalues().cwiseAbs().maxCoeff());
+  Eigen::MatrixXcd stable(2 * m, m);
+  Eigen::Index found = 0;
+  for (Eigen::Index k = 0; k < 2 * m; ++k) {
+    const std::complex<double> lambda = solver.eigenvalues()(k);
+    if (std::abs(lambda.real()) <= 1e-10 * scale) {
+      std::ostringstream message;
+      message << "lqr: no stabilising solution: the Hamiltonian has the eigenvalue " << lambda
+              << " on the imaginary axis (a motion the torques cannot reach, or that the weights "
+                 "do not see)";
+      throw InputError(message.str());
+    }
+    if (lambda.real() < 0.0 && found < m) {
+      stable.col(found++) = solver.eigenvectors().col(k);
+    }
+  }
+  if (found != m) {
+    throw InputError("lqr: the Hamiltonian's stable eigenvalues are not half of them");
+  }
+  const Eigen::MatrixXcd top = stable.topRows(m);
+  const Eigen::MatrixXcd bottom = stable.bottomRows(m);
+  // P = X2 X1^-1, i.e. X1^T P^T = X2^T.
+  const Eigen::MatrixXcd p_transposed =
+      top.transpose().partialPivLu().solve(bottom.transpose());
+  RiccatiSolution solution;
+  const Eigen::MatrixXd p = p_transposed.transpose().real();
+  solution.P = 0.5 * (p + p.transpose());
+  solution.gain = r_inverse_bt * solution.P;
+  const Eigen::MatrixXd linear = A.transpose() * solution.P + solution.P * A;
+  const Eigen::MatrixXd residual = linear - solution.P * B * solution.gain + Q;
+  solution.residual = residual.norm() / (Q.norm() + linear.norm());
+  if (!(solution.residual < 1e-8)) {
+    std::ostringstream message;
+    message << "lqr: the Riccati solution is inaccurate (relative residual " << solution.residual
+            << "); the weights may be badly scaled";
+    throw InputError(message.str());
+  }
+  return solution;
+}
+
+void lqrWeightMatrices(const Model& model, const LqrWeights& weights, Eigen::MatrixXd& Q,
+                       Eigen::MatrixXd& R) {
+  const int n = model.coordinateCount();
+  const int joints = model.linkCount();
+  Q = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  const auto weight = [](const Eigen::VectorXd& w, int i) { return w.size() > i ? w(i) : 0.0; };
+  for (int i = 0; i < joints; ++i) {
+    const LinkModel& link = model.link(i);
+    const int o = link.coordinate_offset;
+    Q(o, o) += weight(weights.theta, i);
+    Q(n + o, n + o) += weight(weights.dtheta, i);
+    // u_i(L) = phi(L)^T d_i: the weight on it is w phi(L) phi(L)^T on the modal block.
+    const Eigen::MatrixXd tip = link.tip_shape * link.tip_shape.transpose();
+    Q.block(o + 1, o + 1, link.modes, link.modes) += weight(weights.tip_deflection, i) * tip;
+    Q.block(n + o + 1, n + o + 1, link.modes, link.modes) +=
+        weight(weights.tip_deflection_rate, i) * tip;
+    for (int j = 1; j <= link.modes; ++j) {
+      Q(o + j, o + j) += weights.modal;
+      Q(n + o + j, n + o + j) += weights.modal;
+    }
+  }
+  R = Eigen::MatrixXd::Zero(joints, joints);
+  for (int i = 0; i < joints; ++i) {
+    R(i, i) = weight(weights.torque, i);
+  }
+}
+
+LqrDesign designLqr(const Model& model, const Eigen::VectorXd& hub_angles,
+                    const LqrWeights& weights) {
+  Workspace workspace(model);
+  const LinearizedArm arm = linearizeAtRest(model, workspace, hub_angles);
+  LqrDesign design;
+  design.A = arm.A;
+  design.B = arm.B;
+  design.equilibrium = arm.equilibrium;
+  design.holding_torques = arm.holding_torques;
+  lqrWeightMatrices(model, weights, design.Q, design.R);
+  design.riccati = solveContinuousRiccati(design.A, design.B, design.Q, design.R);
+  design.gain = design.riccati.gain;
+  return design;
+}
+
+}  // namespace flexarm

@@ -10,7 +10,11 @@ Main entry points:
   with :func:`mass_matrix`, :func:`forward_dynamics`, :func:`inverse_dynamics`,
   :func:`energies`, :func:`tip_position`, :meth:`Model.mode_shapes`, :meth:`Model.deformed_points`.
 - :func:`run` (a scenario file or YAML text, as ``flexarm run``) and :func:`simulate` (an arm in
-  code), both returning a :class:`Result`.
+  code, with any controller, command or prescribed motion), both returning a :class:`Result`.
+- Controllers :class:`PD`, :class:`PDDeflection`, :class:`StateFeedback` (with :func:`lqr` and
+  :func:`linearize`), or any callable ``controller(t, q, v) -> tau``.
+- Commands :class:`PathCommand`, :class:`JointMoves`, :class:`JointCommand` (arrays),
+  :class:`HoldCommand`, and :func:`shape` to shape any of them.
 - :func:`closed_loop_modes`: the modes of the arm linearised at a configuration.
 - :func:`design_shaper`, :func:`residual_vibration`, :func:`sensitivity_curve`,
   :func:`insensitivity_band`.
@@ -63,12 +67,27 @@ from ._flexarm import (  # noqa: F401  (re-exported)
     velocity_products,
 )
 from ._flexarm import PathInverseKinematics, __version__  # noqa: F401
+from ._flexarm import (  # noqa: F401  (controllers and commands)
+    PD,
+    Command,
+    HoldCommand,
+    JointCommand,
+    JointMoves,
+    PathCommand,
+    PDDeflection,
+    ShapedCommand,
+    StateFeedback,
+    linearize,
+    lqr_weights,
+)
 from ._api import (  # noqa: F401
     coordinates_from_timeseries,
     data_dir,
     energy_history,
+    lqr,
     read_timeseries,
     run,
+    shape,
     simulate,
 )
 from ._result import Result  # noqa: F401
@@ -78,6 +97,8 @@ JointReference = PathInverseKinematics
 
 
 __all__ = [
+    "PD", "PDDeflection", "StateFeedback", "Command", "HoldCommand", "JointCommand", "JointMoves",
+    "PathCommand", "ShapedCommand", "linearize", "lqr", "lqr_weights", "shape",
     "InputError", "LinkParameters", "Model", "PathInverseKinematics", "JointReference", "Result",
     "RigidArm", "Scenario", "Shaper", "Trajectory", "clamped_frequencies", "closed_loop_modes",
     "convolve", "coordinates_from_timeseries", "data_dir", "design_multi_mode", "design_shaper",

@@ -66,21 +66,87 @@ def run(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]] = No
 
 
 def simulate(model: _flexarm.Model, *, q0=None, v0=None, duration: float = 1.0,
-             output_step: float = 1e-3, kp=None, kd=None, hold=None, torque_limit=None,
-             sample_rate: float = 0.0, rtol: float = 1e-8, atol: float = 1e-10,
-             method: str = "bdf") -> Result:
-    """Integrates ``model`` from (q0, v0) (zero by default) for ``duration`` s and returns a
-    :class:`Result`.
+             output_step: float = 1e-3, controller=None, command=None, prescribed=None,
+             rtol: float = 1e-8, atol: float = 1e-10, sample_rate: float = 0.0,
+             method: str = "bdf", max_steps: int = 500000, kp=None, kd=None, hold=None,
+             torque_limit=None) -> Result:
+    """Integrates ``model`` from (q0, v0) (zero by default) for ``duration`` s; a :class:`Result`.
 
-    With ``kp`` and ``kd`` a PD controller holds the hub angles ``hold`` (default: those of q0),
-    with optional ``torque_limit`` (N m per joint) and ``sample_rate`` (Hz, zero-order hold);
-    without them the joints are free. ``rtol``, ``atol`` and ``method`` ("bdf" or "adams") set
-    CVODE.
+    - ``controller``: None (free joints), a built-in law (:class:`PD`, :class:`PDDeflection`,
+      :class:`StateFeedback`), or any callable ``controller(t, q, v) -> tau`` (N joint torques),
+      called from the integrator: about 2 µs of overhead per call, and some thousands of calls
+      per second simulated (the integrator's right-hand sides and its Jacobian's differences). An
+      exception it raises stops the simulation and reaches the caller unchanged, with the rows up
+      to then in its ``result`` attribute (a :class:`Result`).
+    - ``command``: what a built-in law follows: a :class:`Trajectory` (its inverse kinematics for
+      this arm), a :class:`PathCommand`, :class:`JointMoves`, :class:`JointCommand` (arrays) or
+      one of them shaped (:func:`shape`). Without one the law holds the hub angles of q0.
+    - ``prescribed``: the joints follow a motion exactly, a callable ``t -> (theta, dtheta,
+      ddtheta)`` or a command; the modal coordinates integrate and the result's torques are those
+      that drive the joints so. Not with a controller.
+    - ``sample_rate`` [Hz]: the controller sampled with a zero-order hold (0: continuous).
+    - ``kp``, ``kd`` (with ``hold``, ``torque_limit``): the older form of ``controller=PD(kp, kd)``
+      holding the angles ``hold``.
     """
-    return Result(_flexarm._simulate(model, q0=q0, v0=v0, duration=duration,
-                                     output_step=output_step, kp=kp, kd=kd, hold=hold,
-                                     torque_limit=torque_limit, sample_rate=sample_rate,
-                                     rtol=rtol, atol=atol, method=method))
+    if kp is not None or kd is not None:
+        if controller is not None:
+            raise ValueError("kp, kd: give either controller= or kp and kd, not both")
+        if kp is None or kd is None:
+            raise ValueError("kp, kd: give both PD gains or neither")
+        controller = _flexarm.PD(kp, kd, torque_limit=torque_limit)
+        if hold is not None and command is None:
+            command = _flexarm.HoldCommand(hold)
+    elif hold is not None or torque_limit is not None:
+        raise ValueError("hold, torque_limit: only with kp and kd (or use controller=PD(...))")
+    try:
+        native = _flexarm._simulate(model, q0=q0, v0=v0, duration=duration,
+                                    output_step=output_step, controller=controller,
+                                    command=command, prescribed=prescribed,
+                                    sample_rate=sample_rate, rtol=rtol, atol=atol, method=method,
+                                    max_steps=max_steps)
+    except BaseException as error:
+        if isinstance(getattr(error, "result", None), _flexarm.NativeResult):
+            error.result = Result(error.result)
+        raise
+    return Result(native)
+
+
+def shape(command, shaper, scheme: Optional[str] = None):
+    """A command convolved with shapers, as a new command.
+
+    ``shaper`` is one :class:`Shaper` (the whole command convolved with it; a multi-mode shaper
+    from :func:`design_multi_mode` is one too) or a list with one per rest-to-rest part of the
+    command (its segments, ``command.part_times``), each part shaped on its own: ``scheme``
+    "overlapped" (the default for a list: the parts overlap in time) or "sequential" (each part
+    starts when the shaped previous one has ended, as the paper did). A :class:`Trajectory` needs
+    the arm: give a :class:`PathCommand`.
+    """
+    if isinstance(shaper, _flexarm.Shaper):
+        if scheme not in (None, "whole"):
+            raise ValueError("scheme: one shaper shapes the whole command; give one per part for "
+                             f"{scheme!r}")
+        return _flexarm._shape(command, [shaper], "whole")
+    shapers = list(shaper)
+    return _flexarm._shape(command, shapers, scheme or "overlapped")
+
+
+def lqr(model: _flexarm.Model, theta, Q, R):
+    """The LQR gain K (N x 2n) of the arm linearised at rest at hub angles ``theta`` [rad].
+
+    Minimises the integral of x^T Q x + tau^T R tau for x = [q, v] relative to the rest state
+    (:func:`linearize`; gravity's equilibrium when the model has gravity): K = R^-1 B^T P with P
+    from SciPy's ``solve_continuous_are``. ``Q`` is 2n x 2n (:func:`lqr_weights` builds one from
+    weights on hub angles and tip deflections), ``R`` N x N. Use it as
+    ``StateFeedback(K, tau_ref=linearize(model, theta)["holding_torques"])``.
+    """
+    import scipy.linalg  # only this function needs SciPy
+
+    linear = _flexarm.linearize(model, np.asarray(theta, dtype=float))
+    A, B = linear["A"], linear["B"]
+    Q = np.asarray(Q, dtype=float)
+    R = np.atleast_2d(np.asarray(R, dtype=float))
+    P = scipy.linalg.solve_continuous_are(A, B, Q, R)
+    return np.linalg.solve(R, B.T @ P)
 
 
 def read_timeseries(path: str | os.PathLike) -> Dict[str, np.ndarray]:

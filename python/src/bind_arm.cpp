@@ -29,37 +29,6 @@ namespace py = pybind11;
 namespace flexarm::python {
 namespace {
 
-/// A model with the workspace its algorithms write into (one per Python object; the bindings
-/// hold the GIL, so calls on one object never overlap).
-class ArmModel {
- public:
-  explicit ArmModel(Model model) : model_(std::move(model)), workspace_(model_) {}
-  ArmModel(const ArmModel&) = delete;
-  ArmModel& operator=(const ArmModel&) = delete;
-
-  [[nodiscard]] const Model& model() const { return model_; }
-  Workspace& workspace() { return workspace_; }
-
-  /// Throws ValueError unless `vector` has one entry per generalised coordinate.
-  void checkCoordinates(const Eigen::VectorXd& vector, const char* name) const {
-    if (vector.size() != model_.coordinateCount()) {
-      throw py::value_error(
-          std::string(name) + ": expected " + std::to_string(model_.coordinateCount()) +
-          " entries (one per generalised coordinate), got " + std::to_string(vector.size()));
-    }
-  }
-  void checkJoints(const Eigen::VectorXd& vector, const char* name) const {
-    if (vector.size() != model_.linkCount()) {
-      throw py::value_error(std::string(name) + ": expected " + std::to_string(model_.linkCount()) +
-                            " entries (one per joint), got " + std::to_string(vector.size()));
-    }
-  }
-
- private:
-  Model model_;
-  Workspace workspace_;
-};
-
 ArmParameters armParameters(const std::vector<LinkParameters>& links, double payload_mass,
                             double payload_inertia, double gravity) {
   ArmParameters parameters;
@@ -195,71 +164,6 @@ py::dict modesToDict(const ModalAnalysis& analysis) {
       analysis.real_eigenvalues.data(),
       static_cast<Eigen::Index>(analysis.real_eigenvalues.size())));
   result["equilibrium"] = analysis.equilibrium;
-  return result;
-}
-
-Result simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
-                   std::optional<Eigen::VectorXd> v0, double duration, double output_step,
-                   std::optional<Eigen::VectorXd> kp, std::optional<Eigen::VectorXd> kd,
-                   std::optional<Eigen::VectorXd> hold, std::optional<Eigen::VectorXd> torque_limit,
-                   double sample_rate, double rtol, double atol, const std::string& method) {
-  const Model& model = arm.model();
-  const int n = model.coordinateCount();
-  const Eigen::VectorXd q = q0 ? *q0 : Eigen::VectorXd::Zero(n);
-  const Eigen::VectorXd v = v0 ? *v0 : Eigen::VectorXd::Zero(n);
-  arm.checkCoordinates(q, "q0");
-  arm.checkCoordinates(v, "v0");
-  if (!(duration > 0.0) || !(output_step > 0.0)) {
-    throw py::value_error("duration and output_step: expected positive times in s");
-  }
-  if (kp.has_value() != kd.has_value()) {
-    throw py::value_error("kp, kd: give both PD gains or neither");
-  }
-  SimulationSettings settings;
-  settings.duration = duration;
-  settings.output_step = output_step;
-  settings.rtol = rtol;
-  settings.atol = atol;
-  if (method == "bdf") {
-    settings.method = IntegrationMethod::kBdf;
-  } else if (method == "adams") {
-    settings.method = IntegrationMethod::kAdams;
-  } else {
-    throw py::value_error("method: expected 'bdf' or 'adams', got '" + method + "'");
-  }
-  Eigen::VectorXd hold_angles(model.linkCount());
-  for (int i = 0; i < model.linkCount(); ++i) {
-    hold_angles(i) = q(model.jointIndices()[static_cast<std::size_t>(i)]);
-  }
-  if (hold) {
-    arm.checkJoints(*hold, "hold");
-    hold_angles = *hold;
-  }
-  const HoldCommand command(hold_angles);
-  std::unique_ptr<Controller> controller;
-  if (kp) {
-    arm.checkJoints(*kp, "kp");
-    arm.checkJoints(*kd, "kd");
-    controller = std::make_unique<PdController>(model, *kp, *kd, command);
-    if (torque_limit) {
-      arm.checkJoints(*torque_limit, "torque_limit");
-      controller->setTorqueLimit(*torque_limit);
-    }
-    controller->setSampleRate(sample_rate);
-  } else {
-    controller = std::make_unique<ZeroTorque>(model);
-  }
-  RunDescription description;
-  description.source = "simulate";
-  description.model = &model;
-  description.settings = settings;
-  RunRecorder recorder(description, RowStorage::kKeep);
-  py::gil_scoped_release release;
-  const auto start = std::chrono::steady_clock::now();
-  const SimulationOutcome outcome = simulate(model, *controller, q, v, settings, recorder);
-  Result result = recorder.finish(outcome);
-  result.summary.compute_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
@@ -511,16 +415,6 @@ void bindArm(py::module_& m) {
       },
       py::arg("model"), py::arg("theta"),
       "Natural frequencies (rad/s) of the undamped arm with every joint held at theta.");
-
-  m.def("_simulate", &simulateArm, py::arg("model"), py::kw_only(), py::arg("q0") = py::none(),
-        py::arg("v0") = py::none(), py::arg("duration") = 1.0, py::arg("output_step") = 1e-3,
-        py::arg("kp") = py::none(), py::arg("kd") = py::none(), py::arg("hold") = py::none(),
-        py::arg("torque_limit") = py::none(), py::arg("sample_rate") = 0.0, py::arg("rtol") = 1e-8,
-        py::arg("atol") = 1e-10, py::arg("method") = "bdf",
-        "Integrates the arm from (q0, v0) (zero by default) for `duration` s with CVODE. With "
-        "kp and kd a PD controller holds the hub angles `hold` (default: those of q0); without, "
-        "the joints are free. Returns the native result; flexarm.simulate wraps it as a "
-        "flexarm.Result.");
 
   py::class_<Scenario>(m, "Scenario", "A scenario file, read and validated.")
       .def_readonly("source", &Scenario::source)

@@ -19,4 +19,5 @@ PYBIND11_MODULE(_flexarm, module) {
   flexarm::python::bindArm(module);
   flexarm::python::bindMotion(module);
   flexarm::python::bindResult(module);
+  flexarm::python::bindControl(module);
 }

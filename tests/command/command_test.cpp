@@ -12,29 +12,13 @@
 #include "flexarm/command/mode_schedule.hpp"
 #include "flexarm/command/shaped_command.hpp"
 #include "flexarm/shaping/shapers.hpp"
+#include "support/paper_task.hpp"
 
 namespace flexarm {
 namespace {
 
-trajectory::PathInverseKinematics paperReference() {
-  trajectory::TrajectorySpec spec;
-  spec.start = {0.9, 0.0};
-  trajectory::SegmentSpec arc;
-  arc.type = trajectory::SegmentType::arc;
-  arc.center = {0.75, 0.0};
-  arc.sweep_deg = 180.0;
-  arc.duration = 2.0;
-  trajectory::SegmentSpec line;
-  line.type = trajectory::SegmentType::line;
-  line.to = {0.9, 0.0};
-  line.duration = 1.0;
-  spec.segments = {arc, line};
-  return trajectory::PathInverseKinematics(trajectory::Trajectory(spec),
-                                           trajectory::RigidArmKinematics({0.5, 0.5}));
-}
-
 std::shared_ptr<const PathCommand> paperCommand() {
-  return std::make_shared<PathCommand>(paperReference());
+  return std::make_shared<PathCommand>(testing::paperPath());
 }
 
 struct Sample {
@@ -56,7 +40,7 @@ Eigen::VectorXd piece(const trajectory::PathInverseKinematics& unshaped, double 
 TEST(ShapedCommand, AWholeShaperIsTheConvolutionOfTheCommand) {
   const shaping::ImpulseSequence zvdd = shaping::designShaper("zvdd", 1.8, 0.02);
   const auto shaped = shapeWhole(paperCommand(), zvdd);
-  const trajectory::PathInverseKinematics unshaped = paperReference();
+  const trajectory::PathInverseKinematics unshaped = testing::paperPath();
   for (double t : {0.05, 0.4, 1.0, 1.7, 2.2, 2.9, 3.1, 3.5}) {
     Eigen::VectorXd expected = Eigen::VectorXd::Zero(2);
     for (std::size_t i = 0; i < zvdd.amplitudes.size(); ++i) {
@@ -73,7 +57,7 @@ TEST(ShapedCommand, PartsShapedOneAfterAnotherAreTheirDelayedConvolutions) {
   const shaping::ImpulseSequence second = shaping::designShaper("zvdd", 5.3319, 0.025);
   const auto sequential = shapeParts(paperCommand(), {first, second}, ShapingScheme::kSequential);
   const auto overlapped = shapeParts(paperCommand(), {first, second}, ShapingScheme::kOverlapped);
-  const trajectory::PathInverseKinematics unshaped = paperReference();
+  const trajectory::PathInverseKinematics unshaped = testing::paperPath();
   const Eigen::VectorXd start = unshaped.initialConfiguration();
   for (double t : {0.1, 1.3, 2.1, 2.35, 2.8, 3.3, 3.6}) {
     Eigen::VectorXd one_after = start;
@@ -96,7 +80,7 @@ TEST(ShapedCommand, PartsShapedOneAfterAnotherAreTheirDelayedConvolutions) {
 }
 
 TEST(ShapedCommand, EndsExactlyWhereTheUnshapedOneEnds) {
-  const trajectory::PathInverseKinematics unshaped = paperReference();
+  const trajectory::PathInverseKinematics unshaped = testing::paperPath();
   const shaping::ImpulseSequence zvdd = shaping::designShaper("zvdd", 1.8, 0.02);
   const shaping::ImpulseSequence ei = shaping::designShaper("ei", 2.1, 0.02);
   const auto whole = shapeWhole(paperCommand(), zvdd);
@@ -125,8 +109,7 @@ void expectConsistentDerivatives(const JointCommand& command, std::initializer_l
     const double h = 1e-5;
     const Sample s = at(command, t), plus = at(command, t + h), minus = at(command, t - h);
     EXPECT_LT((s.rates - (plus.angles - minus.angles) / (2 * h)).norm(), 1e-6) << "t = " << t;
-    EXPECT_LT((s.accelerations - (plus.rates - minus.rates) / (2 * h)).norm(), 1e-4)
-        << "t = " << t;
+    EXPECT_LT((s.accelerations - (plus.rates - minus.rates) / (2 * h)).norm(), 1e-4) << "t = " << t;
   }
 }
 
@@ -151,8 +134,7 @@ TEST(SampledJointCommand, InterpolatesItsSamplesWithContinuousRatesAndAccelerati
   }
   const SampledJointCommand command(times, angles);
   for (int k = 0; k < 9; ++k) {
-    EXPECT_NEAR(at(command, times[static_cast<std::size_t>(k)]).angles(0),
-                angles(k, 0), 1e-15);
+    EXPECT_NEAR(at(command, times[static_cast<std::size_t>(k)]).angles(0), angles(k, 0), 1e-15);
   }
   // Rates and accelerations continuous across an interior sample, and the derivatives of the
   // angles in between.

@@ -7,24 +7,13 @@
 
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/simulate/simulator.hpp"
+#include "support/recorded_rows.hpp"
 #include "support/test_arms.hpp"
 
 namespace flexarm {
 namespace {
 
-// Keeps every row in memory.
-class Rows final : public SampleSink {
- public:
-  void record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-              const Eigen::VectorXd& torques) override {
-    times.push_back(t);
-    positions.push_back(q);
-    velocities.push_back(v);
-    torque.push_back(torques);
-  }
-  std::vector<double> times;
-  std::vector<Eigen::VectorXd> positions, velocities, torque;
-};
+using Rows = testing::RecordedRows;
 
 TEST(Simulator, ConservesTheTotalEnergyOfTheFreeUndampedArm) {
   // Two links with two modes, payload and hubs, gravity, started with rates and deflections.

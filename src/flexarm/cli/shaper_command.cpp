@@ -25,8 +25,8 @@ namespace {
 
 struct ShaperOptions {
   std::string type;
-  double frequency_hz = 0.0;
-  double damping_ratio = 0.0;
+  std::vector<double> frequencies_hz;  // one per mode
+  std::vector<double> damping_ratios;  // one per mode, or one for all
   double tolerance = 0.05;
   std::vector<double> band;    // si: LO,HI as frequency ratios
   double insensitivity = 0.0;  // si: a band of this width centred on ratio 1
@@ -43,8 +43,9 @@ std::string number(double value, int precision = 10) {
   return out.str();
 }
 
-// The library checks the physics; these checks name the options, as the interface asks.
-shaping::ShaperSpec specFrom(const ShaperOptions& options, const CLI::App& command) {
+// The library checks the physics; these checks name the options, as the interface asks. One spec
+// per mode (a multi-mode shaper convolves their designs).
+std::vector<shaping::ShaperSpec> specsFrom(const ShaperOptions& options, const CLI::App& command) {
   if (!shaping::isKnownShaperType(options.type)) {
     std::string names;
     for (const std::string& name : shaping::knownShaperTypes()) {
@@ -53,14 +54,23 @@ shaping::ShaperSpec specFrom(const ShaperOptions& options, const CLI::App& comma
     throw InputError("--type: unknown shaper type '" + options.type + "', expected one of " +
                      names);
   }
-  if (!(options.frequency_hz >= shaping::kMinFrequencyHz &&
-        options.frequency_hz <= shaping::kMaxFrequencyHz)) {
-    throw InputError("--frequency: expected a frequency > 0 Hz (from 1e-300 to 1e+300), got " +
-                     number(options.frequency_hz));
+  for (const double frequency : options.frequencies_hz) {
+    if (!(frequency >= shaping::kMinFrequencyHz && frequency <= shaping::kMaxFrequencyHz)) {
+      throw InputError("--frequency: expected a frequency > 0 Hz (from 1e-300 to 1e+300), got " +
+                       number(frequency));
+    }
   }
-  if (!(options.damping_ratio >= 0.0 && options.damping_ratio < 1.0)) {
-    throw InputError("--damping: expected a damping ratio in [0, 1), got " +
-                     number(options.damping_ratio));
+  for (const double damping : options.damping_ratios) {
+    if (!(damping >= 0.0 && damping < 1.0)) {
+      throw InputError("--damping: expected a damping ratio in [0, 1), got " + number(damping));
+    }
+  }
+  if (options.damping_ratios.size() != 1 &&
+      options.damping_ratios.size() != options.frequencies_hz.size()) {
+    throw UsageError(
+        "--damping: expected one damping ratio, or one per frequency of --frequency (" +
+        std::to_string(options.frequencies_hz.size()) + "), got " +
+        std::to_string(options.damping_ratios.size()));
   }
   if (!(options.tolerance > 0.0 && options.tolerance < 1.0)) {
     throw InputError("--tolerance: expected a vibration tolerance in (0, 1), got " +
@@ -68,8 +78,8 @@ shaping::ShaperSpec specFrom(const ShaperOptions& options, const CLI::App& comma
   }
   shaping::ShaperSpec spec;
   spec.type = options.type;
-  spec.frequency_hz = options.frequency_hz;
-  spec.damping_ratio = options.damping_ratio;
+  spec.frequency_hz = options.frequencies_hz.front();
+  spec.damping_ratio = options.damping_ratios.front();
   spec.tolerance = options.tolerance;
   const bool has_band = command.count("--band") > 0;
   const bool has_width = command.count("--insensitivity") > 0;
@@ -91,7 +101,13 @@ shaping::ShaperSpec specFrom(const ShaperOptions& options, const CLI::App& comma
     spec.band_low = 1.0 - 0.5 * options.insensitivity;
     spec.band_high = 1.0 + 0.5 * options.insensitivity;
   }
-  return spec;
+  std::vector<shaping::ShaperSpec> specs;
+  for (std::size_t k = 0; k < options.frequencies_hz.size(); ++k) {
+    spec.frequency_hz = options.frequencies_hz[k];
+    spec.damping_ratio = options.damping_ratios[options.damping_ratios.size() == 1 ? 0 : k];
+    specs.push_back(spec);
+  }
+  return specs;
 }
 
 void checkSensitivityOptions(const ShaperOptions& options) {
@@ -124,11 +140,17 @@ void writeSensitivity(const std::string& path,
 }
 
 void run(const ShaperOptions& options, const CLI::App& command) {
-  const shaping::ShaperSpec spec = specFrom(options, command);
+  const std::vector<shaping::ShaperSpec> specs = specsFrom(options, command);
   if (!options.sensitivity_file.empty()) {
     checkSensitivityOptions(options);
   }
-  const shaping::ImpulseSequence sequence = shaping::designShaper(spec);
+  // One mode: its design; several: the convolution of one design per mode.
+  shaping::ImpulseSequence sequence = shaping::designShaper(specs.front());
+  for (std::size_t k = 1; k < specs.size(); ++k) {
+    sequence = shaping::convolve(sequence, shaping::designShaper(specs[k]));
+  }
+  // The curve and the band are about the first mode.
+  const shaping::ShaperSpec& spec = specs.front();
   const double omega = 2.0 * std::numbers::pi * spec.frequency_hz;
   const shaping::InsensitivityBand band =
       shaping::insensitivityBand(sequence, omega, spec.damping_ratio, 0.05);
@@ -147,14 +169,26 @@ void run(const ShaperOptions& options, const CLI::App& command) {
     out["type"] = spec.type;
     out["frequency_hz"] = spec.frequency_hz;
     out["damping_ratio"] = spec.damping_ratio;
+    if (specs.size() > 1) {
+      out["frequencies_hz"] = options.frequencies_hz;
+      std::vector<double> dampings;
+      for (const shaping::ShaperSpec& mode : specs) {
+        dampings.push_back(mode.damping_ratio);
+      }
+      out["damping_ratios"] = dampings;
+    }
     out["length_s"] = sequence.length();
     out["delay_s"] = sequence.centroid();
     out["insensitivity_5pct"] = band.width();
     std::cout << out.dump() << "\n";
     return;
   }
-  std::printf("%s shaper for %s Hz, damping ratio %s: %zu impulses\n", spec.type.c_str(),
-              number(spec.frequency_hz).c_str(), number(spec.damping_ratio).c_str(),
+  std::string modes;
+  for (const shaping::ShaperSpec& mode : specs) {
+    modes += (modes.empty() ? "" : " and ") + number(mode.frequency_hz) + " Hz, damping ratio " +
+             number(mode.damping_ratio);
+  }
+  std::printf("%s shaper for %s: %zu impulses\n", spec.type.c_str(), modes.c_str(),
               sequence.size());
   std::printf("%6s  %14s  %14s\n", "index", "time_s", "amplitude");
   for (std::size_t i = 0; i < sequence.size(); ++i) {
@@ -175,9 +209,16 @@ void registerShaperCommand(CLI::App& app) {
   command
       ->add_option("--type", options->type, "zv, zvd, zvdd, zvddd, zvd<k>, mzv, ei, ei2, ei3 or si")
       ->required();
-  command->add_option("--frequency", options->frequency_hz, "Mode frequency, Hz")->required();
-  command->add_option("--damping", options->damping_ratio, "Mode damping ratio, [0, 1)")
-      ->required();
+  command
+      ->add_option("--frequency", options->frequencies_hz,
+                   "Mode frequency, Hz; several (F1,F2,...) for a multi-mode shaper")
+      ->required()
+      ->delimiter(',');
+  command
+      ->add_option("--damping", options->damping_ratios,
+                   "Mode damping ratio, [0, 1); one per frequency, or one for all")
+      ->required()
+      ->delimiter(',');
   command->add_option("--tolerance", options->tolerance,
                       "Vibration tolerance of ei, ei2, ei3 and si (default 0.05)");
   auto* band = command

@@ -11,6 +11,44 @@
 #include "flexarm/modal/modal.hpp"
 
 namespace flexarm {
+namespace {
+
+// X solving A^T X + X A = C (A real, C symmetric) by Bartels and Stewart's method on the complex
+// Schur form A = U T U^H: T^H Y + Y T = U^H C U, column by column (T^H lower triangular), then
+// X = U Y U^H.
+Eigen::MatrixXd solveLyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C) {
+  const Eigen::Index m = A.rows();
+  const Eigen::ComplexSchur<Eigen::MatrixXd> schur(A);
+  const Eigen::MatrixXcd& U = schur.matrixU();
+  const Eigen::MatrixXcd& T = schur.matrixT();
+  const Eigen::MatrixXcd F = U.adjoint() * C * U;
+  Eigen::MatrixXcd Y = Eigen::MatrixXcd::Zero(m, m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    Eigen::VectorXcd right = F.col(j);
+    for (Eigen::Index k = 0; k < j; ++k) {
+      right -= T(k, j) * Y.col(k);
+    }
+    // (T^H + T_jj I) y = right: forward substitution (T^H(i, l) = conj(T(l, i)), lower).
+    for (Eigen::Index i = 0; i < m; ++i) {
+      std::complex<double> sum = right(i);
+      for (Eigen::Index l = 0; l < i; ++l) {
+        sum -= std::conj(T(l, i)) * Y(l, j);
+      }
+      Y(i, j) = sum / (std::conj(T(i, i)) + T(j, j));
+    }
+  }
+  const Eigen::MatrixXd X = (U * Y * U.adjoint()).real();
+  return 0.5 * (X + X.transpose());
+}
+
+double riccatiResidual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                       const Eigen::MatrixXd& P, const Eigen::MatrixXd& gain) {
+  const Eigen::MatrixXd linear = A.transpose() * P + P * A;
+  const Eigen::MatrixXd residual = linear - P * B * gain + Q;
+  return residual.norm() / (Q.norm() + linear.norm());
+}
+
+}  // namespace
 
 RiccatiSolution solveContinuousRiccati(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                        const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
@@ -50,15 +88,29 @@ RiccatiSolution solveContinuousRiccati(const Eigen::MatrixXd& A, const Eigen::Ma
   const Eigen::MatrixXcd top = stable.topRows(m);
   const Eigen::MatrixXcd bottom = stable.bottomRows(m);
   // P = X2 X1^-1, i.e. X1^T P^T = X2^T.
-  const Eigen::MatrixXcd p_transposed =
-      top.transpose().partialPivLu().solve(bottom.transpose());
+  const Eigen::MatrixXcd p_transposed = top.transpose().partialPivLu().solve(bottom.transpose());
   RiccatiSolution solution;
   const Eigen::MatrixXd p = p_transposed.transpose().real();
   solution.P = 0.5 * (p + p.transpose());
   solution.gain = r_inverse_bt * solution.P;
-  const Eigen::MatrixXd linear = A.transpose() * solution.P + solution.P * A;
-  const Eigen::MatrixXd residual = linear - solution.P * B * solution.gain + Q;
-  solution.residual = residual.norm() / (Q.norm() + linear.norm());
+  solution.residual = riccatiResidual(A, B, Q, solution.P, solution.gain);
+  // The eigenvectors lose digits when the arm's eigenvalues span orders of magnitude: refined by
+  // Newton's method on the Riccati equation (Kleinman 1968), each step a Lyapunov equation
+  // (A - B K)^T P + P (A - B K) = -(Q + K^T R K), converging quadratically from the stabilising
+  // gain the eigenvectors give.
+  for (int iteration = 0; iteration < 8 && solution.residual > 1e-13; ++iteration) {
+    const Eigen::MatrixXd closed = A - B * solution.gain;
+    const Eigen::MatrixXd refined =
+        solveLyapunov(closed, -(Q + solution.gain.transpose() * R * solution.gain));
+    const Eigen::MatrixXd gain = r_inverse_bt * refined;
+    const double residual = riccatiResidual(A, B, Q, refined, gain);
+    if (!(residual < solution.residual)) {
+      break;
+    }
+    solution.P = refined;
+    solution.gain = gain;
+    solution.residual = residual;
+  }
   if (!(solution.residual < 1e-8)) {
     std::ostringstream message;
     message << "lqr: the Riccati solution is inaccurate (relative residual " << solution.residual

@@ -95,7 +95,7 @@ VectorXd staticEquilibrium(const Model& model, Workspace& ws, const VectorXd& co
 }
 
 ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
-                      const MatrixXd& stiffness, const MatrixXd& damping);
+                      const MatrixXd& stiffness, const MatrixXd& damping, bool with_vectors);
 
 MatrixXd modalDamping(const Model& model) {
   const int n = model.coordinateCount();
@@ -124,7 +124,8 @@ LinearizedArm linearizeAtRest(const Model& model, Workspace& ws,
   gravityForces(model, ws, arm.equilibrium);
   arm.holding_torques.resize(joints);
   for (int i = 0; i < joints; ++i) {
-    arm.holding_torques(i) = ws.generalized_forces(model.jointIndices()[static_cast<std::size_t>(i)]);
+    arm.holding_torques(i) =
+        ws.generalized_forces(model.jointIndices()[static_cast<std::size_t>(i)]);
   }
   const Eigen::LLT<MatrixXd> factor(arm.mass);
   MatrixXd selection = MatrixXd::Zero(n, joints);
@@ -142,7 +143,7 @@ LinearizedArm linearizeAtRest(const Model& model, Workspace& ws,
 
 ModalAnalysis closedLoopModes(const Model& model, Workspace& ws,
                               const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
-                              const JointImpedance& impedance) {
+                              const JointImpedance& impedance, bool with_vectors) {
   const VectorXd commanded = hub_angles;
   const VectorXd q = staticEquilibrium(model, ws, commanded, impedance);
 
@@ -154,12 +155,12 @@ ModalAnalysis closedLoopModes(const Model& model, Workspace& ws,
       damping(o, o) += impedance.damping(i);
     }
   }
-  return modesOf(model, ws, q, stiffness, damping);
+  return modesOf(model, ws, q, stiffness, damping, with_vectors);
 }
 
 ModalAnalysis feedbackModes(const Model& model, Workspace& ws,
                             const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
-                            const JointFeedback& feedback) {
+                            const JointFeedback& feedback, bool with_vectors) {
   const JointImpedance held;  // hub angles held by the reference torques
   const VectorXd commanded = hub_angles;
   const VectorXd q = staticEquilibrium(model, ws, commanded, held);
@@ -170,13 +171,13 @@ ModalAnalysis feedbackModes(const Model& model, Workspace& ws,
     stiffness.row(o) += feedback.position.row(i);
     damping.row(o) += feedback.rate.row(i);
   }
-  return modesOf(model, ws, q, stiffness, damping);
+  return modesOf(model, ws, q, stiffness, damping, with_vectors);
 }
 
 namespace {
 
 ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
-                      const MatrixXd& stiffness, const MatrixXd& damping) {
+                      const MatrixXd& stiffness, const MatrixXd& damping, bool with_vectors) {
   const int n = model.coordinateCount();
   massMatrix(model, ws, q);
   const MatrixXd mass = ws.mass_matrix;
@@ -186,7 +187,7 @@ ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
   state.topRightCorner(n, n).setIdentity();
   state.bottomLeftCorner(n, n) = -factor.solve(stiffness);
   state.bottomRightCorner(n, n) = -factor.solve(damping);
-  const Eigen::EigenSolver<MatrixXd> solver(state, false);
+  const Eigen::EigenSolver<MatrixXd> solver(state, with_vectors);
   ModalAnalysis analysis;
   analysis.equilibrium = q;
   const Eigen::VectorXcd eigenvalues = solver.eigenvalues();
@@ -197,7 +198,11 @@ ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
       analysis.real_eigenvalues.push_back(lambda.real());
     } else if (lambda.imag() > 0.0) {
       const double magnitude = std::abs(lambda);
-      analysis.modes.push_back({magnitude / (2.0 * std::numbers::pi), -lambda.real() / magnitude});
+      Mode mode{magnitude / (2.0 * std::numbers::pi), -lambda.real() / magnitude, lambda, {}};
+      if (with_vectors) {
+        mode.vector = solver.eigenvectors().col(k);
+      }
+      analysis.modes.push_back(std::move(mode));
     }
   }
   std::sort(analysis.modes.begin(), analysis.modes.end(),

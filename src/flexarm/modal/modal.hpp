@@ -4,6 +4,7 @@
 // modes with the joints held fixed (the clamped arm, for Rayleigh–Ritz convergence checks).
 
 #include <Eigen/Core>
+#include <complex>
 #include <vector>
 
 #include "flexarm/dynamics/workspace.hpp"
@@ -14,8 +15,12 @@ namespace flexarm {
 /// One eigenvalue pair lambda, conj(lambda) of the linearised system: omega_n = |lambda|,
 /// zeta = -Re(lambda) / |lambda| (the convention of MATLAB's damp()).
 struct Mode {
-  double frequency_hz = 0.0;   // omega_n / 2 pi
-  double damping_ratio = 0.0;  // zeta
+  double frequency_hz = 0.0;        // omega_n / 2 pi
+  double damping_ratio = 0.0;       // zeta
+  std::complex<double> eigenvalue;  // lambda, Im > 0, 1/s
+  /// The state-space eigenvector [dq; dv] of lambda (when asked for): the free response
+  /// Re(c vector e^{lambda t}) about the equilibrium.
+  Eigen::VectorXcd vector;
 };
 
 struct ModalAnalysis {
@@ -41,7 +46,7 @@ struct JointImpedance {
 /// modal damping of the links; returns its modes.
 ModalAnalysis closedLoopModes(const Model& model, Workspace& workspace,
                               const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
-                              const JointImpedance& impedance);
+                              const JointImpedance& impedance, bool with_vectors = false);
 
 /// A linear feedback of the whole state on the joint torques, tau = tau_0 - position (q - q_0) -
 /// rate v (each N x n): a PD law is diagonal on the hub angles; a deflection or full-state
@@ -57,17 +62,17 @@ struct JointFeedback {
 /// feedback's reference torques hold them).
 ModalAnalysis feedbackModes(const Model& model, Workspace& workspace,
                             const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
-                            const JointFeedback& feedback);
+                            const JointFeedback& feedback, bool with_vectors = false);
 
 /// The arm linearised at rest at hub angles held fixed by joint torques (no controller), about the
 /// static equilibrium of its deflections (under gravity; undeformed without): for x = [q, v] -
 /// [equilibrium, 0] and tau - holding_torques, x' = A x + B tau, A = [[0, I], [-M^-1 K, -M^-1 D]],
 /// B = [[0], [M^-1 S]] (S puts the joint torques on the hub-angle rows).
 struct LinearizedArm {
-  Eigen::MatrixXd A, B;            // 2n x 2n, 2n x N
+  Eigen::MatrixXd A, B;                      // 2n x 2n, 2n x N
   Eigen::MatrixXd mass, stiffness, damping;  // M, K (gravity's included), D at the equilibrium
-  Eigen::VectorXd equilibrium;     // q
-  Eigen::VectorXd holding_torques;  // N m, per joint: gravity's torques there
+  Eigen::VectorXd equilibrium;               // q
+  Eigen::VectorXd holding_torques;           // N m, per joint: gravity's torques there
 };
 LinearizedArm linearizeAtRest(const Model& model, Workspace& workspace,
                               const Eigen::Ref<const Eigen::VectorXd>& hub_angles);

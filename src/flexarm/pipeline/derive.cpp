@@ -25,8 +25,8 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
     }
     rigid_arm_.emplace(lengths);
     run.unshaped->evaluate(run.unshaped->restTime(), angles_, rates_, accelerations_);
-    metrics_.emplace(run.unshaped->partTimes(), rigid_arm_->tipPosition(angles_),
-                     run.settle_time, links);
+    metrics_.emplace(run.unshaped->partTimes(), rigid_arm_->tipPosition(angles_), run.settle_time,
+                     links);
   }
   result_.source = run.source;
   result_.joint_indices = model.jointIndices();
@@ -88,6 +88,7 @@ void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::Vector
     storeRow(t, q, v, torques, tip, desired);
   }
   ++rows_;
+  last_time_ = t;
 }
 
 void RunRecorder::storeRow(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,

@@ -32,8 +32,8 @@ struct RunDescription {
   const JointCommand* command = nullptr;
   const JointCommand* unshaped = nullptr;
   Controller* controller = nullptr;
-  /// The tip path it follows, if any: x_ref, y_ref, and the distance to the path. Without one (joint
-  /// moves) the desired tip is the rigid arm's tip at the unshaped command's angles.
+  /// The tip path it follows, if any: x_ref, y_ref, and the distance to the path. Without one
+  /// (joint moves) the desired tip is the rigid arm's tip at the unshaped command's angles.
   const trajectory::Trajectory* path = nullptr;
   double settle_time = 0.0;  // when the command comes to rest (the residual is measured after)
   ShaperFigures shaper;
@@ -53,6 +53,9 @@ class RunRecorder final : public SampleSink {
               const Eigen::VectorXd& torques) override;
   /// The Result, with the simulation's outcome; the recorder is spent.
   Result finish(const SimulationOutcome& outcome);
+  /// The rows recorded so far, and the time of the last (0 before any).
+  [[nodiscard]] long rowsRecorded() const { return rows_; }
+  [[nodiscard]] double lastTime() const { return last_time_; }
 
  private:
   void storeRow(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
@@ -65,6 +68,7 @@ class RunRecorder final : public SampleSink {
   std::optional<trajectory::RigidArmKinematics> rigid_arm_;  // joint moves: the desired tip
   std::optional<TrackingMetrics> metrics_;
   long rows_ = 0;
+  double last_time_ = 0.0;
   Result result_;
 };
 

@@ -130,6 +130,11 @@ trajectory::SegmentSpec segmentFromDict(const py::dict& segment, const std::stri
       }
       break;
     }
+    case trajectory::SegmentType::joint:
+    case trajectory::SegmentType::spin_up:
+      // Joint-space motions are commands of the hub angles, not tip paths.
+      throw InputError(key + ".type: expected line, arc or bspline (joint-space moves are "
+                       "flexarm.JointMoves)");
   }
   return spec;
 }

@@ -1,5 +1,5 @@
 # Google Benchmark programs: build/<preset>/bench/flexarm_bench (see docs/performance.md).
-add_executable(flexarm_bench dynamics_bench.cpp simulate_bench.cpp study2_bench.cpp
+add_executable(flexarm_bench control_bench.cpp dynamics_bench.cpp simulate_bench.cpp study2_bench.cpp
                ${PROJECT_SOURCE_DIR}/tests/support/literal_denoc.cpp)
 target_include_directories(flexarm_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(flexarm_bench PRIVATE flexarm_pipeline benchmark::benchmark_main

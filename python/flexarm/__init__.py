@@ -15,6 +15,8 @@ Main entry points:
   :func:`linearize`), or any callable ``controller(t, q, v) -> tau``.
 - Commands :class:`PathCommand`, :class:`JointMoves`, :class:`JointCommand` (arrays),
   :class:`HoldCommand`, and :func:`shape` to shape any of them.
+- Figures of merit of any :class:`Result`: :func:`peak_tip_deflection`, :func:`peak_torque`,
+  :func:`tracking_error`, :func:`error_to_path`, :func:`residual_motion`, :func:`settling_time`.
 - :func:`closed_loop_modes`: the modes of the arm linearised at a configuration.
 - :func:`design_shaper`, :func:`residual_vibration`, :func:`sensitivity_curve`,
   :func:`insensitivity_band`.
@@ -91,6 +93,14 @@ from ._api import (  # noqa: F401
     simulate,
 )
 from ._result import Result  # noqa: F401
+from .metrics import (  # noqa: F401  (figures of merit of any Result)
+    error_to_path,
+    peak_tip_deflection,
+    peak_torque,
+    residual_motion,
+    settling_time,
+    tracking_error,
+)
 
 #: The older name of PathInverseKinematics (the hub-angle command of a tip path).
 JointReference = PathInverseKinematics
@@ -99,6 +109,8 @@ JointReference = PathInverseKinematics
 __all__ = [
     "PD", "PDDeflection", "StateFeedback", "Command", "HoldCommand", "JointCommand", "JointMoves",
     "PathCommand", "ShapedCommand", "linearize", "lqr", "lqr_weights", "shape",
+    "error_to_path", "peak_tip_deflection", "peak_torque", "residual_motion", "settling_time",
+    "tracking_error",
     "InputError", "LinkParameters", "Model", "PathInverseKinematics", "JointReference", "Result",
     "RigidArm", "Scenario", "Shaper", "Trajectory", "clamped_frequencies", "closed_loop_modes",
     "convolve", "coordinates_from_timeseries", "data_dir", "design_multi_mode", "design_shaper",

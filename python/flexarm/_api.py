@@ -74,8 +74,10 @@ def simulate(model: _flexarm.Model, *, q0=None, v0=None, duration: float = 1.0,
 
     - ``controller``: None (free joints), a built-in law (:class:`PD`, :class:`PDDeflection`,
       :class:`StateFeedback`), or any callable ``controller(t, q, v) -> tau`` (N joint torques),
-      called from the integrator: about 2 µs of overhead per call, and some thousands of calls
-      per second simulated (the integrator's right-hand sides and its Jacobian's differences). An
+      called from the integrator: about 0.8 µs a call for the crossing to Python on top of the
+      function's own time (3.4 µs a call in all for a numpy PD, against 0.16 µs for the built-in
+      law; ``bench/python_controller.py``), and some 5500 calls per second simulated for the
+      paper's arm (the integrator's right-hand sides and its Jacobian's differences). An
       exception it raises stops the simulation and reaches the caller unchanged, with the rows up
       to then in its ``result`` attribute (a :class:`Result`).
     - ``command``: what a built-in law follows: a :class:`Trajectory` (its inverse kinematics for

@@ -546,6 +546,110 @@ def _torques_figure(study: Study, runs: Sequence[Run], folder: str, name: str, t
     return _save(fig, folder, study.name, name, title, caption)
 
 
+def _control_law(run: Run) -> str:
+    """The feedback law of a run of the controllers study, from its name."""
+    if run.name.startswith("lqr"):
+        return "LQR"
+    if run.name.startswith("pd_deflection"):
+        return "PD + deflection"
+    return "PD"
+
+
+CONTROL_LAW_COLOURS = {"PD": UNSHAPED, "PD + deflection": "#ff7f0e", "LQR": "#6a3d9a"}
+
+
+def _largest(values) -> float:
+    numbers = [v for v in (values or []) if isinstance(v, (int, float))]
+    return max(numbers) if numbers else math.nan
+
+
+def _controllers_bars(study: Study, runs: Sequence[Run], folder: str) -> Optional[FigureRecord]:
+    """What each law buys, at a glance: four figures of merit per law and shaping, one bar per
+    payload."""
+    figures = [
+        ("peak tip deflection, link 1 [mm]",
+         lambda s: 1e3 * _largest(s.get("max_abs_tip_deflection", [])[:1])),
+        ("largest error to the path [mm]",
+         lambda s: 1e3 * _largest([seg.get("max_error_to_path")
+                                   for seg in (s.get("tracking") or {}).get("segments", [])])),
+        ("residual tip motion [mm]",
+         lambda s: 1e3 * s["residual"]["max_tip_distance"]
+         if (s.get("residual") or {}).get("measured") else math.nan),
+        ("peak torque, joint 1 [N m]", lambda s: _largest(s.get("max_abs_torque", [])[:1])),
+    ]
+    by_payload = _by_payload(runs)
+    cases: List[str] = []
+    for group in by_payload.values():
+        for run in group:
+            case = _control_law(run) + (", ZVDD" if run.shaper else "")
+            if case not in cases:
+                cases.append(case)
+    if not cases:
+        return None
+    fig, axes = plt.subplots(1, len(figures), figsize=(13, 3.8))
+    width = 0.8 / max(1, len(by_payload))
+    x = np.arange(len(cases))
+    for ax, (label, value) in zip(axes, figures):
+        for k, (payload, group) in enumerate(by_payload.items()):
+            heights = [math.nan] * len(cases)
+            for run in group:
+                summary = run.summary if isinstance(run.summary, dict) else {}
+                heights[cases.index(_control_law(run) + (", ZVDD" if run.shaper else ""))] = (
+                    value(summary))
+            ax.bar(x + (k - (len(by_payload) - 1) / 2) * width, heights, width,
+                   color=PAYLOAD_COLOURS[k % len(PAYLOAD_COLOURS)], label=f"{1e3 * payload:g} g")
+        ax.set_xticks(x, cases, rotation=40, ha="right")
+        ax.set_title(label)
+    axes[1].legend(loc="upper left", title="payload")
+    title = "Controllers: what each law and the shaper buy"
+    fig.suptitle(title, fontsize=12)
+    fig.tight_layout()
+    return _save(fig, folder, study.name, "controllers_figures_of_merit", title,
+                 "Peak tip deflection, error to the path, residual tip motion after the command "
+                 "has come to rest, and peak torque, for each law unshaped and ZVDD-shaped, "
+                 "with no payload and with 100 g.")
+
+
+def controllers_figures(study: Study, folder: str) -> List[FigureRecord]:
+    """Tip deflection of link 1 for each law, unshaped (solid) and ZVDD (dashed), per payload;
+    then the laws' joint torques without payload."""
+    runs = [run for run in study.runs_with_data() if run.column("tip_deflection_1") is not None]
+    if not runs:
+        return []
+    by_payload = _by_payload(runs)
+    fig, axes = plt.subplots(len(by_payload), 1, figsize=(8, 2.8 * len(by_payload) + 0.6),
+                             sharex=True, squeeze=False)
+    for ax, (payload, group) in zip(axes[:, 0], sorted(by_payload.items())):
+        for run in group:
+            ax.plot(run.column("t"), 1e3 * run.column("tip_deflection_1"), label=run.label,
+                    color=CONTROL_LAW_COLOURS[_control_law(run)], linewidth=1.3,
+                    linestyle="--" if run.shaper else "-")
+        ax.axhline(0.0, color="black", linewidth=0.6)
+        ax.set_ylabel("u1(L1) [mm]")
+        ax.set_title(f"Tip deflection of link 1, payload {1e3 * payload:g} g")
+        _mark_motion_end(ax, group)
+        ax.legend(loc="best", ncol=2)
+    axes[-1, 0].set_xlabel("t [s]")
+    title = "Controllers: tip deflection of link 1"
+    fig.suptitle(title, fontsize=12)
+    fig.tight_layout()
+    records = [_save(fig, folder, study.name, "controllers_tip_deflection", title,
+                     "PD (red), PD with tip-deflection-rate feedback (orange) and LQR (purple), "
+                     "unshaped (solid) and ZVDD-shaped (dashed).")]
+    records.append(_controllers_bars(study, runs, folder))
+    unloaded = [run for run in by_payload.get(min(by_payload), []) if not run.shaper]
+    for run in unloaded:
+        run_style_override[run.name] = CONTROL_LAW_COLOURS[_control_law(run)]
+    try:
+        records.append(_torques_figure(study, unloaded, folder, "controllers_torques",
+                                       "Controllers: joint torques, unshaped, no payload",
+                                       "The torques each law asks of the joints on the same "
+                                       "command."))
+    finally:
+        run_style_override.clear()
+    return [record for record in records if record]
+
+
 def generic_figures(study: Study, folder: str) -> List[FigureRecord]:
     runs = study.runs_with_data()
     records = [
@@ -569,6 +673,7 @@ STUDY_FIGURES: Dict[str, Callable[[Study, str], List[FigureRecord]]] = {
     "bsplines": bsplines_figures,
     "shapers": shapers_figures,
     "sampling": sampling_figures,
+    "controllers": controllers_figures,
 }
 
 

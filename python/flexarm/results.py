@@ -17,7 +17,7 @@ import numpy as np
 
 #: The studies of ``flexarm reproduce``, in the order the report presents them.
 STUDY_ORDER = ["free_fall", "semicircle", "payloads", "frequencies", "bsplines", "shapers",
-               "sampling"]
+               "sampling", "controllers"]
 
 
 def _read_json(path: str) -> Optional[dict]:

@@ -178,6 +178,13 @@ std::optional<Column> columnFor(const std::string& name) {
                     return v.is_array() && i < v.size() ? scaled(v[i], 1e3) : ordered_json(nullptr);
                   }};
   }
+  if (name.rfind("peak_torque_", 0) == 0) {
+    const std::size_t i = indexOf("peak_torque_");
+    return Column{"peak torque " + std::to_string(i + 1) + " [N m]", [i](const ordered_json& s) {
+                    const ordered_json v = at(s, {"max_abs_torque"});
+                    return v.is_array() && i < v.size() ? v[i] : ordered_json(nullptr);
+                  }};
+  }
   if (name.rfind("error_time_", 0) == 0 || name.rfind("error_path_", 0) == 0) {
     const bool time = name.rfind("error_time_", 0) == 0;
     const std::size_t k = indexOf(time ? "error_time_" : "error_path_");

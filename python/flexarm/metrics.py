@@ -1,0 +1,120 @@
+"""Figures of merit computed from any :class:`flexarm.Result`'s arrays.
+
+``flexarm run`` and the studies compute these as the rows arrive (summary.json); these functions
+compute them after the fact from a Result's arrays, so that a run of one's own controller or
+command (``fa.simulate``), or a window of a run, can be judged by the same figures. Each takes
+the Result (or anything with the same array attributes) and returns numbers in SI units.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, Optional
+
+import numpy as np
+
+
+def _rows_from(result: Any, start: Optional[float], end: Optional[float]) -> np.ndarray:
+    t = np.asarray(result.t)
+    mask = np.ones(t.shape, dtype=bool)
+    if start is not None:
+        mask &= t >= start - 1e-12
+    if end is not None:
+        mask &= t <= end + 1e-12
+    return mask
+
+
+def peak_tip_deflection(result: Any, start: Optional[float] = None,
+                        end: Optional[float] = None) -> np.ndarray:
+    """max |u_i(L_i)| per link over the rows (optionally those in [start, end] s), m."""
+    rows = _rows_from(result, start, end)
+    deflection = np.asarray(result.tip_deflection)[rows]
+    return np.abs(deflection).max(axis=0) if len(deflection) else np.full(
+        deflection.shape[1], np.nan)
+
+
+def peak_torque(result: Any, start: Optional[float] = None,
+                end: Optional[float] = None) -> np.ndarray:
+    """max |tau_i| per joint over the rows (optionally those in [start, end] s), N m."""
+    rows = _rows_from(result, start, end)
+    torques = np.asarray(result.torques)[rows]
+    return np.abs(torques).max(axis=0) if len(torques) else np.full(torques.shape[1], np.nan)
+
+
+def tracking_error(result: Any) -> np.ndarray:
+    """|p(t) - p_ref(t)| at each row, m: the tip against the desired tip at the same time (what a
+    shaper's delay adds to). Needs a run that followed a command (``result.tip_ref``)."""
+    if result.tip_ref is None:
+        raise ValueError("tracking_error: the run followed no command (no tip_ref)")
+    return np.hypot(*(np.asarray(result.tip) - np.asarray(result.tip_ref)).T)
+
+
+def _distance_to_polyline(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """Distance from each point to the closest chord of the polyline through `vertices`."""
+    start, chord = vertices[:-1], np.diff(vertices, axis=0)
+    length2 = np.maximum(np.einsum("ij,ij->i", chord, chord), 1e-300)
+    out = np.empty(len(points))
+    for k, p in enumerate(points):  # chords x points would be rows^2 memory for long runs
+        s = np.clip(np.einsum("ij,ij->i", p - start, chord) / length2, 0.0, 1.0)
+        gap = start + s[:, None] * chord - p
+        out[k] = np.sqrt(np.einsum("ij,ij->i", gap, gap).min())
+    return out
+
+
+def error_to_path(result: Any, path: Any = None, samples: int = 4000) -> np.ndarray:
+    """Distance from the tip to the desired path at each row, m (what no delay adds to).
+
+    The path is ``path`` (a :class:`flexarm.Trajectory`, sampled at ``samples`` times) or else
+    the polyline through the run's own desired tip points ``result.tip_ref``; a chord of length c
+    on a curve of radius R is off it by c^2 / (8 R), 0.2 µm for the paper's semicircle sampled
+    every millisecond.
+    """
+    if path is not None:
+        vertices = np.asarray(path.evaluate(np.linspace(0.0, path.duration, samples))["position"])
+    elif result.tip_ref is not None:
+        vertices = np.asarray(result.tip_ref)
+    else:
+        raise ValueError("error_to_path: the run followed no path (no tip_ref); give path=")
+    if len(vertices) < 2:
+        return np.hypot(*(np.asarray(result.tip) - vertices[0]).T)
+    return _distance_to_polyline(np.asarray(result.tip), vertices)
+
+
+def residual_motion(result: Any, after: Optional[float] = None) -> Dict[str, Any]:
+    """The vibration left once the command is at rest: from ``after`` s (by default when the
+    run's command came to rest, summary["trajectory"]["settle_time"]) to the end, the peak
+    |u_i(L_i)| per link and the peak distance of the tip from its final desired point (the last
+    ``tip_ref``, or the last tip without a command). ``measured`` is False, and the figures NaN,
+    when the run ended before ``after``."""
+    if after is None:
+        trajectory = result.summary.get("trajectory") if isinstance(result.summary, dict) else None
+        if not trajectory:
+            raise ValueError("residual_motion: the run has no command that comes to rest; give "
+                             "after= (s)")
+        after = float(trajectory["settle_time"])
+    t = np.asarray(result.t)
+    rows = t >= after - 1e-12
+    links = np.asarray(result.tip_deflection).shape[1]
+    if not rows.any() or t[-1] < after - 1e-12:
+        return {"measured": False, "from_time": after,
+                "max_abs_tip_deflection": np.full(links, np.nan), "max_tip_distance": np.nan}
+    target = (np.asarray(result.tip_ref)[-1] if result.tip_ref is not None
+              else np.asarray(result.tip)[-1])
+    tip = np.asarray(result.tip)[rows]
+    return {"measured": True, "from_time": after,
+            "max_abs_tip_deflection": np.abs(np.asarray(result.tip_deflection)[rows]).max(axis=0),
+            "max_tip_distance": float(np.hypot(*(tip - target).T).max())}
+
+
+def settling_time(result: Any, tolerance: float, link: Optional[int] = None) -> float:
+    """The first time from which every later row's |u_i(L_i)| stays within ``tolerance`` m (of
+    link ``link``, 1-based, or of every link); NaN if the last row is still outside it."""
+    deflection = np.abs(np.asarray(result.tip_deflection))
+    if link is not None:
+        deflection = deflection[:, link - 1:link]
+    outside = np.flatnonzero((deflection > tolerance).any(axis=1))
+    t = np.asarray(result.t)
+    if len(outside) == 0:
+        return float(t[0])
+    if outside[-1] == len(t) - 1:
+        return float("nan")
+    return float(t[outside[-1] + 1])

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -125,6 +126,34 @@ TEST_F(ModesCommand, PrintsTheClosedLoopModesLowestFirst) {
   const auto again = nlohmann::json::parse(radians.out);
   EXPECT_NEAR(again["modes"][0]["frequency_hz"].get<double>(),
               json["modes"][0]["frequency_hz"].get<double>(), 1e-6);
+}
+
+TEST_F(ModesCommand, AnalysesTheScenariosOwnFeedbackLaw) {
+  // The paper's semicircle scenario under PD, and under PD with tip-deflection-rate feedback:
+  // with zero deflection gains that law is PD exactly; with Kv = 8 N m s/m the first mode is
+  // damped several times more (docs/control.md).
+  const std::string base = testing::readText(source("scenarios/semicircle_flexible.yaml"));
+  const auto withLaw = [&](const std::string& name, const std::string& gains) {
+    std::string text = base;
+    const std::string pd = "control:\n";
+    text.replace(text.find(pd), pd.size(), "control:\n  type: pd_deflection\n" + gains);
+    const auto path = scratch() / name;
+    std::ofstream(path) << text;
+    const auto result = flexarm("modes '" + path.string() + "'");
+    EXPECT_EQ(result.status, 0) << result.err;
+    return nlohmann::json::parse(result.out)["modes"][0];
+  };
+  const auto pd = nlohmann::json::parse(
+      flexarm("modes '" + source("scenarios/semicircle_flexible.yaml").string() + "'").out)
+      ["modes"][0];
+  // Two assemblies of the same eigenproblem: they agree to its round-off, eps |A| / |lambda_1|
+  // with |A| ~ 1e5 1/s (the fast hub decay) and |lambda_1| ~ 11 1/s, about 1e-11 relative.
+  const auto zero = withLaw("zero.yaml", "  deflection_gain: [0, 0]\n");
+  EXPECT_NEAR(zero["frequency_hz"].get<double>() / pd["frequency_hz"].get<double>(), 1.0, 1e-10);
+  EXPECT_NEAR(zero["damping_ratio"].get<double>() / pd["damping_ratio"].get<double>(), 1.0,
+              1e-10);
+  const auto damped = withLaw("damped.yaml", "  deflection_rate_gain: [8, 8]\n");
+  EXPECT_GT(damped["damping_ratio"].get<double>(), 3.0 * pd["damping_ratio"].get<double>());
 }
 
 TEST_F(ModesCommand, WrongNumberOfAnglesIsAUsageError) {

@@ -1,6 +1,7 @@
 // `flexarm modes SCENARIO --theta-deg A,B,...` (or --theta in rad): the modes of the arm
-// linearised at rest in that configuration, with the scenario's PD gains as joint stiffness and
-// damping, and gravity's stiffness when gravity is on. Prints JSON.
+// linearised at rest in that configuration under the scenario's feedback law (PD's gains as joint
+// stiffness and damping; the deflection gains of pd_deflection; the LQR gain), and gravity's
+// stiffness when gravity is on. Prints JSON.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -9,6 +10,7 @@
 
 #include "flexarm/cli/commands.hpp"
 #include "flexarm/common/error.hpp"
+#include "flexarm/control/controller.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/modal/modal.hpp"
 
@@ -42,13 +44,25 @@ void registerModesCommand(CLI::App& app) {
         angles(static_cast<Eigen::Index>(i)) = scale * given[i];
       }
     }
-    JointImpedance impedance;
-    if (loaded.control) {
-      impedance.stiffness = loaded.control->kp;
-      impedance.damping = loaded.control->kd;
-    }
     Workspace workspace(model);
-    const ModalAnalysis analysis = closedLoopModes(model, workspace, angles, impedance);
+    ModalAnalysis analysis;
+    const bool feedback_law = loaded.control && loaded.control->law != ControlLaw::kPd &&
+                              loaded.control->law != ControlLaw::kPrescribed;
+    if (feedback_law) {
+      // The law's own linear feedback: deflection gains included, and an LQR gain designed where
+      // the controller designs it (the run's initial hub angles), wherever the arm is analysed.
+      const JointFeedback feedback = linearFeedback(model, *loaded.control, loaded.initial.theta);
+      analysis = feedbackModes(model, workspace, angles, feedback);
+    } else {
+      // PD: its gains as joint stiffness and damping. No control, or prescribed joints: the hub
+      // angles held where they are, the links' modes alone.
+      JointImpedance impedance;
+      if (loaded.control && loaded.control->law == ControlLaw::kPd) {
+        impedance.stiffness = loaded.control->kp;
+        impedance.damping = loaded.control->kd;
+      }
+      analysis = closedLoopModes(model, workspace, angles, impedance);
+    }
     nlohmann::ordered_json out;
     out["modes"] = nlohmann::json::array();
     for (const Mode& mode : analysis.modes) {

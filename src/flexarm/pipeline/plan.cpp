@@ -201,7 +201,6 @@ Eigen::VectorXd staticResidual(const Model& model, Workspace& workspace, Control
 // angles). Newton's method on the residual with a finite-difference Jacobian.
 Eigen::VectorXd equilibriumStart(const Model& model, Controller* controller,
                                  const Eigen::VectorXd& start, const std::string& source) {
-  const int n = model.coordinateCount();
   Workspace workspace(model);
   std::vector<int> unknowns;
   for (const LinkModel& link : model.links()) {
@@ -245,7 +244,6 @@ Eigen::VectorXd equilibriumStart(const Model& model, Controller* controller,
       break;
     }
   }
-  (void)n;
   throw InputError(source +
                    ": initial.equilibrium: no static equilibrium found near the start (the "
                    "controller does not hold the arm against gravity there?)");

@@ -107,10 +107,13 @@ def residual_motion(result: Any, after: Optional[float] = None) -> Dict[str, Any
 
 def settling_time(result: Any, tolerance: float, link: Optional[int] = None) -> float:
     """The first time from which every later row's |u_i(L_i)| stays within ``tolerance`` m (of
-    link ``link``, 1-based, or of every link); NaN if the last row is still outside it."""
+    link ``link``, counted from 0 as everywhere in the Python API, or of every link); NaN if the
+    last row is still outside it."""
     deflection = np.abs(np.asarray(result.tip_deflection))
     if link is not None:
-        deflection = deflection[:, link - 1:link]
+        if not 0 <= link < deflection.shape[1]:
+            raise IndexError(f"link: expected 0 to {deflection.shape[1] - 1}, got {link}")
+        deflection = deflection[:, link:link + 1]
     outside = np.flatnonzero((deflection > tolerance).any(axis=1))
     t = np.asarray(result.t)
     if len(outside) == 0:

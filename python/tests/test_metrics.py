@@ -36,7 +36,7 @@ def test_settling_time_of_a_decaying_deflection():
                                                                np.zeros_like(t)]))
     exact = math.log(amplitude / tolerance) / sigma
     assert abs(flexarm.settling_time(run, tolerance) - exact) <= step
-    assert flexarm.settling_time(run, tolerance, link=2) == 0.0
+    assert flexarm.settling_time(run, tolerance, link=1) == 0.0
     assert math.isnan(flexarm.settling_time(run, 1e-9))
 
 

@@ -8,8 +8,15 @@
 //   flexarm::forwardDynamics(model, workspace, q, v, tau);  // workspace.accelerations
 //   const flexarm::Result result = flexarm::runScenario(scenario);  // rows and figures
 //
+//   flexarm::RunPlan plan(scenario);             // or the run's pieces, to replace one:
+//   plan.controller = std::make_unique<MyLaw>(plan.model, *plan.command);
+//   flexarm::RunRecorder recorder(plan.description(), flexarm::RowStorage::kKeep);
+//   const flexarm::Result mine = recorder.finish(plan.simulate(recorder));
+//
 // docs/architecture.md describes the concerns; docs/tutorial.md builds a program on them.
 
+#include "flexarm/command/commands.hpp"
+#include "flexarm/command/shaped_command.hpp"
 #include "flexarm/common/error.hpp"
 #include "flexarm/common/version.hpp"
 #include "flexarm/control/controller.hpp"
@@ -18,6 +25,7 @@
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/modal/modal.hpp"
 #include "flexarm/model/model.hpp"
+#include "flexarm/pipeline/plan.hpp"
 #include "flexarm/pipeline/run.hpp"
 #include "flexarm/shaping/shapers.hpp"
 #include "flexarm/simulate/simulator.hpp"

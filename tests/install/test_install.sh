@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # flexarm installed as a user would install it, and used with the build tree moved away:
 #   cmake --install build/release --prefix P, then, with build/release renamed,
-#   - examples/cpp built against P with find_package(flexarm) and run,
+#   - examples/cpp and docs/tutorial.md's C++ program built against P with find_package(flexarm)
+#     and run,
 #   - P/bin/flexarm --version and P/bin/flexarm reproduce (every study, report.html),
 #   - import flexarm from P with Debian's python3, and examples/python run,
 #   - no installed file names the source or the build tree.
@@ -48,6 +49,30 @@ cmake --build "$work/example" > "$work/example-build.log"
 "$work/example/arm_example" "$prefix/share/flexarm/scenarios/semicircle_flexible.yaml" \
   > "$work/example.out"
 grep -q "run: complete, 5001 rows" "$work/example.out" || fail "arm_example: $(cat "$work/example.out")"
+
+echo "test_install: docs/tutorial.md's C++ program against the prefix"
+mkdir -p "$work/tutorial"
+/usr/bin/python3 - "$root/docs/tutorial.md" "$work/tutorial" <<'PYTHON' || fail "tutorial blocks"
+import re, sys
+text = open(sys.argv[1], encoding="utf-8").read()
+cpp = re.findall(r"^```cpp\n(.*?)^```", text, flags=re.S | re.M)
+cmake = re.findall(r"^```cmake\n(.*?)^```", text, flags=re.S | re.M)
+assert len(cpp) == 1 and len(cmake) == 1, (len(cpp), len(cmake))
+open(f"{sys.argv[2]}/tutorial.cpp", "w").write(cpp[0])
+open(f"{sys.argv[2]}/CMakeLists.txt", "w").write(cmake[0])
+PYTHON
+cmake -S "$work/tutorial" -B "$work/tutorial/build" -DCMAKE_PREFIX_PATH="$prefix" \
+  > "$work/tutorial-configure.log" || fail "tutorial configure: $(tail -5 "$work/tutorial-configure.log")"
+cmake --build "$work/tutorial/build" > "$work/tutorial-build.log" 2>&1 ||
+  fail "tutorial build: $(tail -20 "$work/tutorial-build.log")"
+"$work/tutorial/build/tutorial" "$prefix/share/flexarm/scenarios/semicircle_flexible.yaml" \
+  > "$work/tutorial.out" || fail "tutorial: $(cat "$work/tutorial.out")"
+# The deflection-rate term takes some of the bending out: a lower peak than PD alone.
+/usr/bin/python3 - "$work/tutorial.out" <<'PYTHON' || fail "tutorial output: $(cat "$work/tutorial.out")"
+import re, sys
+peaks = [float(x) for x in re.findall(r"peak tip deflection ([0-9.]+) mm", open(sys.argv[1]).read())]
+assert len(peaks) == 2 and peaks[1] < peaks[0], peaks
+PYTHON
 
 echo "test_install: flexarm --version and reproduce from the prefix"
 version=$("$prefix/bin/flexarm" --version)

@@ -124,7 +124,7 @@ void lqrWeightMatrices(const Model& model, const LqrWeights& weights, Eigen::Mat
                        Eigen::MatrixXd& R) {
   const int n = model.coordinateCount();
   const int joints = model.linkCount();
-  Q = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  Q = Eigen::MatrixXd::Zero(2 * Eigen::Index{n}, 2 * Eigen::Index{n});
   const auto weight = [](const Eigen::VectorXd& w, int i) { return w.size() > i ? w(i) : 0.0; };
   for (int i = 0; i < joints; ++i) {
     const LinkModel& link = model.link(i);

@@ -132,11 +132,11 @@ LinearizedArm linearizeAtRest(const Model& model, Workspace& ws,
   for (int i = 0; i < joints; ++i) {
     selection(model.jointIndices()[static_cast<std::size_t>(i)], i) = 1.0;
   }
-  arm.A = MatrixXd::Zero(2 * n, 2 * n);
+  arm.A = MatrixXd::Zero(2 * Eigen::Index{n}, 2 * Eigen::Index{n});
   arm.A.topRightCorner(n, n).setIdentity();
   arm.A.bottomLeftCorner(n, n) = -factor.solve(arm.stiffness);
   arm.A.bottomRightCorner(n, n) = -factor.solve(arm.damping);
-  arm.B = MatrixXd::Zero(2 * n, joints);
+  arm.B = MatrixXd::Zero(2 * Eigen::Index{n}, joints);
   arm.B.bottomRows(n) = factor.solve(selection);
   return arm;
 }
@@ -190,7 +190,7 @@ ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
   const Eigen::EigenSolver<MatrixXd> solver(state, with_vectors);
   ModalAnalysis analysis;
   analysis.equilibrium = q;
-  const Eigen::VectorXcd eigenvalues = solver.eigenvalues();
+  const Eigen::VectorXcd& eigenvalues = solver.eigenvalues();
   const double scale = std::max(1.0, eigenvalues.cwiseAbs().maxCoeff());
   for (Eigen::Index k = 0; k < eigenvalues.size(); ++k) {
     const std::complex<double> lambda = eigenvalues(k);

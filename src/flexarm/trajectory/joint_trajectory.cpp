@@ -20,7 +20,7 @@ bool allFinite(const Eigen::VectorXd& v) {
 }  // namespace
 
 JointTrajectory::JointTrajectory(Eigen::VectorXd start, const std::vector<SegmentSpec>& segments,
-                                 std::string key_path)
+                                 const std::string& key_path)
     : start_(std::move(start)) {
   const Eigen::Index joints = start_.size();
   if (joints == 0 || !allFinite(start_)) {

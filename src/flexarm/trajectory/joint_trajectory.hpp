@@ -18,7 +18,7 @@ class JointTrajectory {
   /// Validates the segments (all of type joint or spin_up; a joint move starts at rest) and
   /// precomputes them. Throws flexarm::InputError naming "KEY_PATH.segments[k]...".
   JointTrajectory(Eigen::VectorXd start, const std::vector<SegmentSpec>& segments,
-                  std::string key_path = "trajectory");
+                  const std::string& key_path = "trajectory");
 
   /// theta, theta' and theta'' (each of size jointCount()) at time t, s. Before 0 the joints rest
   /// at the start. Does not allocate.

@@ -560,9 +560,10 @@ void bindControl(py::module_& m) {
   m.def(
       "lqr_weights",
       [](const ArmModel& arm, const Eigen::VectorXd& theta,
-         std::optional<Eigen::VectorXd> tip_deflection, std::optional<Eigen::VectorXd> dtheta,
-         std::optional<Eigen::VectorXd> tip_deflection_rate, double modal,
-         std::optional<Eigen::VectorXd> torque) {
+         const std::optional<Eigen::VectorXd>& tip_deflection,
+         const std::optional<Eigen::VectorXd>& dtheta,
+         const std::optional<Eigen::VectorXd>& tip_deflection_rate, double modal,
+         const std::optional<Eigen::VectorXd>& torque) {
         LqrWeights weights;
         weights.theta = theta;
         weights.tip_deflection = tip_deflection.value_or(Eigen::VectorXd());

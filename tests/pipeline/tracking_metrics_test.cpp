@@ -34,7 +34,10 @@ trajectory::Trajectory paperPath() {
   line.type = SegmentType::line;
   line.to = Eigen::Vector2d(0.9, 0.0);
   line.duration = 1.0;
-  return trajectory::Trajectory(TrajectorySpec{{0.9, 0.0}, trajectory::Elbow::up, {arc, line}});
+  TrajectorySpec spec;
+  spec.start = {0.9, 0.0};
+  spec.segments = {arc, line};
+  return trajectory::Trajectory(spec);
 }
 
 // The closed form: the nearer of the upper half circle and the segment y = 0, 0.6 ≤ x ≤ 0.9.
@@ -56,9 +59,12 @@ TEST(TrackingMetrics, DistanceToTheSemicircleAndLineIsTheClosedForm) {
       const Eigen::Vector2d point =
           kCenter + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
       TrackingMetrics metrics(path, 3.0, 2);
-      metrics.add(0.5, point, Eigen::VectorXd::Zero(2), point);
+      metrics.add(0.5, point, Eigen::VectorXd::Zero(2), point, point);
       EXPECT_NEAR(metrics.segments()[0].max_error_to_path, paperDistance(point), 1e-12)
           << "radius " << radius << ", angle " << angle;
+      // The command's distance is measured by its own search, the same closed form.
+      EXPECT_NEAR(metrics.segments()[0].command_max_deviation_from_path, paperDistance(point),
+                  1e-12);
     }
   }
 }
@@ -70,15 +76,20 @@ TEST(TrackingMetrics, TheLargestDistanceOfAMovingTipIsFound) {
   TrackingMetrics metrics(path, 3.0, 2);
   for (int row = 0; row <= 3000; ++row) {
     const double t = 1e-3 * row;
-    Eigen::Vector2d tip;
+    // The command stays on the path; the tip strays radially from it (on the arc) or 2.5 mm
+    // above it (on the line).
+    Eigen::Vector2d tip, commanded;
     if (t < 2.0) {
       const double angle = kPi * t / 2.0;
       const double error = 4e-3 * std::sin(angle) * std::sin(angle) * std::cos(3.0 * angle);
-      tip = kCenter + (kRadius + error) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      const Eigen::Vector2d radial(std::cos(angle), std::sin(angle));
+      tip = kCenter + (kRadius + error) * radial;
+      commanded = kCenter + kRadius * radial;
     } else {
-      tip = Eigen::Vector2d(0.6 + 0.3 * (t - 2.0), 2.5e-3);
+      commanded = Eigen::Vector2d(0.6 + 0.3 * (t - 2.0), 0.0);
+      tip = commanded + Eigen::Vector2d(0.0, 2.5e-3);
     }
-    metrics.add(t, tip, Eigen::VectorXd::Zero(2), tip);
+    metrics.add(t, tip, Eigen::VectorXd::Zero(2), tip, commanded);
   }
   // |4e-3 sin²φ cos 3φ| peaks at φ = π/2 (cos 3φ = 0 there) … found numerically below.
   double largest = 0.0;
@@ -91,6 +102,11 @@ TEST(TrackingMetrics, TheLargestDistanceOfAMovingTipIsFound) {
   }
   EXPECT_NEAR(metrics.segments()[0].max_error_to_path, largest, 1e-9);
   EXPECT_NEAR(metrics.segments()[1].max_error_to_path, 2.5e-3, 1e-12);
+  // Against the command: the radial error itself, whose peak is the same.
+  EXPECT_NEAR(metrics.segments()[0].max_error_to_command, largest, 1e-9);
+  EXPECT_NEAR(metrics.segments()[1].max_error_to_command, 2.5e-3, 1e-12);
+  EXPECT_LT(metrics.segments()[0].command_max_deviation_from_path, 1e-12);
+  EXPECT_LT(metrics.segments()[1].command_max_deviation_from_path, 1e-12);
 }
 
 TEST(TrackingMetrics, DistanceToABSplineIsTheBruteForceMinimum) {
@@ -99,7 +115,10 @@ TEST(TrackingMetrics, DistanceToABSplineIsTheBruteForceMinimum) {
   curve.degree = 3;
   curve.control_points = {{0.5, 0.0}, {0.6, 0.25}, {0.8, 0.05}, {0.95, 0.3}, {0.7, 0.5}};
   curve.duration = 2.0;
-  const trajectory::Trajectory path(TrajectorySpec{{0.5, 0.0}, trajectory::Elbow::up, {curve}});
+  TrajectorySpec spec;
+  spec.start = {0.5, 0.0};
+  spec.segments = {curve};
+  const trajectory::Trajectory path(spec);
   const trajectory::Path& spline = path.path(0);
   const double length = trajectory::pathLength(spline);
   constexpr int kSamples = 400000;
@@ -117,7 +136,7 @@ TEST(TrackingMetrics, DistanceToABSplineIsTheBruteForceMinimum) {
         brute = std::min(brute, (point - sample).norm());
       }
       TrackingMetrics metrics(path, 2.0, 2);
-      metrics.add(1.0, point, Eigen::VectorXd::Zero(2), point);
+      metrics.add(1.0, point, Eigen::VectorXd::Zero(2), point, point);
       // The samples are 1.6 µm apart: the brute force overestimates by at most their half spacing
       // squared over the distance, and by 0.8 µm on the curve itself.
       EXPECT_LE(metrics.segments()[0].max_error_to_path, brute + 1e-12);

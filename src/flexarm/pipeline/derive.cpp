@@ -15,18 +15,21 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
   angles_ = Eigen::VectorXd::Zero(links);
   rates_ = Eigen::VectorXd::Zero(links);
   accelerations_ = Eigen::VectorXd::Zero(links);
-  if (run.path != nullptr) {
-    metrics_.emplace(*run.path, run.settle_time, links);
-  } else if (run.command != nullptr) {
-    // Joint moves: the desired tip is the rigid arm's at the unshaped angles, to the end point.
+  if (run.command != nullptr) {
+    // The rigid arm's tip at the commanded angles (what the tip is asked to do, shaping
+    // included); for joint moves also the desired tip, at the unshaped angles.
     std::vector<double> lengths;
     for (const LinkModel& link : model.links()) {
       lengths.push_back(link.parameters.length);
     }
     rigid_arm_.emplace(lengths);
-    run.unshaped->evaluate(run.unshaped->restTime(), angles_, rates_, accelerations_);
-    metrics_.emplace(run.unshaped->partTimes(), rigid_arm_->tipPosition(angles_), run.settle_time,
-                     links);
+    if (run.path != nullptr) {
+      metrics_.emplace(*run.path, run.settle_time, links);
+    } else {
+      run.unshaped->evaluate(run.unshaped->restTime(), angles_, rates_, accelerations_);
+      metrics_.emplace(run.unshaped->partTimes(), rigid_arm_->tipPosition(angles_),
+                       run.settle_time, links);
+    }
   }
   result_.source = run.source;
   result_.joint_indices = model.jointIndices();
@@ -73,16 +76,16 @@ void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::Vector
     run_.unshaped->evaluate(t, angles_, rates_, accelerations_);
     desired = rigid_arm_->tipPosition(angles_);
   }
-  if (metrics_) {
-    metrics_->add(t, tip, deflections_, desired);
-  }
-  if (run_.command != nullptr && keep_rows_) {
+  if (run_.command != nullptr) {
     // The command the controller has just sampled at this time (or the prescribed motion's).
     if (run_.controller != nullptr) {
       run_.controller->commandedAngles(t, angles_);
     } else {
       run_.command->evaluate(t, angles_, rates_, accelerations_);
     }
+  }
+  if (metrics_) {
+    metrics_->add(t, tip, deflections_, desired, rigid_arm_->tipPosition(angles_));
   }
   if (keep_rows_) {
     storeRow(t, q, v, torques, tip, desired);

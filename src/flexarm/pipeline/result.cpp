@@ -122,16 +122,27 @@ std::string summaryJson(const Summary& summary) {
       const SegmentTracking& figures = summary.tracking[k];
       segments.push_back({{"index", k},
                           {"type", summary.segment_types[k]},
+                          {"max_error_to_path", figures.max_error_to_path},
                           {"max_error_time_aligned", figures.max_error_time_aligned},
-                          {"max_error_to_path", figures.max_error_to_path}});
+                          {"max_error_to_command", figures.max_error_to_command},
+                          {"command_max_deviation_from_path",
+                           figures.command_max_deviation_from_path}});
     }
     out["tracking"] = {{"segments", segments}};
     const ResidualVibration& residual = summary.residual;
     ordered_json residual_json;
     residual_json["measured"] = residual.measured;
     residual_json["from_time"] = residual.from_time;
-    residual_json["max_abs_tip_deflection"] = toList(residual.max_abs_tip_deflection);
-    residual_json["max_tip_distance"] = residual.max_tip_distance;
+    // Not measured (the run ended before the command came to rest): null, never 0.
+    if (residual.measured) {
+      residual_json["max_abs_tip_deflection"] = toList(residual.max_abs_tip_deflection);
+      residual_json["max_tip_distance"] = residual.max_tip_distance;
+      residual_json["tip_distance_at_rest"] = residual.tip_distance_at_rest;
+    } else {
+      residual_json["max_abs_tip_deflection"] = nullptr;
+      residual_json["max_tip_distance"] = nullptr;
+      residual_json["tip_distance_at_rest"] = nullptr;
+    }
     out["residual"] = residual_json;
     out["shaper"] = shaperJson(summary.shaper);
   }

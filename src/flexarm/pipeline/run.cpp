@@ -1,7 +1,9 @@
 #include "flexarm/pipeline/run.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <iomanip>
+#include <sstream>
 
 #include "flexarm/common/error.hpp"
 #include "flexarm/io/atomic_file.hpp"
@@ -52,18 +54,35 @@ void printRunReport(const Result& result, const std::filesystem::path& folder, s
     out << " link " << i + 1 << " " << std::setprecision(4)
         << summary.max_abs_tip_deflection(i) * 1e3;
   }
+  // A millimetre figure, or "-" for one not measured (NaN).
+  const auto mm = [](double metres) {
+    std::ostringstream text;
+    if (std::isnan(metres)) {
+      text << "-";
+    } else {
+      text << std::setprecision(4) << metres * 1e3;
+    }
+    return text.str();
+  };
   for (std::size_t k = 0; k < summary.tracking.size(); ++k) {
-    out << "\n  segment " << k + 1 << ": max tracking error [mm] " << std::setprecision(4)
-        << summary.tracking[k].max_error_time_aligned * 1e3 << " (time-aligned), "
-        << summary.tracking[k].max_error_to_path * 1e3 << " (to the path)";
+    const SegmentTracking& figures = summary.tracking[k];
+    out << "\n  segment " << k + 1 << " (" << summary.segment_types[k]
+        << "): max error to the path " << mm(figures.max_error_to_path) << " mm, to the command "
+        << mm(figures.max_error_to_command) << " mm; time-aligned (includes the shaper's delay) "
+        << mm(figures.max_error_time_aligned) << " mm";
+    if (figures.command_max_deviation_from_path > 1e-6) {
+      out << "; the shaped command itself strays " << mm(figures.command_max_deviation_from_path)
+          << " mm from the path";
+    }
   }
   if (summary.residual.measured) {
     out << "\n  residual after " << summary.residual.from_time << " s: tip within "
-        << std::setprecision(4) << summary.residual.max_tip_distance * 1e3
-        << " mm of the end point";
+        << mm(summary.residual.max_tip_distance) << " mm of the end point";
   }
-  if (summary.shaper.active() && summary.shaper.delay_s > 0.0) {
-    out << "\n  delay added by shaping: " << std::setprecision(4) << summary.shaper.delay_s << " s";
+  if (summary.shaper.active()) {
+    out << "\n  shaping: the motion ends " << std::setprecision(4)
+        << summary.shaper.added_motion_time << " s later (the shaper's centroid delay "
+        << summary.shaper.delay_s << " s)";
   }
   out << "\n  outputs: " << (folder / "timeseries.csv").string() << ", "
       << (folder / "summary.json").string() << "\n";

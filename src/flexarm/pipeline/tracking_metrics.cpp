@@ -29,10 +29,7 @@ double squaredDistanceToChord(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 
 TrackingMetrics::TrackingMetrics(std::vector<double> segment_times, const Eigen::Vector2d& end,
                                  double settle_time, int links)
-    : trajectory_(nullptr),
-      segment_times_(std::move(segment_times)),
-      end_(end),
-      settle_time_(settle_time) {
+    : segment_times_(std::move(segment_times)), end_(end), settle_time_(settle_time) {
   segments_.resize(segment_times_.size() - 1);
   residual_.from_time = settle_time;
   residual_.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);
@@ -40,12 +37,13 @@ TrackingMetrics::TrackingMetrics(std::vector<double> segment_times, const Eigen:
 
 TrackingMetrics::TrackingMetrics(const trajectory::Trajectory& trajectory, double settle_time,
                                  int links)
-    : trajectory_(&trajectory),
-      segment_times_(trajectory.segmentTimes()),
-      end_(trajectory.end()),
-      settle_time_(settle_time) {
+    : TrackingMetrics(trajectory.segmentTimes(), trajectory.end(), settle_time, links) {
+  tip_to_path_.emplace(trajectory);
+  command_to_path_.emplace(trajectory);
+}
+
+PathDistance::PathDistance(const trajectory::Trajectory& trajectory) : trajectory_(&trajectory) {
   const std::size_t count = trajectory.segmentCount();
-  segments_.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
     const trajectory::Path& path = trajectory.path(k);
     const double length = trajectory::pathLength(path);
@@ -68,11 +66,9 @@ TrackingMetrics::TrackingMetrics(const trajectory::Trajectory& trajectory, doubl
   window_ = static_cast<std::size_t>(
                 std::min(1e9, std::ceil(kSearchWindowLength / std::max(shortest, 1e-12)))) +
             1;
-  residual_.from_time = settle_time;
-  residual_.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);
 }
 
-double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
+double PathDistance::operator()(const Eigen::Vector2d& point) {
   // The closest chord of the window, without measuring most of them: chord i lies within s (the
   // longest chord) of its first vertex, and |a_i − a_k| ≤ (i − k) s, so
   // dist(p, chord i) ≥ |p − a_k| − (i − k + 1) s, and the chords for which that bound exceeds the
@@ -184,7 +180,7 @@ double TrackingMetrics::distanceToPath(const Eigen::Vector2d& point) {
 }
 
 void TrackingMetrics::add(double t, const Eigen::Vector2d& tip, const Eigen::VectorXd& deflections,
-                          const Eigen::Vector2d& desired) {
+                          const Eigen::Vector2d& desired, const Eigen::Vector2d& commanded) {
   // The larger, a figure not yet measured (NaN) taking the new value.
   const auto larger = [](double figure, double value) {
     return std::isnan(figure) ? value : std::max(figure, value);
@@ -198,10 +194,16 @@ void TrackingMetrics::add(double t, const Eigen::Vector2d& tip, const Eigen::Vec
     }
     SegmentTracking& figures = segments_[segment];
     figures.max_error_time_aligned = larger(figures.max_error_time_aligned, (tip - desired).norm());
-    if (trajectory_ != nullptr) {
-      figures.max_error_to_path = larger(figures.max_error_to_path, distanceToPath(tip));
+    figures.max_error_to_command = larger(figures.max_error_to_command, (tip - commanded).norm());
+    if (tip_to_path_) {
+      figures.max_error_to_path = larger(figures.max_error_to_path, (*tip_to_path_)(tip));
+      figures.command_max_deviation_from_path =
+          larger(figures.command_max_deviation_from_path, (*command_to_path_)(commanded));
     }
   } else {
+    if (!residual_.measured) {
+      residual_.tip_distance_at_rest = (tip - end_).norm();
+    }
     residual_.measured = true;
     residual_.max_abs_tip_deflection =
         residual_.max_abs_tip_deflection.cwiseMax(deflections.cwiseAbs());

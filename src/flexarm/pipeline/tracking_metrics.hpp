@@ -1,11 +1,13 @@
 #pragma once
 // Figures of merit of a tracking run: the peak tracking error per segment, both time-aligned
 // (|p(t) - p_ref(t)|, which includes any delay added by shaping) and as the distance from the tip
-// to the desired path (which does not); and the residual vibration once the command has come to
+// to the desired path (which does not); the tip against the command it was given and the
+// command's own distance from the path; and the residual vibration once the command has come to
 // rest (peak |tip deflection| per link, peak distance of the tip from the path's end point).
 
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "flexarm/trajectory/trajectory.hpp"
@@ -17,6 +19,12 @@ namespace flexarm {
 struct SegmentTracking {
   double max_error_time_aligned = std::numeric_limits<double>::quiet_NaN();  // m
   double max_error_to_path = std::numeric_limits<double>::quiet_NaN();       // m
+  /// The tip against the command it was given: the rigid arm's tip at the commanded hub angles
+  /// (after shaping), at the same time. What the controller and the links leave.
+  double max_error_to_command = std::numeric_limits<double>::quiet_NaN();  // m
+  /// How far the command's own rigid tip strays from the path: what shaping the hub angles does
+  /// to the geometry (zero, to round-off, for an unshaped or path-shaped command).
+  double command_max_deviation_from_path = std::numeric_limits<double>::quiet_NaN();  // m
 };
 
 struct ResidualVibration {
@@ -24,35 +32,20 @@ struct ResidualVibration {
   double from_time = 0.0;  // s
   Eigen::VectorXd max_abs_tip_deflection;  // per link, m
   double max_tip_distance = 0.0;           // m, from the path's end point
+  double tip_distance_at_rest = 0.0;  // m, from the end point, when the command comes to rest
 };
 
-class TrackingMetrics {
+/// The distance from points to a trajectory's geometric path, for a point that moves along it:
+/// the closest chord of a polyline through the path, searched near the last closest one (a full
+/// search on the first call), then the path's own distance near that chord
+/// (trajectory::distanceNear: exact for lines and arcs, Newton's method on a B-spline).
+class PathDistance {
  public:
-  /// `settle_time`: when the command comes to rest (the residual is measured from then on).
-  TrackingMetrics(const trajectory::Trajectory& trajectory, double settle_time, int links);
-  /// Without a geometric path (joint moves): the segments' times and the tip's final point; the
-  /// distance to the path is not measured.
-  TrackingMetrics(std::vector<double> segment_times, const Eigen::Vector2d& end, double settle_time,
-                  int links);
-
-  /// One output row: time, tip position, tip deflections, desired tip position at t.
-  void add(double t, const Eigen::Vector2d& tip, const Eigen::VectorXd& deflections,
-           const Eigen::Vector2d& desired);
-
-  [[nodiscard]] const std::vector<SegmentTracking>& segments() const { return segments_; }
-  [[nodiscard]] const ResidualVibration& residual() const { return residual_; }
+  explicit PathDistance(const trajectory::Trajectory& trajectory);
+  double operator()(const Eigen::Vector2d& point);
 
  private:
-  // Distance from a point to the path: the closest chord of a polyline through the path, searched
-  // near the last closest one (the tip moves along the path; a full search on the first call),
-  // then the path's own distance near that chord (trajectory::distanceNear: exact for lines and
-  // arcs, Newton's method on a B-spline).
-  double distanceToPath(const Eigen::Vector2d& point);
-
-  const trajectory::Trajectory* trajectory_;  // null: no geometric path
-  std::vector<double> segment_times_;
-  Eigen::Vector2d end_ = Eigen::Vector2d::Zero();
-  double settle_time_;
+  const trajectory::Trajectory* trajectory_;
   std::vector<Eigen::Vector2d> polyline_;   // vertices along the whole path
   std::vector<double> vertex_s_;            // each vertex's arc length on its chord's segment
   std::vector<std::size_t> chord_segment_;  // the path segment of chord k (vertices k, k + 1)
@@ -60,6 +53,31 @@ class TrackingMetrics {
   std::size_t window_ = 0;                  // chords searched either side of the last closest
   std::size_t closest_ = 0;
   bool searched_ = false;
+};
+
+class TrackingMetrics {
+ public:
+  /// `settle_time`: when the command comes to rest (the residual is measured from then on).
+  TrackingMetrics(const trajectory::Trajectory& trajectory, double settle_time, int links);
+  /// Without a geometric path (joint moves): the segments' times and the tip's final point; the
+  /// distances to the path are not measured.
+  TrackingMetrics(std::vector<double> segment_times, const Eigen::Vector2d& end, double settle_time,
+                  int links);
+
+  /// One output row: time, tip position, tip deflections, desired tip position at t, and the
+  /// rigid arm's tip at the commanded hub angles.
+  void add(double t, const Eigen::Vector2d& tip, const Eigen::VectorXd& deflections,
+           const Eigen::Vector2d& desired, const Eigen::Vector2d& commanded);
+
+  [[nodiscard]] const std::vector<SegmentTracking>& segments() const { return segments_; }
+  [[nodiscard]] const ResidualVibration& residual() const { return residual_; }
+
+ private:
+  std::vector<double> segment_times_;
+  Eigen::Vector2d end_ = Eigen::Vector2d::Zero();
+  double settle_time_;
+  // Two searches, each following its own point along the path: the tip's and the command's.
+  std::optional<PathDistance> tip_to_path_, command_to_path_;
   std::vector<SegmentTracking> segments_;
   ResidualVibration residual_;
 };

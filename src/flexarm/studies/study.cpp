@@ -167,40 +167,65 @@ ordered_json scaled(const ordered_json& value, double factor) {
 }
 
 std::optional<Column> columnFor(const std::string& name) {
-  auto indexOf = [&](const std::string& prefix) {
-    return static_cast<std::size_t>(std::stoul(name.substr(prefix.size())) - 1);
+  // The 0-based index k of a name PREFIX<k + 1>; none unless the name is the prefix followed by
+  // a positive integer.
+  auto indexOf = [&](const std::string& prefix) -> std::optional<std::size_t> {
+    if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() ||
+        name.size() > prefix.size() + 3 ||
+        !std::all_of(name.begin() + static_cast<std::ptrdiff_t>(prefix.size()), name.end(),
+                     [](char c) { return c >= '0' && c <= '9'; })) {
+      return std::nullopt;
+    }
+    const auto number = std::stoul(name.substr(prefix.size()));
+    return number == 0 ? std::nullopt : std::optional<std::size_t>(number - 1);
   };
-  if (name.rfind("deflection_", 0) == 0) {
-    const std::size_t i = indexOf("deflection_");
+  if (const auto index = indexOf("deflection_")) {
+    const std::size_t i = *index;
     return Column{"peak tip deflection " + std::to_string(i + 1) + " [mm]",
                   [i](const ordered_json& s) {
                     const ordered_json v = at(s, {"max_abs_tip_deflection"});
                     return v.is_array() && i < v.size() ? scaled(v[i], 1e3) : ordered_json(nullptr);
                   }};
   }
-  if (name.rfind("peak_torque_", 0) == 0) {
-    const std::size_t i = indexOf("peak_torque_");
+  if (const auto index = indexOf("peak_torque_")) {
+    const std::size_t i = *index;
     return Column{"peak torque " + std::to_string(i + 1) + " [N m]", [i](const ordered_json& s) {
                     const ordered_json v = at(s, {"max_abs_torque"});
                     return v.is_array() && i < v.size() ? v[i] : ordered_json(nullptr);
                   }};
   }
-  if (name.rfind("error_time_", 0) == 0 || name.rfind("error_path_", 0) == 0) {
-    const bool time = name.rfind("error_time_", 0) == 0;
-    const std::size_t k = indexOf(time ? "error_time_" : "error_path_");
-    return Column{std::string("segment ") + std::to_string(k + 1) +
-                      (time ? " max error, time-aligned [mm]" : " max error to path [mm]"),
-                  [k, time](const ordered_json& s) {
+  // Per segment k: {column prefix, summary key, header after "segment k "}.
+  struct SegmentFigure {
+    const char* prefix;
+    const char* key;
+    const char* header;
+  };
+  static const SegmentFigure kSegmentFigures[] = {
+      {"error_path_", "max_error_to_path", "max error to path [mm]"},
+      {"error_command_", "max_error_to_command", "max error to the command [mm]"},
+      {"command_deviation_", "command_max_deviation_from_path",
+       "command's own max distance from the path [mm]"},
+      {"error_time_", "max_error_time_aligned",
+       "max error, time-aligned (includes the shaper's delay) [mm]"},
+  };
+  for (const SegmentFigure& figure : kSegmentFigures) {
+    const auto index = indexOf(figure.prefix);
+    if (!index) {
+      continue;
+    }
+    const std::size_t k = *index;
+    const std::string key = figure.key;
+    return Column{"segment " + std::to_string(k + 1) + " " + figure.header,
+                  [k, key](const ordered_json& s) {
                     const ordered_json segments = at(s, {"tracking", "segments"});
                     if (!segments.is_array() || k >= segments.size()) {
                       return ordered_json(nullptr);
                     }
-                    return scaled(
-                        segments[k][time ? "max_error_time_aligned" : "max_error_to_path"], 1e3);
+                    return scaled(segments[k][key], 1e3);
                   }};
   }
-  if (name.rfind("residual_deflection_", 0) == 0) {
-    const std::size_t i = indexOf("residual_deflection_");
+  if (const auto index = indexOf("residual_deflection_")) {
+    const std::size_t i = *index;
     return Column{"residual tip deflection " + std::to_string(i + 1) + " [mm]",
                   [i](const ordered_json& s) {
                     if (at(s, {"residual", "measured"}) != ordered_json(true)) {
@@ -219,9 +244,20 @@ std::optional<Column> columnFor(const std::string& name) {
                   }};
   }
   if (name == "delay") {
-    return Column{"shaper delay [s]", [](const ordered_json& s) {
+    return Column{"shaper centroid delay [s]", [](const ordered_json& s) {
                     const ordered_json v = at(s, {"shaper", "delay_s"});
                     return v.is_null() ? ordered_json(0.0) : v;
+                  }};
+  }
+  if (name == "added_motion_time") {
+    return Column{"added motion time [s]", [](const ordered_json& s) {
+                    const ordered_json v = at(s, {"shaper", "added_motion_time"});
+                    return v.is_null() ? ordered_json(0.0) : v;
+                  }};
+  }
+  if (name == "tip_at_rest") {
+    return Column{"tip from the end point when the command stops [mm]", [](const ordered_json& s) {
+                    return scaled(at(s, {"residual", "tip_distance_at_rest"}), 1e3);
                   }};
   }
   if (name == "shaper_frequency") {
@@ -229,8 +265,8 @@ std::optional<Column> columnFor(const std::string& name) {
                     return at(s, {"shaper", "frequency_hz"});
                   }};
   }
-  if (name.rfind("final_theta_", 0) == 0) {
-    const std::size_t i = indexOf("final_theta_");
+  if (const auto index = indexOf("final_theta_")) {
+    const std::size_t i = *index;
     return Column{"final theta " + std::to_string(i + 1) + " [deg]", [i](const ordered_json& s) {
                     const ordered_json v = at(s, {"final_theta"});
                     return v.is_array() && i < v.size() ? scaled(v[i], 180.0 / std::numbers::pi)

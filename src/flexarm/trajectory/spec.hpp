@@ -71,7 +71,7 @@ struct TrajectorySpec {
   std::vector<SegmentSpec> segments;  ///< at least one
   /// The hub angles to start from, rad (empty: from `start` and `elbow`); for a tip path the
   /// configuration its inverse kinematics continues from (checked against `start`).
-  Eigen::VectorXd start_theta;
+  Eigen::VectorXd start_theta{};
   bool start_given = true;  ///< false when only start_theta gives the start (start is then its tip)
   /// Whether the segments are joint-space moves (joint, spin_up) rather than tip paths.
   [[nodiscard]] bool jointSpace() const {

@@ -134,29 +134,95 @@ Trajectory::Trajectory(const TrajectorySpec& spec, std::string key_path)
     throw InputError(key_path_ + ".segments: expected at least one segment");
   }
   Eigen::Vector2d segment_start = start_;
-  double segment_start_time = 0.0;
-  segment_times_.push_back(0.0);
   for (std::size_t k = 0; k < spec.segments.size(); ++k) {
     const SegmentSpec& segment_spec = spec.segments[k];
     const std::string key = segmentKey(k);
     Path path = buildPath(segment_spec, segment_start, key);
     SegmentTiming timing = buildTiming(segment_spec, pathLength(path), key);
+    segment_start = pathEnd(path);
+    segments_.push_back({std::move(path), timing, {}});
+  }
+  schedule();
+}
 
-    for (const double local_time : timing.accelerationDiscontinuities()) {
-      discontinuities_.push_back(segment_start_time + local_time);
-    }
-    if (const auto* bspline = std::get_if<BSplinePath>(&path);
-        bspline != nullptr && bspline->curve().degree() <= 2) {
-      // p''(s) (degree 2) or p'(s) (degree 1) jumps at the interior knots.
-      for (const double knot_distance : bspline->interiorKnotArcLengths()) {
-        discontinuities_.push_back(segment_start_time + timing.timeAtDistance(knot_distance));
+Trajectory Trajectory::withShapedTiming(const std::vector<TimingShaper>& per_segment) const {
+  if (per_segment.size() != segments_.size()) {
+    throw InputError(key_path_ + ": expected one shaper per segment (" +
+                     std::to_string(segments_.size()) + "), got " +
+                     std::to_string(per_segment.size()));
+  }
+  Trajectory shaped = *this;
+  for (std::size_t k = 0; k < segments_.size(); ++k) {
+    const TimingShaper& shaper = per_segment[k];
+    double sum = 0.0;
+    for (std::size_t i = 0; i < shaper.times.size(); ++i) {
+      sum += shaper.amplitudes.at(i);
+      if (!(shaper.times[i] >= 0.0) || (i > 0 && shaper.times[i] < shaper.times[i - 1])) {
+        throw InputError(segmentKey(k) + ": a timing shaper's impulse times must ascend from 0");
       }
     }
+    if (shaper.times.empty() || shaper.times.size() != shaper.amplitudes.size() ||
+        std::abs(sum - 1.0) > 1e-9) {
+      throw InputError(segmentKey(k) + ": a timing shaper needs impulses summing to 1");
+    }
+    shaped.segments_[k].shaper = shaper;
+  }
+  shaped.shaped_ = true;
+  shaped.schedule();
+  return shaped;
+}
 
-    segment_start = pathEnd(path);
-    segment_start_time += timing.duration();
+ArcLengthSample Trajectory::along(const Segment& segment, double local_time) const {
+  const TimingShaper& shaper = segment.shaper;
+  if (shaper.times.empty()) {
+    return segment.timing.at(local_time);
+  }
+  // The convolution of the timing law with the impulses: a weighted sum of delayed copies, each
+  // resting at 0 before its impulse and at L after its copy has ended, so s̃ stays in [0, L].
+  ArcLengthSample sum{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < shaper.times.size(); ++i) {
+    const ArcLengthSample copy = segment.timing.at(local_time - shaper.times[i]);
+    sum.distance += shaper.amplitudes[i] * copy.distance;
+    sum.speed += shaper.amplitudes[i] * copy.speed;
+    sum.acceleration += shaper.amplitudes[i] * copy.acceleration;
+  }
+  return sum;
+}
+
+void Trajectory::schedule() {
+  segment_times_.assign(1, 0.0);
+  discontinuities_.clear();
+  double segment_start_time = 0.0;
+  for (const Segment& segment : segments_) {
+    const SegmentTiming& timing = segment.timing;
+    const std::vector<double> delays =
+        segment.shaper.times.empty() ? std::vector<double>{0.0} : segment.shaper.times;
+    for (const double delay : delays) {
+      for (const double local_time : timing.accelerationDiscontinuities()) {
+        discontinuities_.push_back(segment_start_time + delay + local_time);
+      }
+    }
+    const double duration = timing.duration() + delays.back();
+    if (const auto* bspline = std::get_if<BSplinePath>(&segment.path);
+        bspline != nullptr && bspline->curve().degree() <= 2) {
+      // p''(s) (degree 2) or p'(s) (degree 1) jumps at the interior knots: when s (shaped or
+      // not, monotone in time) passes them.
+      for (const double knot_distance : bspline->interiorKnotArcLengths()) {
+        if (segment.shaper.times.empty()) {
+          discontinuities_.push_back(segment_start_time + timing.timeAtDistance(knot_distance));
+          continue;
+        }
+        double low = 0.0;
+        double high = duration;
+        for (int iteration = 0; iteration < 80; ++iteration) {
+          const double middle = 0.5 * (low + high);
+          (along(segment, middle).distance < knot_distance ? low : high) = middle;
+        }
+        discontinuities_.push_back(segment_start_time + 0.5 * (low + high));
+      }
+    }
+    segment_start_time += duration;
     segment_times_.push_back(segment_start_time);
-    segments_.push_back({std::move(path), timing});
   }
   sortUnique(discontinuities_);
   breakpoints_ = segment_times_;
@@ -182,11 +248,10 @@ TipSample Trajectory::at(double t) const {
   }
   const std::size_t k = segmentAt(t);
   const Segment& segment = segments_[k];
-  const ArcLengthSample along = segment.timing.at(t - segment_times_[k]);
-  const PathPoint point = pathAt(segment.path, along.distance);
-  return {point.position, along.speed * point.tangent,
-          along.acceleration * point.tangent + along.speed * along.speed * point.curvature, k,
-          false};
+  const ArcLengthSample arc = along(segment, t - segment_times_[k]);
+  const PathPoint point = pathAt(segment.path, arc.distance);
+  return {point.position, arc.speed * point.tangent,
+          arc.acceleration * point.tangent + arc.speed * arc.speed * point.curvature, k, false};
 }
 
 }  // namespace flexarm::trajectory

@@ -25,6 +25,13 @@ struct TipSample {
   bool holding;                  ///< true from the end of the last segment on
 };
 
+/// A shaper acting on a segment's timing law (path-space shaping): impulses of amplitudes A_i at
+/// times t_i ≥ 0, the amplitudes summing to 1.
+struct TimingShaper {
+  std::vector<double> times;       ///< s, ascending, the first 0
+  std::vector<double> amplitudes;  ///< summing to 1
+};
+
 class Trajectory {
  public:
   /// Validates `spec` and precomputes every segment. Throws flexarm::InputError with a message
@@ -33,6 +40,15 @@ class Trajectory {
   /// control points, got 3". `key_path` is how the trajectory block is to be called in messages:
   /// the loader passes "FILE: trajectory".
   explicit Trajectory(const TrajectorySpec& spec, std::string key_path = "trajectory");
+
+  /// This trajectory with each segment's timing law s_k(τ) convolved with its shaper,
+  /// s̃_k(τ) = Σ_i A_i s_k(τ − t_i), the segments one after another (each starts when the shaped
+  /// previous one has ended). The geometry is unchanged, so the tip never leaves the path; each
+  /// segment lasts its shaper's length longer. One shaper per segment; throws
+  /// flexarm::InputError naming the key path otherwise.
+  [[nodiscard]] Trajectory withShapedTiming(const std::vector<TimingShaper>& per_segment) const;
+  /// Whether the timing laws are shaped (withShapedTiming).
+  [[nodiscard]] bool shapedTiming() const { return shaped_; }
 
   /// The tip at time t (s, from the start of the motion). Before 0 the tip rests at the start;
   /// from duration() on it rests at the end point. Does not allocate.
@@ -71,7 +87,12 @@ class Trajectory {
   struct Segment {
     Path path;
     SegmentTiming timing;
+    TimingShaper shaper;  // empty: the timing law itself
   };
+  // s, ṡ, s̈ along segment k at local time τ (shaped: the impulses' sum of the timing law).
+  [[nodiscard]] ArcLengthSample along(const Segment& segment, double local_time) const;
+  // The segment times, discontinuities and breakpoints from the segments' timings and shapers.
+  void schedule();
 
   std::string key_path_;
   Eigen::Vector2d start_;
@@ -80,6 +101,7 @@ class Trajectory {
   std::vector<double> segment_times_;
   std::vector<double> discontinuities_;
   std::vector<double> breakpoints_;
+  bool shaped_ = false;
 };
 
 }  // namespace flexarm::trajectory

@@ -39,6 +39,8 @@ RUN_COLOURS = PAYLOAD_COLOURS + ["#e6ab02", "#a6761d", "#1f78b4"]
 #: black of the desired path.
 SHAPER_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#bcbd22",
                   "#17becf", "#393b79", "#e6ab02", "#637939", "#843c39"]
+#: Joints told apart where one run's joints share a panel.
+JOINT_COLOURS = [UNSHAPED, "#7570b3", "#e6ab02", "#1b9e77"]
 #: A hub-angle response is drawn wide and pale so that its command, thin and dashed in the same
 #: colour on top of it, shows even where the two coincide.
 RESPONSE_STYLE = {"linewidth": 2.6, "alpha": 0.5, "solid_capstyle": "butt"}
@@ -111,16 +113,18 @@ TWIN_DASH = (0, (5, 2))
 
 
 def coinciding_runs(groups: Sequence[Sequence[Run]], column_prefix: str = "tip_deflection_",
-                    tolerance: float = 0.03) -> Dict[str, Tuple[Run, float]]:
+                    tolerance: float = 0.05, scale_runs: Sequence[Run] = ()
+                    ) -> Dict[str, Tuple[Run, float]]:
     """Runs whose curves nearly coincide with those of an earlier run of their group: run name ->
     (the earlier run, the largest gap). Nearly: every column <prefix>1, <prefix>2, ... within
-    `tolerance` of that column's largest magnitude over all the runs (3 %: a line's width on the
-    figure). Runs that diverged are left out."""
+    `tolerance` of that column's largest magnitude over the runs and `scale_runs` (the others on
+    the same axes): 5 %, a line's width or two on the figure. Runs that diverged are left out."""
     runs = [run for group in groups for run in group if not run.diverged]
     links = _link_count(runs)
     peaks = []
     for i in range(links):
-        values = [np.nanmax(np.abs(run.column(f"{column_prefix}{i + 1}"))) for run in runs
+        values = [np.nanmax(np.abs(run.column(f"{column_prefix}{i + 1}")))
+                  for run in runs + [r for r in scale_runs if not r.diverged]
                   if run.column(f"{column_prefix}{i + 1}") is not None]
         peaks.append(float(max(values)) if values else math.nan)
     twins: Dict[str, Tuple[Run, float]] = {}
@@ -195,7 +199,8 @@ def _mark_motion_end(ax, runs: Iterable[Run],
         ax.axvline(end, color=(colour or run_colour)(run), linestyle=":", linewidth=1.1)
         if not seen:
             ax.annotate("command at rest", xy=(end, 0.0), xycoords=("data", "axes fraction"),
-                        xytext=(3, 3), textcoords="offset points", fontsize=7.5, color="0.4")
+                        xytext=(3, 3), textcoords="offset points", fontsize=7.5, color="0.4",
+                        annotation_clip=True)  # not drawn where `end` is off the axis (a zoom)
         seen.append(end)
 
 
@@ -329,7 +334,23 @@ def hub_angles_figure(study: Study, runs: Sequence[Run], folder: str, name: str,
     links = _link_count(runs)
     if not runs or links == 0:
         return None
-    fig, axes = plt.subplots(links, 1, figsize=(8, 2.6 * links + 0.6), sharex=True, squeeze=False)
+    lags = [run for run in runs if show_reference and run.column("theta_ref_1") is not None]
+    heights = [2.6] * links + ([1.9] if lags else [])
+    fig, axes = plt.subplots(len(heights), 1, figsize=(8, sum(heights) + 0.6), sharex=True,
+                             squeeze=False, gridspec_kw={"height_ratios": heights})
+    if lags:  # the response against its command, which the angles' scale does not show
+        ax = axes[links, 0]
+        for run in lags:
+            for i, linestyle in zip(range(links), ("-", ":", "-.", (0, (1, 3)))):
+                reference = run.column(f"theta_ref_{i + 1}")
+                if reference is not None and run.column(f"theta_{i + 1}") is not None:
+                    ax.plot(run.column("t"), np.degrees(run.column(f"theta_{i + 1}") - reference),
+                            color=run_colour(run), linestyle=linestyle, linewidth=1.2,
+                            label=f"{run.label}, joint {i + 1}")
+        ax.axhline(0.0, color="black", linewidth=0.6)
+        ax.set_ylabel("θ − θ_ref [deg]")
+        ax.set_title("Response minus command, θ − θ_ref, per joint")
+        ax.legend(loc="best", ncol=2, fontsize=7.5)
     for i in range(links):
         ax = axes[i, 0]
         theta = [(run, run.column("t"), run.column(f"theta_{i + 1}")) for run in runs]
@@ -366,7 +387,7 @@ def tip_deflections_figure(study: Study, runs: Sequence[Run], folder: str, name:
                 _draw_deflection(ax, runs, i)
                 ax.set_ylabel(f"u{i + 1}(L{i + 1}) [mm]")
         axes[i].set_title(f"Tip deflection of link {i + 1}")
-        axes[i].legend(loc="best")
+        _time_legend(axes[i], zooms[i] is not None)
     _finish_zooms(axes, zooms)
     fig.suptitle(title, fontsize=12)
     fig.tight_layout()
@@ -393,7 +414,7 @@ def _time_panels(runs: Sequence[Run], rows: int):
         fig, axes = plt.subplots(rows, 1, figsize=(8, 2.6 * rows + 0.6), sharex=True,
                                  squeeze=False)
         return fig, list(axes[:, 0]), [None] * rows
-    fig, axes = plt.subplots(rows, 2, figsize=(11, 2.8 * rows + 0.6), squeeze=False,
+    fig, axes = plt.subplots(rows, 2, figsize=(13.5, 2.8 * rows + 0.8), squeeze=False,
                              gridspec_kw={"width_ratios": [1, 2.6]})
     for ax in axes[:, 0]:
         ax.set_xlim(0.0, window)
@@ -401,6 +422,14 @@ def _time_panels(runs: Sequence[Run], rows: int):
     for ax in axes[1:, 1]:
         ax.sharex(axes[0, 1])
     return fig, list(axes[:, 1]), list(axes[:, 0])
+
+
+def _time_legend(ax, outside: bool) -> None:
+    """The legend inside the axes where it fits best, or beside them on the right."""
+    if outside:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, borderaxespad=0.0)
+    else:
+        ax.legend(loc="best")
 
 
 def _finish_zooms(axes, zooms) -> None:
@@ -754,9 +783,9 @@ def _free_fall_hub_angles(study: Study, runs: Sequence[Run], folder: str
         ax = axes[links, 0]
         run = runs[0]
         worst = []
-        for i, linestyle in zip(range(links), ("-", "--", ":", "-.")):
+        for i in range(links):
             deviation = 1e3 * np.degrees(run.column(f"theta_{i + 1}") - theta[:, i])
-            ax.plot(t, deviation, color=run_colour(run), linestyle=linestyle, linewidth=1.2,
+            ax.plot(t, deviation, color=JOINT_COLOURS[i % len(JOINT_COLOURS)], linewidth=1.0,
                     label=f"θ{i + 1}")
             worst.append(float(np.max(np.abs(deviation))))
         ax.axhline(0.0, color="black", linewidth=0.6)
@@ -809,7 +838,8 @@ def _free_fall_energy(study: Study, run: Run, folder: str) -> Optional[FigureRec
 
 HUB_ANGLES_CAPTION = ("Wide pale solid lines: the hub angles θ (the responses); thin dashed lines "
                       "in the same colour: each run's command θ_ref (after shaping, for a "
-                      "shaped run).")
+                      "shaped run). Bottom: response minus command for each joint (solid joint "
+                      "1, dotted joint 2), too small to see on the angles' scale.")
 
 TRACKING_CAPTION = ("Top right: the distance from the tip to the desired path (the polyline of "
                     "the desired tip points), which a delay along the path does not change. "
@@ -1211,7 +1241,8 @@ def shaper_tip_deflections_figure(study: Study, folder: str) -> Optional[FigureR
              and family(groups[1][0]) == 1 else [None] * len(groups))
     links = _link_count(shaped)
 
-    twins = coinciding_runs(groups)  # dashed, so that both show (SI and EI can)
+    # Dashed, so that both show (SI and EI can).
+    twins = coinciding_runs(groups, scale_runs=[baseline] if baseline is not None else [])
 
     def style(run: Run) -> Dict[str, Any]:
         if run is baseline:
@@ -1294,7 +1325,7 @@ def _torques_figure(study: Study, runs: Sequence[Run], folder: str, name: str, t
                              drawstyle="steps-post")
                 ax.set_ylabel(f"τ{i + 1} [N m]")
         axes[i].set_title(f"Torque of joint {i + 1}")
-        axes[i].legend(loc="best")
+        _time_legend(axes[i], zooms[i] is not None)
     _finish_zooms(axes, zooms)
     fig.suptitle(title, fontsize=12)
     fig.tight_layout()
@@ -1407,16 +1438,18 @@ def controllers_figures(study: Study, folder: str) -> List[FigureRecord]:
 
 def generic_figures(study: Study, folder: str) -> List[FigureRecord]:
     runs = study.runs_with_data()
+    commands = any(run.column("theta_ref_1") is not None for run in runs)
     records = [
         hub_angles_figure(study, runs, folder, f"{study.name}_hub_angles",
-                          f"{study.title}: hub angles", "Hub angles of every run."),
+                          f"{study.title}: hub angles", "Hub angles of every run."
+                          + (" " + HUB_ANGLES_CAPTION if commands else "")),
         tip_deflections_figure(study, runs, folder, f"{study.name}_tip_deflections",
                                f"{study.title}: tip deflections", "Tip deflections of every run."),
     ]
     if any(run.column("x_ref") is not None for run in runs):
         records.append(tip_path_figure(study, runs, folder, f"{study.name}_tip_path",
-                                       f"{study.title}: tip path", "The tip against the desired "
-                                       "path, and the tracking error."))
+                                       f"{study.title}: tip path", "Left: the tip against "
+                                       "the desired path. " + TRACKING_CAPTION))
     return [record for record in records if record]
 
 

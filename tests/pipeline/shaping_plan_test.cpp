@@ -1,13 +1,18 @@
 // What a scenario's shaper block builds: the paper's procedure (sequential parts at its own
 // frequencies) adds exactly the two shaper lengths the paper quotes as its "time delay", and a
-// shaper of two modes is exactly the convolution of the two one-mode shapers on every part.
+// shaper of two modes is exactly the convolution of the two one-mode shapers on every part; a
+// path-space shaper keeps the command on the geometric path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
+#include "flexarm/common/error.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/pipeline/plan.hpp"
 #include "flexarm/shaping/shapers.hpp"
+#include "flexarm/trajectory/kinematics.hpp"
 
 namespace flexarm {
 namespace {
@@ -53,6 +58,59 @@ TEST(ShapingPlan, TwoModesAreTheConvolutionOfTheOneModeShapers) {
       EXPECT_EQ(actual.times[i], expected.times[i]);
     }
   }
+}
+
+// The closed form of the distance to the paper's path: the nearer of the upper half circle about
+// (0.75, 0) of radius 0.15 and the segment y = 0, 0.6 <= x <= 0.9.
+double distanceToThePapersPath(const Eigen::Vector2d& p) {
+  const Eigen::Vector2d offset = p - Eigen::Vector2d(0.75, 0.0);
+  const double to_arc = offset.y() >= 0.0 ? std::abs(offset.norm() - 0.15)
+                                          : std::min((p - Eigen::Vector2d(0.9, 0.0)).norm(),
+                                                     (p - Eigen::Vector2d(0.6, 0.0)).norm());
+  const double x = std::clamp(p.x(), 0.6, 0.9);
+  return std::min(to_arc, (p - Eigen::Vector2d(x, 0.0)).norm());
+}
+
+TEST(ShapingPlan, PathSpaceShapingKeepsTheCommandOnThePath) {
+  const Scenario scenario =
+      loadScenario(kSemicircle, {{"shaper.type", "zvdd"}, {"shaper.space", "path"}});
+  const RunPlan plan(scenario);
+  EXPECT_EQ(plan.shaper.space, "path");
+  EXPECT_EQ(plan.shaper.scheme, "sequential");
+  const trajectory::RigidArmKinematics arm({0.5, 0.5});
+  Eigen::VectorXd angles(2), rates(2), accelerations(2);
+  double largest = 0.0;
+  double farthest_joint_space = 0.0;
+  const Scenario joint_space = loadScenario(kSemicircle, {{"shaper.type", "zvdd"}});
+  const RunPlan joint_plan(joint_space);
+  for (int k = 0; k <= 5000; ++k) {
+    const double t = 1e-3 * k;
+    plan.command->evaluate(t, angles, rates, accelerations);
+    largest = std::max(largest, distanceToThePapersPath(arm.tipPosition(angles)));
+    joint_plan.command->evaluate(t, angles, rates, accelerations);
+    farthest_joint_space =
+        std::max(farthest_joint_space, distanceToThePapersPath(arm.tipPosition(angles)));
+  }
+  EXPECT_LT(largest, 1e-9);
+  // The joint-space shaper, for contrast, cuts inside the arc by centimetres.
+  EXPECT_GT(farthest_joint_space, 1e-2);
+  // Each segment lasts its shaper's length longer, in turn: the motion ends later by their sum.
+  double lengths = 0.0;
+  for (const auto& frequencies : plan.shaper.part_frequencies_hz) {
+    lengths +=
+        shaping::designShaper("zvdd", frequencies.front(), plan.shaper.damping_ratio).length();
+  }
+  EXPECT_NEAR(plan.shaper.added_motion_time, lengths, 1e-12);
+}
+
+TEST(ShapingPlan, PathSpaceIsRefusedWhereItCannotHold) {
+  // Overlapped parts would cross the corner between the arc and the line while moving.
+  EXPECT_THROW(loadScenario(kSemicircle, {{"shaper.type", "zvdd"},
+                                          {"shaper.space", "path"},
+                                          {"shaper.scheme", "overlapped"}}),
+               InputError);
+  EXPECT_THROW(loadScenario(kSemicircle, {{"shaper.type", "zvdd"}, {"shaper.space", "tip"}}),
+               InputError);
 }
 
 }  // namespace

@@ -125,4 +125,19 @@ std::unique_ptr<ShapedJointCommand> shapeParts(
   return std::make_unique<ShapedJointCommand>(std::move(base), std::move(pieces));
 }
 
+std::unique_ptr<PathCommand> shapePathTiming(
+    const PathCommand& base, const std::vector<shaping::ImpulseSequence>& sequences) {
+  const trajectory::PathInverseKinematics& unshaped = base.inverseKinematics();
+  std::vector<trajectory::TimingShaper> shapers;
+  for (const shaping::ImpulseSequence& sequence : sequences) {
+    shapers.push_back({sequence.times, sequence.amplitudes});
+  }
+  // The same arm and the same branch: a redundant arm's inverse kinematics continues from the
+  // unshaped command's start, which the shaped one shares.
+  trajectory::ReachCheckOptions options;
+  options.initial_seed = unshaped.initialConfiguration();
+  return std::make_unique<PathCommand>(trajectory::PathInverseKinematics(
+      unshaped.trajectory().withShapedTiming(shapers), unshaped.arm(), options));
+}
+
 }  // namespace flexarm

@@ -22,6 +22,7 @@
 #include <memory>
 #include <vector>
 
+#include "flexarm/command/commands.hpp"
 #include "flexarm/control/joint_command.hpp"
 #include "flexarm/shaping/impulse_sequence.hpp"
 
@@ -67,8 +68,15 @@ std::unique_ptr<ShapedJointCommand> shapeWhole(std::shared_ptr<const JointComman
 
 /// A shaped command with one sequence per part of `base` (its partTimes()), overlapped or
 /// sequential. `sequences` has one per part.
-std::unique_ptr<ShapedJointCommand> shapeParts(std::shared_ptr<const JointCommand> base,
-                                               const std::vector<shaping::ImpulseSequence>& sequences,
-                                               ShapingScheme scheme);
+std::unique_ptr<ShapedJointCommand> shapeParts(
+    std::shared_ptr<const JointCommand> base,
+    const std::vector<shaping::ImpulseSequence>& sequences, ShapingScheme scheme);
+
+/// Path-space shaping: the tip path's command with each segment's timing law s_k(t) convolved with
+/// its sequence (one per segment), the segments in turn (trajectory::Trajectory::withShapedTiming),
+/// and its rigid inverse kinematics as the hub-angle command. The command's tip stays on the
+/// geometric path; the joints see the shaper through the nonlinear map from s to θ.
+std::unique_ptr<PathCommand> shapePathTiming(
+    const PathCommand& base, const std::vector<shaping::ImpulseSequence>& sequences);
 
 }  // namespace flexarm

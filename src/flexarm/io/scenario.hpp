@@ -29,6 +29,9 @@ struct InitialConditions {
 
 /// How shaped parts of a command follow each other (command/shaped_command.hpp).
 enum class ShaperScheme { kOverlapped, kSequential };
+/// What the shaper convolves: the hub-angle command, or each segment's timing law s(t) along the
+/// tip path (which keeps the command on the path).
+enum class ShaperSpace { kJoint, kPath };
 
 /// The `shaper:` block: command shaping of the hub-angle command.
 struct ShaperSettings {
@@ -40,6 +43,7 @@ struct ShaperSettings {
   std::vector<std::vector<double>> segment_frequencies_hz;
   std::optional<double> damping_ratio;  // absent: auto (each mode's damping ratio)
   ShaperScheme scheme = ShaperScheme::kOverlapped;
+  ShaperSpace space = ShaperSpace::kJoint;
   double tolerance = 0.05;              // EI family and si: the vibration tolerance
   double band_low = 0.8;                // si: the band of frequency ratios to cover
   double band_high = 1.2;

@@ -169,10 +169,9 @@ InitialConditions readInitial(const YamlReader& reader, const YAML::Node& node,
   initial.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(links));
   initial.dtheta = initial.theta;
   if (node) {
-    reader.allowOnly(
-        node, "initial",
-        {"theta", "theta_deg", "dtheta", "dtheta_deg", "deflection", "deflection_rate",
-         "equilibrium"});
+    reader.allowOnly(node, "initial",
+                     {"theta", "theta_deg", "dtheta", "dtheta_deg", "deflection", "deflection_rate",
+                      "equilibrium"});
     if (node["equilibrium"]) {
       const YAML::Node flag = node["equilibrium"];
       if (!flag.IsScalar() || (flag.Scalar() != "true" && flag.Scalar() != "false")) {
@@ -219,18 +218,17 @@ LqrWeights readLqrWeights(const YamlReader& reader, const YAML::Node& node, std:
     return node[name] ? readNonNegativeList(reader, node[name], key + "." + name, links, what)
                       : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(links)).eval();
   };
-  weights.theta = readNonNegativeList(reader, node["theta"], key + ".theta", links,
-                                      "weight in 1/rad^2");
+  weights.theta =
+      readNonNegativeList(reader, node["theta"], key + ".theta", links, "weight in 1/rad^2");
   weights.tip_deflection = list("tip_deflection", "weight in 1/m^2");
   weights.dtheta = list("dtheta", "weight in s^2/rad^2");
   weights.tip_deflection_rate = list("tip_deflection_rate", "weight in s^2/m^2");
   if (node["modal"]) {
     weights.modal = reader.nonNegative(node["modal"], key + ".modal");
   }
-  weights.torque = node["torque"]
-                       ? readNonNegativeList(reader, node["torque"], key + ".torque", links,
-                                             "weight in 1/(N m)^2")
-                       : Eigen::VectorXd::Ones(static_cast<Eigen::Index>(links)).eval();
+  weights.torque = node["torque"] ? readNonNegativeList(reader, node["torque"], key + ".torque",
+                                                        links, "weight in 1/(N m)^2")
+                                  : Eigen::VectorXd::Ones(static_cast<Eigen::Index>(links)).eval();
   for (Eigen::Index i = 0; i < weights.torque.size(); ++i) {
     if (weights.torque(i) <= 0.0) {
       reader.fail(indexed(key + ".torque", static_cast<std::size_t>(i)),
@@ -291,8 +289,9 @@ ControllerSettings readControl(const YamlReader& reader, const YAML::Node& node,
   }
   if (control.law == ControlLaw::kPdDeflection) {
     const auto gains = [&](const char* name) {
-      return node[name] ? toVector(reader.numbers(node[name], std::string("control.") + name, links))
-                        : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(links)).eval();
+      return node[name]
+                 ? toVector(reader.numbers(node[name], std::string("control.") + name, links))
+                 : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(links)).eval();
     };
     control.deflection_gain = gains("deflection_gain");
     control.deflection_rate_gain = gains("deflection_rate_gain");
@@ -365,7 +364,8 @@ SimulationSettings readSimulation(const YamlReader& reader, const YAML::Node& no
     }
   }
   if (node["max_steps"]) {
-    settings.max_steps = reader.integer(node["max_steps"], "simulation.max_steps", 1, 1'000'000'000);
+    settings.max_steps =
+        reader.integer(node["max_steps"], "simulation.max_steps", 1, 1'000'000'000);
   }
   return settings;
 }
@@ -426,7 +426,8 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
                        {"type", "to", "to_deg", "duration", "timing", "acceleration_fraction"});
       std::optional<Eigen::VectorXd> target = readAngles(reader, node, key, "to", joints);
       if (!target) {
-        reader.fail(key + ".to", "the hub angles to move to, one per joint (or to_deg)", node["to"]);
+        reader.fail(key + ".to", "the hub angles to move to, one per joint (or to_deg)",
+                    node["to"]);
       }
       segment.joint_target = *target;
       break;
@@ -488,7 +489,7 @@ trajectory::TrajectorySpec readTrajectory(const YamlReader& reader, const YAML::
 ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
   reader.allowOnly(node, "shaper",
                    {"type", "frequency", "damping", "tolerance", "band", "design_payload",
-                    "frequency_scale", "modes", "scheme"});
+                    "frequency_scale", "modes", "scheme", "space"});
   ShaperSettings shaper;
   shaper.type = reader.text(node["type"], "shaper.type");
   if (shaper.type != "none" && !shaping::isKnownShaperType(shaper.type)) {
@@ -507,7 +508,8 @@ ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
   };
   if (const YAML::Node modes = node["modes"]) {
     if (!modes.IsSequence() || modes.size() == 0 || modes.size() > 8) {
-      reader.fail("shaper.modes", "a list of 1 to 8 closed-loop mode numbers (1 the lowest)", modes);
+      reader.fail("shaper.modes", "a list of 1 to 8 closed-loop mode numbers (1 the lowest)",
+                  modes);
     }
     shaper.modes.clear();
     for (std::size_t k = 0; k < modes.size(); ++k) {
@@ -529,6 +531,28 @@ ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
       reader.fail("shaper.scheme", "overlapped or sequential", node["scheme"]);
     }
   }
+  if (node["space"]) {
+    const std::string space = reader.text(node["space"], "shaper.space");
+    if (space == "joint") {
+      shaper.space = ShaperSpace::kJoint;
+    } else if (space == "path") {
+      shaper.space = ShaperSpace::kPath;
+    } else {
+      reader.fail("shaper.space", "joint or path", node["space"]);
+    }
+  }
+  if (shaper.space == ShaperSpace::kPath) {
+    // Each segment's timing law is shaped on its own and the segments run in turn: overlapping
+    // them would cross the corners between segments while moving.
+    if (node["scheme"] && shaper.scheme != ShaperScheme::kSequential) {
+      reader.fail("shaper.scheme",
+                  "sequential (or nothing) with shaper.space: path: each segment's timing is "
+                  "shaped on its own and the next starts when it has ended, so that the tip never "
+                  "crosses a corner of the path while moving",
+                  node["scheme"]);
+    }
+    shaper.scheme = ShaperScheme::kSequential;
+  }
   const YAML::Node frequency = node["frequency"];
   const auto positiveFrequency = [&](const YAML::Node& value, const std::string& key) {
     const double f = reader.number(value, key);
@@ -548,8 +572,9 @@ ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
       std::vector<double> per_mode;
       if (frequency[k].IsSequence()) {
         if (frequency[k].size() != mode_count) {
-          reader.fail(key, "a list of " + std::to_string(mode_count) +
-                               " frequencies in Hz, one per mode of shaper.modes",
+          reader.fail(key,
+                      "a list of " + std::to_string(mode_count) +
+                          " frequencies in Hz, one per mode of shaper.modes",
                       frequency[k]);
         }
         for (std::size_t m = 0; m < mode_count; ++m) {
@@ -557,8 +582,9 @@ ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
         }
       } else {
         if (mode_count != 1) {
-          reader.fail(key, "a list of " + std::to_string(mode_count) +
-                               " frequencies in Hz, one per mode of shaper.modes",
+          reader.fail(key,
+                      "a list of " + std::to_string(mode_count) +
+                          " frequencies in Hz, one per mode of shaper.modes",
                       frequency[k]);
         }
         per_mode.push_back(positiveFrequency(frequency[k], key));
@@ -612,11 +638,17 @@ void checkShaper(const YamlReader& reader, const YAML::Node& node, const Scenari
     return;
   }
   const std::size_t segments = scenario.trajectory->segments.size();
-  if (shaper.segment_frequencies_hz.size() > 1 && shaper.segment_frequencies_hz.size() != segments) {
+  if (shaper.segment_frequencies_hz.size() > 1 &&
+      shaper.segment_frequencies_hz.size() != segments) {
     reader.fail("shaper.frequency",
                 "a list with one entry per trajectory segment (" + std::to_string(segments) +
                     "), or one for all",
                 node["frequency"]);
+  }
+  if (shaper.space == ShaperSpace::kPath && scenario.trajectory->jointSpace()) {
+    reader.fail("shaper.space",
+                "joint for a trajectory of joint moves: path shapes the timing along a tip path",
+                node["space"]);
   }
   for (const trajectory::SegmentSpec& segment : scenario.trajectory->segments) {
     if (segment.type == trajectory::SegmentType::spin_up) {
@@ -638,8 +670,8 @@ void checkShaper(const YamlReader& reader, const YAML::Node& node, const Scenari
       }
     }
     if (shaper.frequency_hz) {
-      (void)shaping::designShaper(shaperSpec(
-          shaper, *shaper.frequency_hz * shaper.frequency_scale, *shaper.damping_ratio));
+      (void)shaping::designShaper(
+          shaperSpec(shaper, *shaper.frequency_hz * shaper.frequency_scale, *shaper.damping_ratio));
     }
   }
 }
@@ -721,8 +753,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
       checkShaper(reader, root["shaper"], scenario);
     } catch (const InputError& error) {
       const std::string message = error.what();
-      throw InputError(message.rfind(source, 0) == 0 ? message
-                                                     : source + ": shaper: " + message);
+      throw InputError(message.rfind(source, 0) == 0 ? message : source + ": shaper: " + message);
     }
     if (scenario.initial.equilibrium && !scenario.control) {
       reader.fail("initial.equilibrium",

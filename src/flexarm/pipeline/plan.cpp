@@ -107,6 +107,8 @@ std::shared_ptr<const JointCommand> shapeCommand(const Scenario& scenario,
   figures.automatic = !shaper.frequenciesGiven();
   figures.modes = shaper.modes;
   figures.scheme = shaper.scheme == ShaperScheme::kSequential ? "sequential" : "overlapped";
+  const bool path_space = shaper.space == ShaperSpace::kPath;
+  figures.space = path_space ? "path" : "joint";
   const std::string key = scenario.source + ": shaper";
   try {
     // The modes along the command, when anything is automatic.
@@ -126,7 +128,7 @@ std::shared_ptr<const JointCommand> shapeCommand(const Scenario& scenario,
     // One shaper for the whole command when one fixed frequency shapes one mode overlapped;
     // otherwise one per part (segment), each for its own frequencies.
     const bool whole = shaper.frequency_hz && shaper.modes.size() == 1 &&
-                       shaper.scheme == ShaperScheme::kOverlapped;
+                       shaper.scheme == ShaperScheme::kOverlapped && !path_space;
     const std::vector<double> parts =
         whole ? std::vector<double>{0.0, unshaped->restTime()} : unshaped->partTimes();
     std::vector<shaping::ImpulseSequence> sequences;
@@ -159,11 +161,20 @@ std::shared_ptr<const JointCommand> shapeCommand(const Scenario& scenario,
       figures.frequency_hz = figures.part_frequencies_hz.front().front();
     }
     figures.damping_ratio = damping(0);
-    std::shared_ptr<const JointCommand> shaped =
-        whole ? shapeWhole(unshaped, sequences.front())
-              : shapeParts(unshaped, sequences,
-                           shaper.scheme == ShaperScheme::kSequential ? ShapingScheme::kSequential
-                                                                      : ShapingScheme::kOverlapped);
+    std::shared_ptr<const JointCommand> shaped;
+    if (path_space) {
+      const auto* path = dynamic_cast<const PathCommand*>(unshaped.get());
+      if (path == nullptr) {
+        throw InputError("space: expected a tip path to shape the timing of");
+      }
+      shaped = shapePathTiming(*path, sequences);
+    } else if (whole) {
+      shaped = shapeWhole(unshaped, sequences.front());
+    } else {
+      shaped = shapeParts(unshaped, sequences,
+                          shaper.scheme == ShaperScheme::kSequential ? ShapingScheme::kSequential
+                                                                     : ShapingScheme::kOverlapped);
+    }
     figures.impulses = sequences.front().size();
     figures.length_s = sequences.front().length();
     figures.delay_s = sequences.front().centroid();
@@ -228,10 +239,9 @@ Eigen::VectorXd equilibriumStart(const Model& model, Controller* controller,
       Eigen::VectorXd plus = q, minus = q;
       plus(k) += h;
       minus(k) -= h;
-      const Eigen::VectorXd difference =
-          (staticResidual(model, workspace, controller, plus) -
-           staticResidual(model, workspace, controller, minus)) /
-          (2.0 * h);
+      const Eigen::VectorXd difference = (staticResidual(model, workspace, controller, plus) -
+                                          staticResidual(model, workspace, controller, minus)) /
+                                         (2.0 * h);
       for (Eigen::Index r = 0; r < count; ++r) {
         jacobian(r, c) = difference(unknowns[static_cast<std::size_t>(r)]);
       }
@@ -293,7 +303,7 @@ RunDescription RunPlan::description() const {
     run.command = command.get();
     run.unshaped = unshaped.get();
     run.controller = controller.get();
-    run.path = command->tipPath();
+    run.path = unshaped->tipPath();  // the desired path: the unshaped command's
     run.settle_time = command->restTime();
     run.shaper = shaper;
     run.segment_types = segment_types;

@@ -27,6 +27,7 @@ ordered_json shaperJson(const ShaperFigures& shaper) {
   out["delay_s"] = shaper.delay_s;
   out["modes"] = shaper.modes;
   out["scheme"] = shaper.scheme;
+  out["space"] = shaper.space;
   out["added_motion_time"] = shaper.added_motion_time;
   out["part_frequencies_hz"] = shaper.part_frequencies_hz;
   return out;

@@ -25,6 +25,7 @@ struct ShaperFigures {
   double delay_s = 0.0;      // its centroid
   std::vector<int> modes;    // the closed-loop modes shaped (1 the lowest)
   std::string scheme = "overlapped";
+  std::string space = "joint";  // what was shaped: the hub angles, or the path's timing laws
   /// How much later the shaped command comes to rest than the unshaped one, s (the paper's
   /// "time delay").
   double added_motion_time = 0.0;

@@ -894,8 +894,9 @@ def payloads_figures(study: Study, folder: str) -> List[FigureRecord]:
             axes[1, k].set_title(f"Distance to the path, {name}")
             axes[1, k].legend(loc="best", fontsize=7.5)
         if _draw_tracking_error(axes[2, k], group):
-            axes[2, k].set_title(f"Time-aligned error (incl. shaper's delay), {name}",
-                                 fontsize=10)
+            short = name.replace("payload ", "")
+            axes[2, k].set_title(f"Time-aligned error (includes the shaper's delay), {short}",
+                                 fontsize=9.5)
     for row in (1, 2):  # one error scale per row, so the payloads compare at a glance
         shown = [ax for ax in axes[row] if ax.lines]
         if shown:
@@ -1045,8 +1046,8 @@ def frequencies_figures(study: Study, folder: str) -> List[FigureRecord]:
     for ax in axes:
         for name, _, t in points:
             ax.axvline(t, color="0.35", linestyle=":", linewidth=1.1)
-            ax.annotate(name, xy=(t, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -3),
-                        textcoords="offset points", ha="left", va="top", fontsize=8.5,
+            ax.annotate(name, xy=(t, 1.0), xycoords=("data", "axes fraction"), xytext=(0, 2),
+                        textcoords="offset points", ha="center", va="bottom", fontsize=8.5,
                         fontweight="bold", color="0.2")
         for t in junctions:
             ax.axvline(t, color="0.15", linestyle="-", linewidth=0.9, alpha=0.6)
@@ -1054,13 +1055,14 @@ def frequencies_figures(study: Study, folder: str) -> List[FigureRecord]:
                         xy=(t, 0.0), xycoords=("data", "axes fraction"), xytext=(3, 3),
                         textcoords="offset points", ha="left", va="bottom", fontsize=7.5,
                         color="0.3")
+    pad = 14 if points else 6  # room for the points' names above the axes
     axes[0].set_ylabel("first mode frequency [Hz]")
-    axes[0].set_title("First closed-loop mode along the path")
-    axes[0].legend(loc="center right")
+    axes[0].set_title("First closed-loop mode along the path", pad=pad)
+    axes[0].legend(loc="upper left", bbox_to_anchor=(0.035, 0.97))
     axes[1].set_ylabel("damping ratio [%]")
     axes[1].set_xlabel("t along the trajectory [s]")
-    axes[1].set_title("Its damping ratio")
-    axes[1].legend(loc="center right")
+    axes[1].set_title("Its damping ratio", pad=pad)
+    axes[1].legend(loc="upper left", bbox_to_anchor=(0.035, 0.97))
     fig.suptitle("Frequencies: the first mode as the arm moves along the path", fontsize=12)
     fig.tight_layout()
     caption = ("The arm linearised at rest at each point of the path with the PD gains as joint "
@@ -1089,19 +1091,28 @@ def bsplines_figures(study: Study, folder: str) -> List[FigureRecord]:
     rows = len(groups)
     fig, axes = plt.subplots(rows, 3, figsize=(17, 4.6 * rows), squeeze=False,
                              gridspec_kw={"width_ratios": [1.1, 1, 1]})
+    bends = []
     for k, (prefix, group) in enumerate(sorted(groups.items())):
         _draw_path(axes[k, 0], group, desired_label="desired B-spline")
+        bend = tightest_bend(_desired_path_run(group))
+        if bend is not None:
+            radius, t, x, y = bend
+            axes[k, 0].plot([x], [y], marker="o", markersize=11, markerfacecolor="none",
+                            markeredgecolor=DESIRED, linestyle="none", zorder=6)
+            axes[k, 0].annotate(f"tightest bend\nR = {1e3 * radius:.0f} mm, t = {t:.2f} s",
+                                xy=(x, y), xytext=(14, -4), textcoords="offset points",
+                                fontsize=7.5, va="top")
+            bends.append(f"{prefix}: R = {1e3 * radius:.0f} mm at t = {t:.2f} s")
         axes[k, 0].set_title(f"{prefix}: tip path")
         axes[k, 0].legend(loc="best", fontsize=7.5)
         for ax, draw, title in ((axes[k, 1], _draw_error_to_path,
                                  f"{prefix}: distance from the tip to the path"),
                                 (axes[k, 2], _draw_tracking_error,
                                  f"{prefix}: time-aligned error (includes the shaper's delay)")):
-            if draw(ax, group, log=True):
+            if draw(ax, group, log=True):  # the runs' colours are in the path's legend
                 ax.set_title(title, fontsize=10)
                 ax.set_yscale("log")
                 ax.set_ylim(bottom=1e-3)  # 1 µm: below it is round-off, not tracking
-                ax.legend(loc="lower right", fontsize=7.5)
         shown = [axes[k, 1], axes[k, 2]]
         top = max(ax.get_ylim()[1] for ax in shown)
         for ax in shown:
@@ -1114,8 +1125,36 @@ def bsplines_figures(study: Study, folder: str) -> List[FigureRecord]:
                   "One row per B-spline path. Middle: the distance from the tip to the desired "
                   "path; right: the time-aligned error against the desired point at the same "
                   "instant, which includes the shaper's delay; both on a log scale. The rigid "
-                  "arm shows what PD alone achieves, the flexible arm adds vibration, shaping "
-                  "with rigid inverse-dynamics feed-forward removes most of both.")]
+                  "arm shows what PD alone achieves and the flexible arm adds vibration; the "
+                  "ZVDD-shaped command with rigid inverse-dynamics feed-forward leaves much less "
+                  "vibration once the command has come to rest, but the shaped command itself "
+                  "cuts the path's bends, so during the motion its tip strays further from the "
+                  "path than PD alone." + (" Circled: the desired path's tightest bend (smallest "
+                                           "radius of curvature; " + "; ".join(bends) + ")."
+                                           if bends else ""))]
+
+
+def tightest_bend(run: Optional[Run]) -> Optional[Tuple[float, float, float, float]]:
+    """(radius of curvature (m), t, x, y) where the run's desired tip path bends most, among the
+    rows where the desired tip moves at more than 5 % of its top speed (the curvature of a path
+    that slows to rest is ill-defined near the rest); None without x_ref, y_ref."""
+    if run is None:
+        return None
+    t, x, y = run.column("t"), run.column("x_ref"), run.column("y_ref")
+    if t is None or x is None or y is None or len(t) < 5:
+        return None
+    dx, dy = np.gradient(x, t), np.gradient(y, t)
+    ddx, ddy = np.gradient(dx, t), np.gradient(dy, t)
+    speed = np.hypot(dx, dy)
+    moving = speed > 0.05 * np.max(speed)
+    if not moving.any():
+        return None
+    curvature = np.zeros_like(speed)
+    curvature[moving] = np.abs(dx * ddy - dy * ddx)[moving] / speed[moving] ** 3
+    k = int(np.argmax(curvature))
+    if not curvature[k] > 0:
+        return None
+    return 1.0 / float(curvature[k]), float(t[k]), float(x[k]), float(y[k])
 
 
 def _shaper_runs(study: Study) -> List[Run]:

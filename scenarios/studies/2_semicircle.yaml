@@ -4,12 +4,14 @@ text: >
   The tip follows the semicircle of radius 0.15 m centred 0.75 m from the base in 2 s, then the
   line back in 1 s, bang-bang on each, under PD with Kp = diag(200, 200), Kd = diag(10, 10)
   (paper section 3.2). The shaped command uses ZVDD at the first closed-loop mode, which follows
-  the configuration along the path. Errors are per segment, time-aligned (|p(t) − p_ref(t)|,
-  which counts the shaper's delay) and as the distance to the path (which does not); the residual
-  is measured once each command has come to rest.
+  the configuration along the path. Errors are per segment: the distance from the tip to the path
+  first; then to the command the arm was given (the rigid tip at the commanded, shaped, hub
+  angles); then time-aligned (|p(t) − p_ref(t)|, which counts the shaper's delay). The residual is
+  measured once each command has come to rest; the added motion time is how much later the
+  shaped command comes to rest (the paper's "time delay").
 runs:
   - {name: rigid, label: rigid arm, scenario: ../semicircle_rigid.yaml}
   - {name: flexible, label: "flexible, unshaped", scenario: ../semicircle_flexible.yaml}
   - {name: flexible_zvdd, label: "flexible, ZVDD-shaped", scenario: ../semicircle_zvdd.yaml}
-columns: [deflection_1, deflection_2, error_time_1, error_path_1, error_time_2, error_path_2,
-          residual_tip, residual_deflection_1, delay]
+columns: [deflection_1, deflection_2, error_path_1, error_path_2, error_command_1, error_command_2,
+          error_time_1, error_time_2, residual_tip, residual_deflection_1, added_motion_time]

@@ -15,4 +15,4 @@ runs:
   - {name: flexible_zvdd_100g, label: "100 g, ZVDD", scenario: ../semicircle_zvdd.yaml,
      set: {arm.payload.mass: 0.1}}
 columns: [deflection_1, deflection_2, error_path_1, error_path_2, residual_tip,
-          residual_deflection_1, delay, shaper_frequency]
+          residual_deflection_1, delay, added_motion_time, shaper_frequency]

@@ -19,6 +19,7 @@
 #include "flexarm/io/yaml_reader.hpp"
 #include "flexarm/modal/modal.hpp"
 #include "flexarm/pipeline/run.hpp"
+#include "flexarm/studies/paper_values.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
 
 namespace flexarm {
@@ -355,7 +356,8 @@ void runJob(Job& job) {
   }
 }
 
-ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder) {
+ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder,
+                            const PaperValues& paper) {
   fs::create_directories(folder);
   ordered_json frequency_table;
   frequency_table["title"] =
@@ -364,11 +366,22 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder) {
   ordered_json damping_table;
   damping_table["title"] = "Damping ratio of the first closed-loop mode at P1–P4";
   damping_table["columns"] = {"payload [g]"};
+  // The paper's Table 1 beside each figure, when it has the same points.
+  bool with_paper = !paper.frequencies.empty() && paper.points.size() == study.points.size();
+  for (std::size_t k = 0; with_paper && k < study.points.size(); ++k) {
+    with_paper = paper.points[k] == study.points[k].name;
+  }
   for (std::size_t k = 0; k < study.points.size(); ++k) {
     const FrequencyPoint& point = study.points[k];
     frequency_table["columns"].push_back(point.name + " [Hz]");
+    if (with_paper) {
+      frequency_table["columns"].push_back("paper");
+    }
     if (k > 0) {
       frequency_table["columns"].push_back(point.name + " vs " + study.points[0].name + " [%]");
+      if (with_paper) {
+        frequency_table["columns"].push_back("paper");
+      }
     }
     damping_table["columns"].push_back(point.name);
   }
@@ -395,6 +408,11 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder) {
     const trajectory::RigidArmKinematics kinematics(lengths);
     ordered_json frequency_row = {payload * 1e3};
     ordered_json damping_row = {payload * 1e3};
+    const PaperFrequencies* table1 = with_paper ? paper.frequenciesFor(payload * 1e3) : nullptr;
+    const auto paperCellAt = [&](const std::vector<std::string>* values, std::size_t k) {
+      return values != nullptr && k < values->size() ? ordered_json((*values)[k])
+                                                     : ordered_json(nullptr);
+    };
     double first = 0.0;
     for (std::size_t k = 0; k < study.points.size(); ++k) {
       Eigen::VectorXd theta(model.linkCount());
@@ -409,10 +427,17 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder) {
       }
       const double f = analysis.modes.front().frequency_hz;
       frequency_row.push_back(f);
+      if (with_paper) {
+        frequency_row.push_back(paperCellAt(table1 != nullptr ? &table1->hz_text : nullptr, k));
+      }
       if (k == 0) {
         first = f;
       } else {
         frequency_row.push_back(100.0 * (f - first) / first);
+        if (with_paper) {
+          frequency_row.push_back(
+              paperCellAt(table1 != nullptr ? &table1->change_text : nullptr, k - 1));
+        }
       }
       damping_row.push_back(analysis.modes.front().damping_ratio);
     }
@@ -498,14 +523,21 @@ void runJobs(std::vector<Job>& jobs, unsigned threads, std::ostream& log) {
 }
 
 // Phase 3, for a study of runs: its runs and its table, from the jobs' summaries.
+// The paper's figure as printed (its own digits), or null.
+ordered_json paperCell(const PaperFigure* figure) {
+  return figure == nullptr ? ordered_json(nullptr) : ordered_json(figure->text);
+}
+
 ordered_json runsStudy(const StudySpec& study, const std::vector<Job>& jobs, const fs::path& data,
-                       ReproduceResult& result) {
+                       const PaperValues& paper, ReproduceResult& result) {
   ordered_json out = ordered_json::object();
   out["runs"] = ordered_json::array();
   ordered_json table;
   table["title"] = study.title;
   table["columns"] = {"run"};
   std::vector<Column> columns;
+  // Each column the paper gives a figure for, for any run of the study, has the paper's beside it.
+  std::vector<bool> with_paper;
   for (const std::string& name : study.columns) {
     std::optional<Column> column = columnFor(name);
     if (!column) {
@@ -513,6 +545,13 @@ ordered_json runsStudy(const StudySpec& study, const std::vector<Job>& jobs, con
     }
     columns.push_back(*column);
     table["columns"].push_back(column->header);
+    const bool given = std::any_of(study.runs.begin(), study.runs.end(), [&](const StudyRun& run) {
+      return paper.figure(study.name, run.name, name) != nullptr;
+    });
+    with_paper.push_back(given);
+    if (given) {
+      table["columns"].push_back("paper");
+    }
   }
   table["rows"] = ordered_json::array();
   for (const Job& job : jobs) {
@@ -536,8 +575,11 @@ ordered_json runsStudy(const StudySpec& study, const std::vector<Job>& jobs, con
     }
     out["runs"].push_back(run);
     ordered_json row = {job.run->label};
-    for (const Column& column : columns) {
-      row.push_back(job.summary.is_null() ? ordered_json(nullptr) : column.value(job.summary));
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      row.push_back(job.summary.is_null() ? ordered_json(nullptr) : columns[c].value(job.summary));
+      if (with_paper[c]) {
+        row.push_back(paperCell(paper.figure(study.name, job.run->name, study.columns[c])));
+      }
     }
     table["rows"].push_back(row);
   }
@@ -582,6 +624,7 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
   fs::create_directories(options.output);
   runJobs(jobs, options.threads, log);
 
+  const PaperValues paper = loadPaperValues(options.data / "scenarios" / "paper_values.yaml");
   ReproduceResult result;
   std::ostringstream report;
   report
@@ -599,14 +642,14 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
     out["tables"] = ordered_json::array();
     if (study.kind == "frequencies") {
       try {
-        out["tables"] = frequencyStudy(study, options.output / study.name);
+        out["tables"] = frequencyStudy(study, options.output / study.name, paper);
         log << "  " << study.name << ": ok\n";
       } catch (const std::exception& error) {
         ++result.failed;
         log << "  " << study.name << ": FAILED: " << error.what() << "\n";
       }
     } else {
-      const ordered_json runs = runsStudy(study, jobs, options.data, result);
+      const ordered_json runs = runsStudy(study, jobs, options.data, paper, result);
       out["runs"] = runs["runs"];
       out["tables"] = runs["tables"];
     }

@@ -117,7 +117,7 @@ install(TARGETS flexarm_shared EXPORT flexarmTargets
 # business (yaml-cpp's in the scenario reader, SUNDIALS' in the simulator), not the API.
 install(DIRECTORY src/flexarm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
         PATTERN "cli" EXCLUDE PATTERN "yaml_reader.hpp" EXCLUDE
-        PATTERN "sundials_operations.hpp" EXCLUDE)
+        PATTERN "sundials_operations.hpp" EXCLUDE PATTERN "paper_comparison.hpp" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/include/flexarm/common/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flexarm/common)
 install(DIRECTORY scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/flexarm)

@@ -18,6 +18,6 @@ add_library(flexarm_literal_denoc STATIC support/literal_denoc.cpp)
 target_link_libraries(flexarm_literal_denoc PUBLIC flexarm_model PRIVATE flexarm_warnings)
 
 foreach(concern common model dynamics modal shaping trajectory control command simulate io pipeline
-                sweep cli)
+                sweep studies cli)
   add_subdirectory(${concern})
 endforeach()

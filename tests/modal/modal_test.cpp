@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "flexarm/modal/modal.hpp"
 #include "support/test_arms.hpp"
@@ -129,6 +130,29 @@ TEST(ClosedLoopModes, VeryStiffGainsApproachTheClampedArm) {
     EXPECT_NEAR(analysis.modes[static_cast<std::size_t>(j)].frequency_hz, clamped(j),
                 1e-3 * clamped(j));
   }
+}
+
+TEST(ClosedLoopModes, OneOverTheFirstFrequencySquaredIsConvexInTheTipMass) {
+  // A payload only adds mass: omega_1^2(m) = min_x x^T K x / x^T (M0 + m Mp) x, so 1/omega_1^2
+  // is a maximum of functions affine in m, convex. Checked by second differences over 0..200 g
+  // at the paper's P1 under its PD; for 0, 25, 100 g it bounds R (the report's payload trend).
+  const Eigen::Vector2d theta(0.45102681179626236, -0.9020536235925247);
+  const JointImpedance pd{Eigen::Vector2d(200.0, 200.0), Eigen::Vector2d(10.0, 10.0)};
+  std::vector<double> inverse_squared;
+  for (int k = 0; k <= 20; ++k) {
+    const Model model = Model::build(testing::paperArm(2, 0.01 * k));
+    Workspace ws(model);
+    const double f = closedLoopModes(model, ws, theta, pd).modes.front().frequency_hz;
+    inverse_squared.push_back(1.0 / (f * f));
+  }
+  for (std::size_t k = 1; k + 1 < inverse_squared.size(); ++k) {
+    const double second =
+        inverse_squared[k - 1] - 2.0 * inverse_squared[k] + inverse_squared[k + 1];
+    EXPECT_GE(second, -1e-12 * inverse_squared[k]) << "at " << 10 * k << " g";
+  }
+  const auto g = [&](int grams) { return inverse_squared[static_cast<std::size_t>(grams / 10)]; };
+  // Not the report's 25 g (off this grid): 20 g and 80 g give the same bound, R >= 4.
+  EXPECT_GE((g(80) - g(0)) / (g(20) - g(0)), 4.0);
 }
 
 }  // namespace

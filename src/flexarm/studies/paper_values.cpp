@@ -45,15 +45,16 @@ PaperValues loadPaperValues(const std::filesystem::path& file) {
   if (const YAML::Node frequencies = root["frequencies"]) {
     reader.allowOnly(frequencies, "frequencies", {"shaper_damping_ratio", "points", "rows"});
     if (frequencies["shaper_damping_ratio"]) {
-      values.shaper_damping_ratio =
-          reader.nonNegative(frequencies["shaper_damping_ratio"], "frequencies.shaper_damping_ratio");
+      values.shaper_damping_ratio = reader.nonNegative(frequencies["shaper_damping_ratio"],
+                                                       "frequencies.shaper_damping_ratio");
     }
     const YAML::Node points = frequencies["points"];
     if (!points.IsSequence()) {
       reader.fail("frequencies.points", "a list of point names", points);
     }
     for (std::size_t k = 0; k < points.size(); ++k) {
-      values.points.push_back(reader.text(points[k], "frequencies.points[" + std::to_string(k) + "]"));
+      values.points.push_back(
+          reader.text(points[k], "frequencies.points[" + std::to_string(k) + "]"));
     }
     const YAML::Node rows = frequencies["rows"];
     if (!rows.IsSequence()) {

@@ -20,8 +20,8 @@ struct PaperFigure {
 
 struct PaperFrequencies {
   double payload_g = 0.0;
-  std::vector<double> hz;              // per point
-  std::vector<double> change_percent;  // per point after the first, from it
+  std::vector<double> hz;                         // per point
+  std::vector<double> change_percent;             // per point after the first, from it
   std::vector<std::string> hz_text, change_text;  // both as printed
 };
 

@@ -19,6 +19,7 @@
 #include "flexarm/io/yaml_reader.hpp"
 #include "flexarm/modal/modal.hpp"
 #include "flexarm/pipeline/run.hpp"
+#include "flexarm/studies/paper_comparison.hpp"
 #include "flexarm/studies/paper_values.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
 
@@ -135,7 +136,20 @@ std::vector<StudySpec> loadStudies(const fs::path& folder) {
   if (error) {
     throw InputError(folder.string() + ": cannot read the studies folder: " + error.message());
   }
-  std::sort(files.begin(), files.end());
+  // In the order of the files' leading numbers (2_… before 10_…), then by name.
+  const auto leading = [](const fs::path& file) {
+    const std::string name = file.filename().string();
+    std::size_t digits = 0;
+    while (digits < name.size() && digits < 9 && name[digits] >= '0' && name[digits] <= '9') {
+      ++digits;
+    }
+    return digits == 0 ? -1L : std::stol(name.substr(0, digits));
+  };
+  std::sort(files.begin(), files.end(), [&](const fs::path& a, const fs::path& b) {
+    const long first = leading(a);
+    const long second = leading(b);
+    return first != second ? first < second : a.filename() < b.filename();
+  });
   std::vector<StudySpec> studies;
   for (const fs::path& file : files) {
     studies.push_back(loadStudy(file));
@@ -357,7 +371,11 @@ void runJob(Job& job) {
 }
 
 ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder,
-                            const PaperValues& paper) {
+                            const PaperValues& paper, ComparisonInputs& comparison) {
+  comparison.points.clear();
+  for (const FrequencyPoint& point : study.points) {
+    comparison.points.push_back(point.name);
+  }
   fs::create_directories(folder);
   ordered_json frequency_table;
   frequency_table["title"] =
@@ -426,6 +444,7 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder,
         throw InputError(study.file.string() + ": no oscillatory mode at " + study.points[k].name);
       }
       const double f = analysis.modes.front().frequency_hz;
+      comparison.frequencies_hz[payload * 1e3].push_back(f);
       frequency_row.push_back(f);
       if (with_paper) {
         frequency_row.push_back(paperCellAt(table1 != nullptr ? &table1->hz_text : nullptr, k));
@@ -594,10 +613,13 @@ void reportSection(const StudySpec& study, const ordered_json& tables, std::ostr
     report << study.text << "\n\n";
   }
   for (const auto& table : tables) {
-    if (study.kind == "frequencies") {
+    if (study.kind != "runs") {
       report << "**" << table["title"].get<std::string>() << "**\n\n";
     }
     report << markdownTable(table) << "\n";
+    if (table.contains("note")) {
+      report << table["note"].get<std::string>() << "\n\n";
+    }
   }
   report << "Outputs: `" << study.name << "/`\n";
 }
@@ -625,6 +647,10 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
   runJobs(jobs, options.threads, log);
 
   const PaperValues paper = loadPaperValues(options.data / "scenarios" / "paper_values.yaml");
+  ComparisonInputs comparison;
+  for (const Job& job : jobs) {
+    comparison.summaries[job.study->name + "/" + job.run->name] = job.summary;
+  }
   ReproduceResult result;
   std::ostringstream report;
   report
@@ -642,7 +668,7 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
     out["tables"] = ordered_json::array();
     if (study.kind == "frequencies") {
       try {
-        out["tables"] = frequencyStudy(study, options.output / study.name, paper);
+        out["tables"] = frequencyStudy(study, options.output / study.name, paper, comparison);
         log << "  " << study.name << ": ok\n";
       } catch (const std::exception& error) {
         ++result.failed;
@@ -656,6 +682,18 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
     fs::create_directories(options.output / study.name);
     io::writeFileAtomically(options.output / study.name / "study.json", out.dump(2) + "\n");
     reportSection(study, out["tables"], report);
+  }
+  // The paper beside flexarm, last: it reads the studies above.
+  if (!paper.frequencies.empty() || !paper.runs.empty()) {
+    const ordered_json section = paperComparison(comparison, paper);
+    StudySpec spec;
+    spec.name = section["name"].get<std::string>();
+    spec.title = section["title"].get<std::string>();
+    spec.text = section["text"].get<std::string>();
+    spec.kind = "comparison";
+    fs::create_directories(options.output / spec.name);
+    io::writeFileAtomically(options.output / spec.name / "study.json", section.dump(2) + "\n");
+    reportSection(spec, section["tables"], report);
   }
   result.report = options.output / "report.md";
   io::writeFileAtomically(result.report, report.str());

@@ -45,7 +45,7 @@ struct StudySpec {
 
 /// Reads one manifest (throws flexarm::InputError naming the file and key).
 StudySpec loadStudy(const std::filesystem::path& file);
-/// Every manifest of a folder, in file-name order.
+/// Every manifest of a folder, in the order of their files' leading numbers (2_… before 10_…).
 std::vector<StudySpec> loadStudies(const std::filesystem::path& folder);
 
 struct ReproduceOptions {
@@ -64,7 +64,7 @@ struct ReproduceResult {
   std::filesystem::path report;  // DIR/report.md
 };
 
-/// The names of the studies in a folder of manifests, in file-name order.
+/// The names of the studies in a folder of manifests, in the order loadStudies reads them.
 std::vector<std::string> studyNames(const std::filesystem::path& folder);
 
 /// Runs the studies into options.output (DIR/<study>/<run>/, DIR/<study>/study.json,

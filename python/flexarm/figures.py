@@ -39,6 +39,8 @@ RUN_COLOURS = PAYLOAD_COLOURS + ["#e6ab02", "#a6761d", "#1f78b4"]
 #: black of the desired path.
 SHAPER_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#bcbd22",
                   "#17becf", "#393b79", "#e6ab02", "#637939", "#843c39"]
+#: More runs than this on a figure put its legend beside (or below) the panels, once.
+MANY_RUNS = 4
 #: Joints told apart where one run's joints share a panel.
 JOINT_COLOURS = [UNSHAPED, "#7570b3", "#e6ab02", "#1b9e77"]
 #: A hub-angle response is drawn wide and pale so that its command, thin and dashed in the same
@@ -336,12 +338,14 @@ def hub_angles_figure(study: Study, runs: Sequence[Run], folder: str, name: str,
         return None
     lags = [run for run in runs if show_reference and run.column("theta_ref_1") is not None]
     heights = [2.6] * links + ([1.9] if lags else [])
-    fig, axes = plt.subplots(len(heights), 1, figsize=(8, sum(heights) + 0.6), sharex=True,
-                             squeeze=False, gridspec_kw={"height_ratios": heights})
+    many = len(runs) > MANY_RUNS  # legends beside the panels rather than over the curves
+    fig, axes = plt.subplots(len(heights), 1, figsize=(11.5 if many else 8, sum(heights) + 0.6),
+                             sharex=True, squeeze=False, gridspec_kw={"height_ratios": heights})
+    joint_styles = ("-", ":", "-.", (0, (1, 3)))
     if lags:  # the response against its command, which the angles' scale does not show
         ax = axes[links, 0]
         for run in lags:
-            for i, linestyle in zip(range(links), ("-", ":", "-.", (0, (1, 3)))):
+            for i, linestyle in zip(range(links), joint_styles):
                 reference = run.column(f"theta_ref_{i + 1}")
                 if reference is not None and run.column(f"theta_{i + 1}") is not None:
                     ax.plot(run.column("t"), np.degrees(run.column(f"theta_{i + 1}") - reference),
@@ -350,7 +354,14 @@ def hub_angles_figure(study: Study, runs: Sequence[Run], folder: str, name: str,
         ax.axhline(0.0, color="black", linewidth=0.6)
         ax.set_ylabel("θ − θ_ref [deg]")
         ax.set_title("Response minus command, θ − θ_ref, per joint")
-        ax.legend(loc="best", ncol=2, fontsize=7.5)
+        if many:  # the runs' colours are in the legend above; say which joint is which
+            ax.legend(handles=[Line2D([], [], color="0.3", linestyle=style, linewidth=1.2,
+                                      label=f"joint {i + 1}")
+                               for i, style in zip(range(links), joint_styles)],
+                      loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
+                      borderaxespad=0.0)
+        else:
+            ax.legend(loc="best", ncol=2, fontsize=7.5)
     for i in range(links):
         ax = axes[i, 0]
         theta = [(run, run.column("t"), run.column(f"theta_{i + 1}")) for run in runs]
@@ -364,7 +375,12 @@ def hub_angles_figure(study: Study, runs: Sequence[Run], folder: str, name: str,
                         zorder=4, **COMMAND_STYLE)
                 commands = True
         handles, _ = ax.get_legend_handles_labels()
-        ax.legend(handles=handles + (_command_style_key(ax) if commands else []), loc="best")
+        handles += _command_style_key(ax) if commands else []
+        if not many:
+            ax.legend(handles=handles, loc="best")
+        elif i == 0:  # one legend for every panel
+            ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
+                      borderaxespad=0.0)
         ax.set_ylabel(f"θ{i + 1} [deg]")
         ax.set_title(f"Hub angle of joint {i + 1}")
     axes[-1, 0].set_xlabel("t [s]")
@@ -381,13 +397,15 @@ def tip_deflections_figure(study: Study, runs: Sequence[Run], folder: str, name:
     if not runs or links == 0:
         return None
     fig, axes, zooms = _time_panels(runs, links)
+    many = len(runs) > MANY_RUNS
     for i in range(links):
         for ax in (axes[i], zooms[i]):
             if ax is not None:
                 _draw_deflection(ax, runs, i)
                 ax.set_ylabel(f"u{i + 1}(L{i + 1}) [mm]")
         axes[i].set_title(f"Tip deflection of link {i + 1}")
-        _time_legend(axes[i], zooms[i] is not None)
+        if i == 0 or not many:
+            _time_legend(axes[i], zooms[i] is not None or many)
     _finish_zooms(axes, zooms)
     fig.suptitle(title, fontsize=12)
     fig.tight_layout()
@@ -411,7 +429,8 @@ def _time_panels(runs: Sequence[Run], rows: int):
     of each zoomed on their divergence (early_divergence). (fig, axes, zooms or Nones)."""
     window = early_divergence(runs)
     if window is None:
-        fig, axes = plt.subplots(rows, 1, figsize=(8, 2.6 * rows + 0.6), sharex=True,
+        width = 11.5 if len(runs) > MANY_RUNS else 8  # room for a legend beside the panels
+        fig, axes = plt.subplots(rows, 1, figsize=(width, 2.6 * rows + 0.6), sharex=True,
                                  squeeze=False)
         return fig, list(axes[:, 0]), [None] * rows
     fig, axes = plt.subplots(rows, 2, figsize=(13.5, 2.8 * rows + 0.8), squeeze=False,
@@ -534,17 +553,22 @@ def tip_path_figure(study: Study, runs: Sequence[Run], folder: str, name: str, t
     runs = [run for run in runs if run.column("x") is not None]
     if not runs:
         return None
-    fig = plt.figure(figsize=(13, 6.6))
+    many = len(runs) > MANY_RUNS
+    fig = plt.figure(figsize=(13, 6.6 + (0.22 * ((len(runs) + 2) // 2) if many else 0)))
     grid = fig.add_gridspec(2, 2, width_ratios=[1.05, 1])
     left = fig.add_subplot(grid[:, 0])
     top = fig.add_subplot(grid[0, 1])
     bottom = fig.add_subplot(grid[1, 1], sharex=top)
     _draw_path(left, runs)
     left.set_title("Tip path in the plane")
-    left.legend(loc="best")
+    if many:  # below the path, for every panel
+        left.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=8)
+    else:
+        left.legend(loc="best")
     if _draw_error_to_path(top, runs):
         top.set_title(PATH_ERROR_TITLE)
-        top.legend(loc="best")
+        if not many:
+            top.legend(loc="best")
         top.set_xlabel("")
     else:
         top.set_visible(False)
@@ -715,7 +739,10 @@ def run_velocities(run: Run, model) -> Tuple[Optional[np.ndarray], str]:
     gap = float(np.max(np.abs(again.q - q))) if len(q) else 0.0
     if gap > 1e-8 * max(1.0, float(np.max(np.abs(q)))):
         return None, f"the scenario run again differs from the file by {gap:.2g} in q"
-    return np.asarray(again.v), f"the scenario run again in memory (its q is the file's to {gap:.1g})"
+    same = "equals the file's" if gap == 0 else f"is the file's to within {gap:.1g}"
+    return (np.asarray(again.v),
+            "the run's scenario run again in memory, since timeseries.csv holds the hub rates "
+            f"but not the modal rates (its q {same})")
 
 
 def energy_error(run: Run) -> Optional[Dict[str, Any]]:
@@ -792,15 +819,22 @@ def _free_fall_hub_angles(study: Study, runs: Sequence[Run], folder: str
         ax.set_ylabel("flexarm − rigid [mdeg]")
         ax.set_title("Deviation of the flexible arm's hub angles from the rigid pendulum")
         ax.legend(loc="upper left", ncol=links)
-        rods = ", ".join(f"{L:g} m of {rho:g} kg/m" for L, rho in
-                         zip(chain.lengths, chain.mass_per_length))
+        pairs = list(zip(chain.lengths, chain.mass_per_length))
+        rods = (f"{pairs[0][0]:g} m and {pairs[0][1]:g} kg/m each" if len(set(pairs)) == 1
+                else ", ".join(f"{L:g} m of {rho:g} kg/m" for L, rho in pairs))
+        first = t <= min(1.0, float(t[-1]))
+        early = [float(np.max(np.abs(1e3 * np.degrees(run.column(f"theta_{i + 1}")[first]
+                                                       - theta[first, i]))))
+                 for i in range(links)]
         caption += (f" Dashed grey: an independent reference, the rigid double pendulum of two "
                     f"uniform rods ({rods}, g = {chain.gravity:g} m/s² along −y"
                     + (", with the scenario's hubs and payload" if chain.hub_inertia.any()
                        or chain.payload_mass or chain.payload_inertia else "")
                     + "), from Lagrange's equations integrated by SciPy's solve_ivp (DOP853, "
                     "rtol = atol = 1e-12). Bottom: flexarm's hub angles minus the rigid ones, at "
-                    "most " + ", ".join(f"{w:.3g}" for w in worst) + " mdeg over the run (θ1, θ2).")
+                    "most " + ", ".join(f"{w:.2g}" for w in early) + " mdeg over the first "
+                    "second and " + ", ".join(f"{w:.3g}" for w in worst)
+                    + " mdeg over the whole run (θ1, θ2).")
     axes[-1, 0].set_xlabel("t [s]")
     title = "Free fall under gravity: hub angles against the rigid double pendulum"
     fig.suptitle(title, fontsize=12)
@@ -920,9 +954,9 @@ def payloads_figures(study: Study, folder: str) -> List[FigureRecord]:
             name = "payload ?" if math.isnan(payload) else f"payload {payload * 1e3:g} g"
             for i in range(links):
                 ax = axes[i, k]
-                _plot_series(ax, [(run, run.column("t"), 1e3 * run.column(f"tip_deflection_{i + 1}"))
-                                  for run in group
-                                  if run.column(f"tip_deflection_{i + 1}") is not None])
+                column = f"tip_deflection_{i + 1}"
+                _plot_series(ax, [(run, run.column("t"), 1e3 * run.column(column))
+                                  for run in group if run.column(column) is not None])
                 ax.set_title(f"Link {i + 1}, {name}")
                 ax.set_ylabel(f"u{i + 1}(L{i + 1}) [mm]")
                 _mark_motion_end(ax, group)
@@ -1475,20 +1509,78 @@ def controllers_figures(study: Study, folder: str) -> List[FigureRecord]:
     return [record for record in records if record]
 
 
+def _path_key(run: Run) -> Optional[Tuple[float, ...]]:
+    """What tells a desired path from another: its start, end and length, to the millimetre."""
+    x, y = run.column("x_ref"), run.column("y_ref")
+    if x is None or y is None or len(x) == 0:
+        return None
+    length = float(np.sum(np.hypot(np.diff(x), np.diff(y))))
+    return tuple(round(v, 3) for v in (x[0], y[0], x[-1], y[-1], length))
+
+
+def path_groups(runs: Sequence[Run]) -> List[Tuple[str, List[Run]]]:
+    """The runs grouped by the desired path they follow (in the order they come), each group
+    named by what its runs' labels share before a comma ("semicircle" of "semicircle, unshaped")
+    or "path k". One group (named "") when they all follow the same path or none has one."""
+    groups: Dict[Optional[Tuple[float, ...]], List[Run]] = {}
+    for run in runs:
+        groups.setdefault(_path_key(run), []).append(run)
+    if len(groups) <= 1:
+        return [("", list(runs))]
+    named = []
+    for k, group in enumerate(groups.values()):
+        heads = {run.label.split(",")[0].strip() for run in group}
+        named.append((heads.pop() if len(heads) == 1 else f"path {k + 1}", group))
+    return named
+
+
+def distinct_colours(runs: Sequence[Run]) -> Dict[str, str]:
+    """run name -> colour for the runs that would share one (run_colour): the first run of each
+    colour keeps it (rigid grey, unshaped red, shaped blue), the others get SHAPER_COLOURS that no
+    run uses."""
+    used: List[str] = []
+    out: Dict[str, str] = {}
+    spare = [c for c in SHAPER_COLOURS + RUN_COLOURS if c not in (UNSHAPED, RIGID, DESIRED)]
+    for run in runs:
+        colour = run_colour(run)
+        if colour in used:
+            colour = next((c for c in spare if c not in used and c not in
+                           (run_colour(r) for r in runs)), colour)
+            out[run.name] = colour
+        used.append(colour)
+    return out
+
+
 def generic_figures(study: Study, folder: str) -> List[FigureRecord]:
-    runs = study.runs_with_data()
-    commands = any(run.column("theta_ref_1") is not None for run in runs)
-    records = [
-        hub_angles_figure(study, runs, folder, f"{study.name}_hub_angles",
-                          f"{study.title}: hub angles", "Hub angles of every run."
-                          + (" " + HUB_ANGLES_CAPTION if commands else "")),
-        tip_deflections_figure(study, runs, folder, f"{study.name}_tip_deflections",
-                               f"{study.title}: tip deflections", "Tip deflections of every run."),
-    ]
-    if any(run.column("x_ref") is not None for run in runs):
-        records.append(tip_path_figure(study, runs, folder, f"{study.name}_tip_path",
-                                       f"{study.title}: tip path", "Left: the tip against "
-                                       "the desired path. " + TRACKING_CAPTION))
+    """Hub angles, tip deflections and the tip path of a study this module does not know: one set
+    per desired path when its runs follow several, each run in its own colour."""
+    records: List[Optional[FigureRecord]] = []
+    groups = path_groups(study.runs_with_data())
+    for group_name, runs in groups:
+        suffix = "" if not group_name else "_" + "".join(
+            c if c.isalnum() else "_" for c in group_name.lower()).strip("_")
+        heading = study.title if not group_name else f"{study.title} ({group_name})"
+        overrides = distinct_colours(runs)
+        run_style_override.update(overrides)
+        try:
+            commands = any(run.column("theta_ref_1") is not None for run in runs)
+            records += [
+                hub_angles_figure(study, runs, folder, f"{study.name}{suffix}_hub_angles",
+                                  f"{heading}: hub angles", "Hub angles of every run."
+                                  + (" " + HUB_ANGLES_CAPTION if commands else "")),
+                tip_deflections_figure(study, runs, folder,
+                                       f"{study.name}{suffix}_tip_deflections",
+                                       f"{heading}: tip deflections",
+                                       "Tip deflections of every run."),
+            ]
+            if any(run.column("x_ref") is not None for run in runs):
+                records.append(tip_path_figure(study, runs, folder,
+                                               f"{study.name}{suffix}_tip_path",
+                                               f"{heading}: tip path", "Left: the tip against "
+                                               "the desired path. " + TRACKING_CAPTION))
+        finally:
+            for name in overrides:
+                run_style_override.pop(name, None)
     return [record for record in records if record]
 
 
@@ -1506,6 +1598,9 @@ STUDY_FIGURES: Dict[str, Callable[[Study, str], List[FigureRecord]]] = {
 
 def study_figures(study: Study, folder: str) -> List[FigureRecord]:
     """Draws the figures of one study into `folder` (the study's own function, or hub angles,
-    tip deflections and tip path for a study this module does not know)."""
+    tip deflections and tip path for a study this module does not know; none for a comparison
+    study, which has text and tables only)."""
+    if study.kind == "comparison":  # text and tables only
+        return []
     draw = STUDY_FIGURES.get(study.name, generic_figures)
     return draw(study, folder)

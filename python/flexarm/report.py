@@ -144,8 +144,17 @@ def table_html(table: Dict) -> str:
             f"{html.escape(format_cell(c))}</td>" for c in cells) + "</tr>")
     title = table.get("title")
     caption = f"<caption>{html.escape(str(title))}</caption>" if title else ""
+    note = table.get("note")
+    note_html = (f'<p class="table-note">{_inline(str(note).strip())}</p>'
+                 if note is not None and str(note).strip() else "")
     return (f'<div class="table-wrap"><table>{caption}<thead><tr>{head}</tr></thead>'
-            f'<tbody>{"".join(body)}</tbody></table></div>')
+            f'<tbody>{"".join(body)}</tbody></table></div>{note_html}')
+
+
+def study_text_html(text: str) -> str:
+    """A study's text: paragraphs separated by blank lines, with inline code and bold, and bullet
+    lists (a comparison study's prose may have them)."""
+    return markdown_to_html(text) if text.strip() else ""
 
 
 def figure_html(record: FigureRecord) -> str:
@@ -187,7 +196,8 @@ figure { margin: 1.4rem 0; }
 figure img { max-width: 100%; height: auto; border: 1px solid #eee; }
 figcaption { font-size: 0.92rem; color: #333; max-width: 62rem; }
 .files { color: #888; font-size: 0.85rem; }
-.table-wrap { overflow-x: auto; margin: 1rem 0; }
+.table-wrap { overflow-x: auto; margin: 1rem 0 0.4rem; }
+.table-note { font-size: 0.9rem; color: #333; max-width: 62rem; margin: 0 0 1.2rem; }
 table { border-collapse: collapse; font-size: 0.9rem; }
 caption { text-align: left; font-weight: 600; padding: 0.3rem 0; }
 th, td { border: 1px solid #ddd; padding: 0.25rem 0.6rem; }
@@ -238,8 +248,7 @@ def build_html(root: str, studies: Sequence[Study], figures: Dict[str, List[Figu
     for study in studies:
         parts.append(f'<section id="{html.escape(study.name)}"><h2>{html.escape(study.title)}</h2>')
         if study.text:
-            parts.extend(f"<p>{_inline(p.strip())}</p>" for p in study.text.split("\n\n")
-                         if p.strip())
+            parts.append(study_text_html(study.text))
         for table in study.tables:
             parts.append(table_html(table))
         for record in figures.get(study.name, []):

@@ -195,6 +195,8 @@ class Study:
     runs: List[Run] = field(default_factory=list)
     tables: List[Dict[str, Any]] = field(default_factory=list)
     folder: str = ""
+    #: study.json's "kind": "runs", "frequencies", or "comparison" (text and tables, no runs).
+    kind: str = ""
 
     def run(self, name: str) -> Optional[Run]:
         for run in self.runs:
@@ -213,7 +215,8 @@ def load_study(root: str, name: str) -> Optional[Study]:
         return None
     study = Study(root=root, name=str(description.get("name", name)),
                   title=str(description.get("title") or name.replace("_", " ").capitalize()),
-                  text=str(description.get("text") or ""), folder=folder)
+                  text=str(description.get("text") or ""), folder=folder,
+                  kind=str(description.get("kind") or ""))
     for entry in description.get("runs") or []:
         if not isinstance(entry, dict) or "name" not in entry:
             continue

@@ -111,3 +111,42 @@ def test_report_renders_in_headless_chromium(written_report, tmp_path):
     assert pixels.shape == (3000, 1200)
     assert pixels.std() > 10.0  # not a blank page
     assert (pixels < 128).mean() > 0.01  # text and plot lines
+
+
+def test_table_notes_and_comparison_studies_render(fake_output, tmp_path):
+    import json
+
+    root = tmp_path / "out"
+    shutil.copytree(fake_output, root)
+    semicircle = root / "semicircle" / "study.json"
+    description = json.loads(semicircle.read_text())
+    description["tables"][0]["note"] = "Peaks in mm; `delay` is the shaper's centroid delay <s>."
+    semicircle.write_text(json.dumps(description))
+    for name, title in (("paper_comparison", "Against the paper"), ("path_shaping", "Paths"),
+                        ("calibrated", "Calibrated"), ("paper_shaper", "Paper's shaper"),
+                        ("controllers", "Controllers"), ("zz_extra", "Extra")):
+        (root / name).mkdir()
+        (root / name / "study.json").write_text(json.dumps({
+            "name": name, "title": title, "kind": "comparison",
+            "text": f"{title}: first paragraph.\n\nSecond, with `code`.",
+            "tables": [{"title": f"{title} table", "columns": ["quantity", "paper", "flexarm"],
+                        "rows": [["peak [mm]", 3.1, 3.2], ["delay [s]", None, 0.4]],
+                        "note": f"Read off the paper's figure for `{name}`."}]}))
+    names = [study.name for study in load_studies(str(root))]
+    assert names[-1] == "paper_comparison"
+    assert names.index("controllers") < names.index("paper_shaper") < names.index("calibrated") \
+        < names.index("path_shaping") < names.index("zz_extra")
+    assert report.write_report(str(root), animation=False, verbose=False) == 0
+    page = (root / "report.html").read_text()
+    nav = re.search(r"<nav>.*?</nav>", page, re.S).group(0)
+    assert re.findall(r'href="#([^"]+)"', nav) == names
+    assert ('</table></div><p class="table-note">Peaks in mm; <code>delay</code> is the '
+            "shaper&#x27;s centroid delay &lt;s&gt;.</p>") in page
+    section = page[page.index('<section id="paper_comparison">'):]
+    section = section[:section.index("</section>")]
+    assert "<p>Against the paper: first paragraph.</p>" in section
+    assert "<p>Second, with <code>code</code>.</p>" in section
+    assert "<caption>Against the paper table</caption>" in section
+    assert ('<p class="table-note">Read off the paper&#x27;s figure for '
+            "<code>paper_comparison</code>.</p>") in section
+    assert "<figure" not in section and "Runs of this study" not in section

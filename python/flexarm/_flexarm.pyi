@@ -99,11 +99,18 @@ class LinkParameters:
     """Inertia of the joint's hub, kg m^2."""
     modal_damping: float
     """Damping ratio given to every mode of the link."""
+    tip_mass: float
+    """Point mass fixed to the link's tip (a motor's stator), kg."""
+    tip_inertia: float
+    """Rotary inertia of the tip mass about the tip, kg m^2."""
+    mode_shapes: str
+    """Assumed-mode family: 'clamped_free' (the paper's) or 'clamped_mass'."""
 
     def __init__(self, length: float, mass_per_length: float, flexural_rigidity: float = 0.0,
                  *, modes: int = 2, hub_inertia: float = 0.0,
-                 modal_damping: float = 0.0) -> None:
-        """A link from its length, mass per length, EI, mode count, hub inertia and damping."""
+                 modal_damping: float = 0.0, tip_mass: float = 0.0, tip_inertia: float = 0.0,
+                 mode_shapes: str = "clamped_free") -> None:
+        """A link from its length, mass per length, EI, mode count, hub inertia, damping and tip load."""
     @staticmethod
     def from_section(length: float, density: float, youngs_modulus: float, width: float,
                      thickness: float, *, modes: int = 2, hub_inertia: float = 0.0,
@@ -115,8 +122,12 @@ class Model:
     """The arm, built and checked once; the dynamics functions take it as first argument."""
 
     def __init__(self, links: Sequence[LinkParameters], *, payload_mass: float = 0.0,
-                 payload_inertia: float = 0.0, gravity: float = 0.0) -> None:
-        """Links from base to tip, a payload at the last tip, and gravity [m/s^2] along -y."""
+                 payload_inertia: float = 0.0, gravity: float = 0.0,
+                 geometric_stiffening: bool = False,
+                 load_configuration: Optional[Sequence[float]] = None) -> None:
+        """Links from base to tip, a payload at the last tip, gravity [m/s^2] along -y, the
+        links' foreshortening (geometric stiffening) on or off, and the hub angles at which
+        clamped-mass modes see their distal loads (default all zero)."""
     @staticmethod
     def from_scenario(path: str) -> Model:
         """The arm described by the ``arm:`` block of a scenario file."""
@@ -150,6 +161,9 @@ class Model:
     @property
     def gravity(self) -> float:
         """Gravitational acceleration along -y, m/s^2."""
+    @property
+    def geometric_stiffening(self) -> bool:
+        """Whether the links' foreshortening (centrifugal stiffening) is modelled."""
     @property
     def total_mass(self) -> float:
         """Mass of the links and the payload, kg."""

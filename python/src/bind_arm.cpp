@@ -30,13 +30,30 @@ namespace flexarm::python {
 namespace {
 
 ArmParameters armParameters(const std::vector<LinkParameters>& links, double payload_mass,
-                            double payload_inertia, double gravity) {
+                            double payload_inertia, double gravity, bool geometric_stiffening,
+                            const std::optional<std::vector<double>>& load_configuration) {
   ArmParameters parameters;
   parameters.links = links;
   parameters.payload.mass = payload_mass;
   parameters.payload.inertia = payload_inertia;
   parameters.gravity = gravity;
+  parameters.geometric_stiffening = geometric_stiffening;
+  parameters.load_configuration = load_configuration.value_or(std::vector<double>());
   return parameters;
+}
+
+ModeShapes parseModeShapes(const std::string& name) {
+  if (name == "clamped_free") {
+    return ModeShapes::kClampedFree;
+  }
+  if (name == "clamped_mass") {
+    return ModeShapes::kClampedMass;
+  }
+  throw InputError("mode_shapes: expected 'clamped_free' or 'clamped_mass', got '" + name + "'");
+}
+
+std::string modeShapesName(ModeShapes shapes) {
+  return shapes == ModeShapes::kClampedMass ? "clamped_mass" : "clamped_free";
 }
 
 /// phi_ij(x) (or a derivative) of link i's modes at the points x: one row per mode.
@@ -174,7 +191,8 @@ void bindArm(py::module_& m) {
                              "What a user specifies of one link (SI units). modes = 0 makes the "
                              "link rigid.")
       .def(py::init([](double length, double mass_per_length, double flexural_rigidity, int modes,
-                       double hub_inertia, double modal_damping) {
+                       double hub_inertia, double modal_damping, double tip_mass,
+                       double tip_inertia, const std::string& mode_shapes) {
              LinkParameters link;
              link.length = length;
              link.mass_per_length = mass_per_length;
@@ -182,13 +200,19 @@ void bindArm(py::module_& m) {
              link.modes = modes;
              link.hub_inertia = hub_inertia;
              link.modal_damping = modal_damping;
+             link.tip_mass = tip_mass;
+             link.tip_inertia = tip_inertia;
+             link.mode_shapes = parseModeShapes(mode_shapes);
              return link;
            }),
            py::arg("length"), py::arg("mass_per_length"), py::arg("flexural_rigidity") = 0.0,
            py::kw_only(), py::arg("modes") = 2, py::arg("hub_inertia") = 0.0,
-           py::arg("modal_damping") = 0.0,
+           py::arg("modal_damping") = 0.0, py::arg("tip_mass") = 0.0, py::arg("tip_inertia") = 0.0,
+           py::arg("mode_shapes") = "clamped_free",
            "length [m], mass_per_length [kg/m], flexural_rigidity EI [N m^2], modes (assumed "
-           "modes), hub_inertia [kg m^2], modal_damping (ratio of every mode).")
+           "modes), hub_inertia [kg m^2], modal_damping (ratio of every mode), tip_mass [kg] and "
+           "tip_inertia [kg m^2] fixed to the tip (a motor's stator), mode_shapes 'clamped_free' "
+           "or 'clamped_mass' (the cantilever carrying everything outboard).")
       .def_static(
           "from_section",
           [](double length, double density, double youngs_modulus, double width, double thickness,
@@ -213,25 +237,44 @@ void bindArm(py::module_& m) {
       .def_readwrite("modes", &LinkParameters::modes)
       .def_readwrite("hub_inertia", &LinkParameters::hub_inertia)
       .def_readwrite("modal_damping", &LinkParameters::modal_damping)
+      .def_readwrite("tip_mass", &LinkParameters::tip_mass)
+      .def_readwrite("tip_inertia", &LinkParameters::tip_inertia)
+      .def_property(
+          "mode_shapes",
+          [](const LinkParameters& link) { return modeShapesName(link.mode_shapes); },
+          [](LinkParameters& link, const std::string& name) {
+            link.mode_shapes = parseModeShapes(name);
+          })
       .def("__repr__", [](const LinkParameters& link) {
         return "LinkParameters(length=" + std::to_string(link.length) +
                ", mass_per_length=" + std::to_string(link.mass_per_length) +
                ", flexural_rigidity=" + std::to_string(link.flexural_rigidity) +
-               ", modes=" + std::to_string(link.modes) + ")";
+               ", modes=" + std::to_string(link.modes) +
+               ", hub_inertia=" + std::to_string(link.hub_inertia) +
+               ", modal_damping=" + std::to_string(link.modal_damping) +
+               ", tip_mass=" + std::to_string(link.tip_mass) +
+               ", tip_inertia=" + std::to_string(link.tip_inertia) + ", mode_shapes='" +
+               modeShapesName(link.mode_shapes) + "')";
       });
 
   py::class_<ArmModel>(m, "Model",
                        "The arm model, built and validated once from its parameters. Algorithms "
                        "(mass_matrix, forward_dynamics, ...) take it as their first argument.")
       .def(py::init([](const std::vector<LinkParameters>& links, double payload_mass,
-                       double payload_inertia, double gravity) {
+                       double payload_inertia, double gravity, bool geometric_stiffening,
+                       const std::optional<std::vector<double>>& load_configuration) {
              return std::make_unique<ArmModel>(
-                 Model::build(armParameters(links, payload_mass, payload_inertia, gravity)));
+                 Model::build(armParameters(links, payload_mass, payload_inertia, gravity,
+                                            geometric_stiffening, load_configuration)));
            }),
            py::arg("links"), py::kw_only(), py::arg("payload_mass") = 0.0,
            py::arg("payload_inertia") = 0.0, py::arg("gravity") = 0.0,
+           py::arg("geometric_stiffening") = false, py::arg("load_configuration") = py::none(),
            "Links base to tip; payload at the last tip (mass [kg], inertia [kg m^2]); gravity "
-           "[m/s^2] along -y. Raises flexarm.InputError naming the bad parameter.")
+           "[m/s^2] along -y; geometric_stiffening: the links' axial shortening and its "
+           "centrifugal stiffening; load_configuration: the hub angles [rad] at which "
+           "clamped-mass links lump their distal load (None: straight). Raises "
+           "flexarm.InputError naming the bad parameter.")
       .def_static(
           "from_scenario",
           [](const std::string& path) {
@@ -270,6 +313,9 @@ void bindArm(py::module_& m) {
                              [](const ArmModel& a) { return a.model().payload().mass; })
       .def_property_readonly("payload_inertia",
                              [](const ArmModel& a) { return a.model().payload().inertia; })
+      .def_property_readonly(
+          "geometric_stiffening", [](const ArmModel& a) { return a.model().geometricStiffening(); },
+          "whether the links' foreshortening (centrifugal stiffening) is modelled")
       .def_property_readonly("gravity", [](const ArmModel& a) { return a.model().gravity(); })
       .def_property_readonly(
           "total_mass", [](const ArmModel& a) { return a.model().totalMass(); },

@@ -95,10 +95,16 @@ class FlexibleArms : public ::testing::TestWithParam<int> {
         return testing::irregularArm(2, 3);
       case 2:
         return testing::irregularArm(4, 1);
-      default:
+      case 3:
         return testing::mixedChainArm();
+      case 4:
+        return testing::loadedArm(false);
+      default:
+        return testing::loadedArm(true);
     }
   }
+  // The stiffened arm's points also move back along their link by the foreshortening.
+  static bool stiffened(int which) { return which == 5; }
 };
 
 TEST_P(FlexibleArms, MassMatrixIsSymmetricPositiveDefinite) {
@@ -126,7 +132,11 @@ TEST_P(FlexibleArms, KineticEnergyIsHalfTheMassMatrixQuadraticForm) {
 // Kinetic energy integrated over each link from point positions alone: an independent
 // derivation of the mass matrix (eq. 1 and 10a) from the kinematics of the interface's
 // conventions, with velocities by central differences along v.
-double kineticEnergyFromPoints(const Model& model, const VectorXd& q, const VectorXd& v) {
+// With `foreshortened`, each point also moves back along the link by 1/2 int_0^x (w')^2, the
+// second-order axial shortening of an inextensible beam, integrated here by the midpoint rule on a
+// grid 16 times finer.
+double kineticEnergyFromPoints(const Model& model, const VectorXd& q, const VectorXd& v,
+                               bool foreshortened = false, int samples = 400) {
   auto points = [&](const VectorXd& config, std::vector<Eigen::Vector2d>& out,
                     std::vector<double>& angles) {
     out.clear();
@@ -140,24 +150,41 @@ double kineticEnergyFromPoints(const Model& model, const VectorXd& q, const Vect
       const Eigen::Vector2d axis(std::cos(alpha), std::sin(alpha));
       const Eigen::Vector2d normal(-axis.y(), axis.x());
       angles.push_back(alpha);
-      const int samples = 400;  // midpoint rule on the deflection field
-      double tip_u = 0.0, tip_slope = 0.0;
-      for (int k = 0; k <= samples; ++k) {
-        const double x =
-            k < samples ? (k + 0.5) * link.parameters.length / samples : link.parameters.length;
-        double u = 0.0, slope = 0.0;
+      const double length = link.parameters.length;
+      const auto slopeAt = [&](double x) {
+        double slope = 0.0;
         for (int j = 0; j < link.modes; ++j) {
-          const ModeShapeValue value = link.shapes[static_cast<std::size_t>(j)].evaluate(x);
-          u += value.value * config(o + 1 + j);
-          slope += value.slope * config(o + 1 + j);
+          slope += link.shapes[static_cast<std::size_t>(j)].evaluate(x).slope * config(o + 1 + j);
         }
-        out.push_back(origin + x * axis + u * normal);
+        return slope;
+      };
+      double shortening = 0.0;  // 1/2 int_0^x (w')^2 up to the current point
+      double reached = 0.0;
+      const auto shortenTo = [&](double x) {
+        const int fine = 16;
+        const double step = (x - reached) / fine;
+        for (int f = 0; f < fine && foreshortened; ++f) {
+          const double slope = slopeAt(reached + (f + 0.5) * step);
+          shortening += 0.5 * slope * slope * step;
+        }
+        reached = x;
+      };
+      double tip_u = 0.0, tip_slope = 0.0, tip_shortening = 0.0;
+      for (int k = 0; k <= samples; ++k) {
+        const double x = k < samples ? (k + 0.5) * length / samples : length;
+        double u = 0.0;
+        for (int j = 0; j < link.modes; ++j) {
+          u += link.shapes[static_cast<std::size_t>(j)].evaluate(x).value * config(o + 1 + j);
+        }
+        shortenTo(x);
+        out.push_back(origin + (x - shortening) * axis + u * normal);
         if (k == samples) {
           tip_u = u;
-          tip_slope = slope;
+          tip_slope = slopeAt(x);
+          tip_shortening = shortening;
         }
       }
-      origin = origin + link.parameters.length * axis + tip_u * normal;
+      origin = origin + (length - tip_shortening) * axis + tip_u * normal;
       previous_slope = tip_slope;
       angles.push_back(alpha + tip_slope);  // tip tangent
     }
@@ -171,7 +198,6 @@ double kineticEnergyFromPoints(const Model& model, const VectorXd& q, const Vect
   std::size_t point = 0;
   for (int i = 0; i < model.linkCount(); ++i) {
     const LinkModel& link = model.link(i);
-    const int samples = 400;
     const double dx = link.parameters.length / samples;
     for (int k = 0; k < samples; ++k, ++point) {
       const Eigen::Vector2d velocity = (plus[point] - minus[point]) / (2 * h);
@@ -181,11 +207,12 @@ double kineticEnergyFromPoints(const Model& model, const VectorXd& q, const Vect
     ++point;
     const double hub_rate = (angles_plus[2 * i] - angles_minus[2 * i]) / (2 * h);
     energy += 0.5 * link.parameters.hub_inertia * hub_rate * hub_rate;
-    if (i + 1 == model.linkCount()) {
-      const double tip_rate = (angles_plus[2 * i + 1] - angles_minus[2 * i + 1]) / (2 * h);
-      energy += 0.5 * model.payload().mass * tip_velocity.squaredNorm() +
-                0.5 * model.payload().inertia * tip_rate * tip_rate;
-    }
+    // The tip load: the link's own tip mass, and the payload on the last link.
+    const double tip_rate = (angles_plus[2 * i + 1] - angles_minus[2 * i + 1]) / (2 * h);
+    const bool last = i + 1 == model.linkCount();
+    const double tip_mass = link.parameters.tip_mass + (last ? model.payload().mass : 0.0);
+    const double tip_inertia = link.parameters.tip_inertia + (last ? model.payload().inertia : 0.0);
+    energy += 0.5 * tip_mass * tip_velocity.squaredNorm() + 0.5 * tip_inertia * tip_rate * tip_rate;
   }
   return energy;
 }
@@ -195,7 +222,7 @@ TEST_P(FlexibleArms, KineticEnergyAgreesWithPointwiseIntegrationOfTheKinematics)
   Workspace ws(model);
   for (unsigned seed = 1; seed <= 5; ++seed) {
     const State s = randomState(model, seed);
-    const double expected = kineticEnergyFromPoints(model, s.q, s.v);
+    const double expected = kineticEnergyFromPoints(model, s.q, s.v, stiffened(GetParam()));
     // The midpoint rule with 400 panels is accurate to ~1e-6 relative on these integrands.
     EXPECT_NEAR(kineticEnergy(model, ws, s.q, s.v), expected, 2e-6 * expected) << "seed " << seed;
   }
@@ -313,7 +340,46 @@ TEST_P(FlexibleArms, TipJacobianAgreesWithFiniteDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Arms, FlexibleArms, ::testing::Values(0, 1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(Arms, FlexibleArms, ::testing::Values(0, 1, 2, 3, 4, 5));
+
+TEST(GeometricStiffening, OffItIsThePapersModelExactly) {
+  ArmParameters parameters = testing::loadedArm(false);
+  const Model off = Model::build(parameters);
+  parameters.geometric_stiffening = true;
+  const Model on = Model::build(parameters);
+  Workspace ws_off(off), ws_on(on);
+  // At zero deflection the foreshortening terms vanish with their gradients: the same equations.
+  State s = randomState(off, 2);
+  for (const LinkModel& link : off.links()) {
+    s.q.segment(link.coordinate_offset + 1, link.modes).setZero();
+    s.v.segment(link.coordinate_offset + 1, link.modes).setZero();
+  }
+  EXPECT_LT((massMatrixAt(off, ws_off, s.q) - massMatrixAt(on, ws_on, s.q)).norm(), 1e-14);
+  velocityProducts(off, ws_off, s.q, s.v);
+  const VectorXd h_off = ws_off.generalized_forces;
+  velocityProducts(on, ws_on, s.q, s.v);
+  EXPECT_LT((h_off - ws_on.generalized_forces).norm(), 1e-12 * (1.0 + h_off.norm()));
+}
+
+TEST(TipMass, OnTheLastLinkIsThePayload) {
+  ArmParameters payload = testing::irregularArm(2, 3);
+  ArmParameters tip = payload;
+  tip.links.back().tip_mass = payload.payload.mass;
+  tip.links.back().tip_inertia = payload.payload.inertia;
+  tip.payload = {};
+  const Model a = Model::build(payload);
+  const Model b = Model::build(tip);
+  Workspace wa(a), wb(b);
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const State s = randomState(a, seed);
+    EXPECT_LT((massMatrixAt(a, wa, s.q) - massMatrixAt(b, wb, s.q)).norm(), 1e-13);
+    forwardDynamics(a, wa, s.q, s.v, s.a);
+    const VectorXd qdd = wa.accelerations;
+    forwardDynamics(b, wb, s.q, s.v, s.a);
+    EXPECT_LT((qdd - wb.accelerations).norm(), 1e-11 * (1.0 + qdd.norm()));
+    EXPECT_NEAR(gravityEnergy(a, wa, s.q), gravityEnergy(b, wb, s.q), 1e-13);
+  }
+}
 
 TEST(Payload, AddsTheMassMatrixOfEquation10a) {
   // I_p = m_p J^T J + J_p b b^T, with J the tip Jacobian and b the gradient of the tip tangent's

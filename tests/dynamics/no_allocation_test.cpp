@@ -209,8 +209,15 @@ class NoAllocation : public ::testing::TestWithParam<int> {
         return testing::mixedChainArm();
       case 3:
         return longChain(16);
-      default:
+      case 4:
         return manyModes();
+      case 5:
+        return testing::loadedArm(true);  // tip masses, clamped-mass modes, foreshortening
+      default: {
+        ArmParameters stiffened = manyModes();  // the largest tensors P and Q
+        stiffened.geometric_stiffening = true;
+        return stiffened;
+      }
     }
   }
 };
@@ -254,7 +261,7 @@ TEST_P(NoAllocation, DynamicsAlgorithmsAllocateNothingPerEvaluation) {
   EXPECT_LT((ws.generalized_forces - forces).norm(), 1e-12 * (forces.norm() + elastic.norm()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Arms, NoAllocation, ::testing::Values(0, 1, 2, 3, 4));
+INSTANTIATE_TEST_SUITE_P(Arms, NoAllocation, ::testing::Values(0, 1, 2, 3, 4, 5, 6));
 
 }  // namespace
 }  // namespace flexarm

@@ -58,4 +58,18 @@ inline ArmParameters mixedChainArm() {
   return arm;
 }
 
+/// The irregular arm with a motor's stator at the elbow (link 1's tip mass and inertia), a tip
+/// mass on link 2 besides the payload, and clamped-mass modes on link 1 (its distal load lumped
+/// at the straight configuration); with `stiffening`, the links' foreshortening too.
+inline ArmParameters loadedArm(bool stiffening) {
+  ArmParameters arm = irregularArm(2, 3);
+  arm.links[0].tip_mass = 0.35;
+  arm.links[0].tip_inertia = 0.004;
+  arm.links[0].mode_shapes = ModeShapes::kClampedMass;
+  arm.links[1].tip_mass = 0.05;
+  arm.links[1].tip_inertia = 0.0002;
+  arm.geometric_stiffening = stiffening;
+  return arm;
+}
+
 }  // namespace flexarm::testing

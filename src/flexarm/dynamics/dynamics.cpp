@@ -76,6 +76,19 @@ void withModes(int m, F&& f) {
   }
 }
 
+// x^T A x for a model matrix A, in plain loops (no temporary of run-time size).
+double quadraticForm(const Eigen::MatrixXd& a, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  double sum = 0.0;
+  for (Eigen::Index r = 0; r < x.size(); ++r) {
+    double row = 0.0;
+    for (Eigen::Index k = 0; k < x.size(); ++k) {
+      row += a(r, k) * x(k);
+    }
+    sum += row * x(r);
+  }
+  return sum;
+}
+
 // The twist rate of link 1 from the base: the base is given an upward acceleration g so that
 // gravity acts on every link and the payload without a separate force term (equivalent, by
 // d'Alembert, to gravity along -y).
@@ -84,11 +97,80 @@ Vector3d baseAcceleration(const Model& model, const LinkState& first) {
   return {0.0, g * first.sin_absolute, g * first.cos_absolute};
 }
 
-// The deflection-dependent entries of M_i (eq. 1): int rho (x^2 + u^2) dx + J_hub (+ payload) on
-// omega, and -int rho u dx (+ payload) coupling omega with v_x. The rest is constant (Workspace).
+// The deflection-dependent entries of M_i (eq. 1): int rho (x^2 + u^2) dx + J_hub (+ the tip
+// load) on omega, and -int rho u dx (+ the tip load) coupling omega with v_x. The rest is constant
+// (Workspace), unless the links foreshorten (foreshortenedLinkMass).
 template <int M>
-void updateLinkMass(const LinkModel& link, LinkState& state, const ConstVectorRef& q,
-                    double payload_mass) {
+void updateLinkMass(const Model& model, const LinkModel& link, LinkState& state,
+                    const ConstVectorRef& q);
+
+// With geometric stiffening a point of the link sits at [x + u_a(x), u(x)], u_a = -1/2 d^T H(x) d,
+// and moves with B(x) = [[-u, 1, 0, -(H d)^T], [x + u_a, 0, 1, phi^T]]: M_i = int rho B^T B dx
+// (and the tip load's m B(L)^T B(L)) gains, exactly (docs/model.md, "Geometric stiffening"):
+//   M_ww     += -d^T G_t d + 1/4 d^T W d        M_w,vy  += -1/2 d^T H_t d
+//   M_w,ddot += S d - 1/2 U d                   M_vx,ddot = -(H_t d)^T
+//   M_ddot,ddot += W,
+// with the contractions W, S, U of the model's P and Q with d, which the velocity products reuse.
+template <int M>
+void foreshortenedLinkMass(const LinkModel& link, LinkState& state,
+                           const Eigen::Ref<const Eigen::Matrix<double, M, 1>>& d) {
+  using S = Sizes<M>;
+  const int m = link.modes;
+  const double* p = link.foreshortening_coupling.data();
+  const double* qt = link.foreshortening_square.data();
+  BodyMatrix& w = state.shortening_square_d;
+  BodyMatrix& s = state.coupling_d;
+  BodyMatrix& u = state.coupling_first_d;
+  for (int k = 0; k < m; ++k) {
+    for (int b = 0; b < m; ++b) {
+      double sum_s = 0.0;
+      double sum_u = 0.0;
+      for (int a = 0; a < m; ++a) {
+        sum_s += p[(a * m + k) * m + b] * d(a);
+        sum_u += p[(k * m + a) * m + b] * d(a);
+      }
+      s(k, b) = sum_s;
+      u(k, b) = sum_u;
+      double sum_w = 0.0;
+      for (int c = 0; c < m; ++c) {
+        for (int e = 0; e < m; ++e) {
+          sum_w += qt[((k * m + c) * m + b) * m + e] * d(c) * d(e);
+        }
+      }
+      w(k, b) = sum_w;
+    }
+  }
+  const typename S::ModeMatrixMap moment(link.foreshortening_moment.data(), m, m);
+  const typename S::ModeMatrixMap shortening(link.foreshortening_mass.data(), m, m);
+  const typename S::ModeVector shortened = shortening * d;
+  const typename S::ModeVector moment_d = moment * d;
+  BodyMatrix& mass = state.mass;
+  mass = state.constant_mass;
+  double w_dd = 0.0;
+  for (int a = 0; a < m; ++a) {
+    for (int c = 0; c < m; ++c) {
+      w_dd += d(a) * w(a, c) * d(c);
+      mass(3 + a, 3 + c) += w(a, c);
+    }
+  }
+  state.foreshortened_angular = -d.dot(moment_d) + 0.25 * w_dd;
+  mass(0, 2) = state.constant_first_moment - 0.5 * d.dot(shortened);
+  mass(2, 0) = mass(0, 2);
+  for (int k = 0; k < m; ++k) {
+    double coupling = 0.0;
+    for (int b = 0; b < m; ++b) {
+      coupling += (s(k, b) - 0.5 * u(k, b)) * d(b);
+    }
+    mass(0, 3 + k) += coupling;
+    mass(3 + k, 0) = mass(0, 3 + k);
+    mass(1, 3 + k) = -shortened(k);
+    mass(3 + k, 1) = -shortened(k);
+  }
+}
+
+template <int M>
+void updateLinkMass(const Model& model, const LinkModel& link, LinkState& state,
+                    const ConstVectorRef& q) {
   using S = Sizes<M>;
   const int m = link.modes;
   const auto d = q.template segment<M>(link.coordinate_offset + 1, m);
@@ -97,10 +179,14 @@ void updateLinkMass(const LinkModel& link, LinkState& state, const ConstVectorRe
   const typename S::ModeVector modal_deflection = modal_mass * d;
   state.deflection_integral = shape_integral.dot(d);
   const double u = state.tip_deflection;
-  const double angular =
-      state.constant_angular_inertia + d.dot(modal_deflection) + payload_mass * u * u;
-  const double coupling = -state.deflection_integral - payload_mass * u;
+  const double load = link.tip_load_mass;
+  double angular = state.constant_angular_inertia + d.dot(modal_deflection) + load * u * u;
+  const double coupling = -state.deflection_integral - load * u;
   BodyMatrix& mass = state.mass;
+  if (model.geometricStiffening() && m > 0) {
+    foreshortenedLinkMass<M>(link, state, d);
+    angular += state.foreshortened_angular;
+  }
   mass(0, 0) = angular;
   mass(0, 1) = coupling;
   mass(1, 0) = coupling;
@@ -112,9 +198,8 @@ void updateInertias(const Model& model, Workspace& workspace, const ConstVectorR
   const int links = model.linkCount();
   for (int i = 0; i < links; ++i) {
     const LinkModel& link = model.link(i);
-    const double payload_mass = i == links - 1 ? model.payload().mass : 0.0;
     withModes(link.modes, [&](auto modes) {
-      updateLinkMass<decltype(modes)::value>(link, workspace.links[index(i)], q, payload_mass);
+      updateLinkMass<decltype(modes)::value>(model, link, workspace.links[index(i)], q);
     });
   }
 }
@@ -151,7 +236,21 @@ void updateLinkRates(const Model& model, Workspace& workspace, int i, const Cons
     // the tip's velocity changes direction with the parent's deflection rate, and the frame
     // turns relative to the parent at psi-dot = gamma-dot_{i-1} + theta-dot_i.
     const double psi_rate = parent.tip_slope_rate + v(o);
-    const Vector2d tip_bias(-parent.twist(0) * parent.tip_deflection_rate, 0.0);
+    // With geometric stiffening the tip's velocity in the parent's frame also has the terms
+    // -d^T H_L d-dot (x) and omega u_a(L) (y), whose rates add -d-dot^T H_L d-dot and
+    // -omega d^T H_L d-dot.
+    const LinkModel& parent_link = model.link(i - 1);
+    const double shortening_rate = parent_link.modes > 0
+                                       ? -parent.tip_shortening_gradient.dot(v.segment(
+                                             parent_link.coordinate_offset + 1, parent_link.modes))
+                                       : 0.0;
+    const double shortening_acceleration =
+        model.geometricStiffening()
+            ? -quadraticForm(parent_link.foreshortening_tip,
+                             v.segment(parent_link.coordinate_offset + 1, parent_link.modes))
+            : 0.0;
+    const Vector2d tip_bias(-parent.twist(0) * parent.tip_deflection_rate + shortening_acceleration,
+                            parent.twist(0) * shortening_rate);
     const Vector2d turning(parent.tip_velocity.y(), -parent.tip_velocity.x());
     const Vector2d bias =
         rotateBack(state.cos_relative, state.sin_relative, tip_bias + psi_rate * turning);
@@ -164,8 +263,12 @@ void updateLinkRates(const Model& model, Workspace& workspace, int i, const Cons
   const double length = link.parameters.length;
   state.tip_deflection_rate = tip_shape.dot(d_rate);
   state.tip_slope_rate = tip_slope.dot(d_rate);
+  // The tip's velocity in this frame: [v_x - omega u - d^T H_L d-dot, v_y + omega (L + u_a(L)) +
+  // u-dot] (the foreshortening terms zero without geometric stiffening).
+  const double shortening_rate = m > 0 ? -state.tip_shortening_gradient.head(m).dot(d_rate) : 0.0;
   state.tip_velocity =
-      Vector2d(vx - omega * state.tip_deflection, vy + omega * length + state.tip_deflection_rate);
+      Vector2d(vx - omega * state.tip_deflection + shortening_rate,
+               vy + omega * (length + state.tip_shortening) + state.tip_deflection_rate);
 
   // gamma_i of eq. 2: int rho B^T c dx with the velocity part of the acceleration of a point,
   // c(x) = [-omega v_y - omega^2 x - 2 omega u-dot, omega v_x - omega^2 u] (centripetal and
@@ -181,21 +284,74 @@ void updateLinkRates(const Model& model, Workspace& workspace, int i, const Cons
   bias(2) = omega * vx * link.mass - omega * omega * moment;
   bias.template segment<M>(3, m) =
       (omega * vx) * shape_integral - (omega * omega) * modal_deflection;
-  if (i == links - 1) {
-    // The payload (eqs. 8–10): a point mass at the tip, r = [L, u(L)] in this frame, with the
-    // same B and c evaluated at x = L: it adds m_p (c_x b_x + c_y b_y), b_x = [-u, 1, 0, 0],
-    // b_y = [L, 0, 1, phi(L)^T]. Its rotary inertia has no velocity-product term in this frame.
-    const double payload = model.payload().mass;
-    if (payload > 0.0) {
-      const double c_x =
-          -omega * vy - omega * omega * length - 2.0 * omega * state.tip_deflection_rate;
-      const double c_y = omega * vx - omega * omega * state.tip_deflection;
-      bias(0) += payload * (-c_x * state.tip_deflection + c_y * length);
-      bias(1) += payload * c_x;
-      bias(2) += payload * c_y;
-      bias.template segment<M>(3, m) += (payload * c_y) * tip_shape;
+  // The tip load (the link's tip mass; the payload on the last link, eqs. 8–10): a point mass at
+  // the tip, r = [L, u(L)] in this frame, with the same B and c evaluated at x = L: it adds
+  // m (c_x b_x + c_y b_y), b_x = [-u, 1, 0, 0], b_y = [L, 0, 1, phi(L)^T]. Its rotary inertia has
+  // no velocity-product term in this frame.
+  const double load = link.tip_load_mass;
+  if (load > 0.0) {
+    const double c_x =
+        -omega * vy - omega * omega * length - 2.0 * omega * state.tip_deflection_rate;
+    const double c_y = omega * vx - omega * omega * state.tip_deflection;
+    bias(0) += load * (-c_x * state.tip_deflection + c_y * length);
+    bias(1) += load * c_x;
+    bias(2) += load * c_y;
+    bias.template segment<M>(3, m) += (load * c_y) * tip_shape;
+  }
+  if (model.geometricStiffening() && m > 0) {
+    // The foreshortening's share of gamma_i = int rho B^T c dx, where the velocity part of a
+    // point's acceleration gains c_x += -omega^2 u_a - d-dot^T H d-dot and
+    // c_y += -2 omega d^T H d-dot (docs/model.md): exactly, through the model's P and Q and the
+    // contractions foreshortenedLinkMass left (W, S, U), and two more with d-dot.
+    const typename S::ModeMatrixMap moment(link.foreshortening_moment.data(), m, m);
+    const typename S::ModeMatrixMap shortening(link.foreshortening_mass.data(), m, m);
+    const typename S::ModeVector moment_d = moment * d;
+    const typename S::ModeVector shortening_d = shortening * d;
+    const typename S::ModeVector shortening_rate = shortening * d_rate;
+    const double* p = link.foreshortening_coupling.data();
+    const double* qt = link.foreshortening_square.data();
+    const BodyMatrix& w = state.shortening_square_d;
+    const BodyMatrix& coupling = state.coupling_d;
+    const BodyMatrix& coupling_first = state.coupling_first_d;
+    double rate_s_rate = 0.0;  // I1 = int rho u (d-dot^T H d-dot)
+    double d_w_rate = 0.0;     // d^T W d-dot = -2 int rho u_a (d^T H d-dot)
+    for (int a = 0; a < m; ++a) {
+      for (int b = 0; b < m; ++b) {
+        rate_s_rate += d_rate(a) * coupling(a, b) * d_rate(b);
+        d_w_rate += d(a) * w(a, b) * d_rate(b);
+      }
     }
-  } else {
+    const double d_h_d = d.dot(shortening_d);
+    bias(0) += rate_s_rate - 2.0 * omega * d_rate.dot(moment_d) - 0.5 * omega * vx * d_h_d +
+               omega * d_w_rate;
+    bias(1) += -d_rate.dot(shortening_rate) + 0.5 * omega * omega * d_h_d;
+    bias(2) += -2.0 * omega * d_rate.dot(shortening_d);
+    for (int k = 0; k < m; ++k) {
+      // W1 = R d with R_kb = sum Q_kb,ce d-dot_c d-dot_e; V3 = S' d with S'_kb = sum P_a,kb
+      // d-dot_a; V1 = U d-dot; W2 = -1/2 W d.
+      double w1 = 0.0;
+      double v3 = 0.0;
+      double v1 = 0.0;
+      double w2 = 0.0;
+      for (int b = 0; b < m; ++b) {
+        double r = 0.0;
+        double s_rate = 0.0;
+        for (int c = 0; c < m; ++c) {
+          s_rate += p[(c * m + k) * m + b] * d_rate(c);
+          for (int e = 0; e < m; ++e) {
+            r += qt[((k * m + b) * m + c) * m + e] * d_rate(c) * d_rate(e);
+          }
+        }
+        w1 += r * d(b);
+        v3 += s_rate * d(b);
+        v1 += coupling_first(k, b) * d_rate(b);
+        w2 += -0.5 * w(k, b) * d(b);
+      }
+      bias(3 + k) += omega * vy * shortening_d(k) + omega * omega * (moment_d(k) + w2) +
+                     2.0 * omega * (v3 - v1) + w1;
+    }
+  }
+  if (i + 1 < links) {
     const typename S::TransferMap transfer(state.transfer.data(), 3, 3 + m);
     state.outboard_twist.noalias() = transfer * t;
   }
@@ -245,7 +401,9 @@ void updateKinematics(const Model& model, Workspace& workspace, const ConstVecto
       // A_{i,i-1}, kept by the parent: omega_i = omega_{i-1} + phi'(L)^T ddot_{i-1} (+ theta_i
       // rate); v_i = R(-psi_i) [v_{i-1} + omega_{i-1} k x r_tip + phi(L)^T ddot_{i-1} e_y], the
       // tip velocity in the parent's frame being [v_x - omega u, v_y + omega L + phi^T ddot].
-      const double length = parent_link.parameters.length;
+      // With geometric stiffening the tip is at [L + u_a(L), u] and moves by -(H_L d)^T d-dot
+      // along the parent's x axis as well.
+      const double length = parent_link.parameters.length + parent.tip_shortening;
       const double u = parent.tip_deflection;
       TransferMatrix& a = parent.transfer;
       a(0, 0) = 1.0;
@@ -258,16 +416,31 @@ void updateKinematics(const Model& model, Workspace& workspace, const ConstVecto
       a(2, 1) = -s;
       a(2, 2) = c;
       for (int j = 0; j < parent_link.modes; ++j) {
+        const double along = -parent.tip_shortening_gradient(j);
         a(0, 3 + j) = parent_link.tip_slope(j);
-        a(1, 3 + j) = s * parent_link.tip_shape(j);
-        a(2, 3 + j) = c * parent_link.tip_shape(j);
+        a(1, 3 + j) = c * along + s * parent_link.tip_shape(j);
+        a(2, 3 + j) = -s * along + c * parent_link.tip_shape(j);
       }
     }
     state.tip_deflection = link.tip_shape.dot(d);
     state.tip_slope = link.tip_slope.dot(d);
+    if (model.geometricStiffening() && m > 0) {
+      // u_a(L) = -1/2 d^T H_L d, and its gradient H_L d (plain loops: no temporary).
+      double shortening = 0.0;
+      for (int r = 0; r < m; ++r) {
+        double row = 0.0;
+        for (int k = 0; k < m; ++k) {
+          row += link.foreshortening_tip(r, k) * d(k);
+        }
+        state.tip_shortening_gradient(r) = row;
+        shortening += row * d(r);
+      }
+      state.tip_shortening = -0.5 * shortening;
+    }
     state.tip_position =
-        state.origin + rotate(state.cos_absolute, state.sin_absolute,
-                              Vector2d(link.parameters.length, state.tip_deflection));
+        state.origin +
+        rotate(state.cos_absolute, state.sin_absolute,
+               Vector2d(link.parameters.length + state.tip_shortening, state.tip_deflection));
   }
 }
 
@@ -450,7 +623,8 @@ void massMatrix(const Model& model, Workspace& workspace, const ConstVectorRef& 
     }
     // The force F = I^c_i P_i that the link's coordinates need, carried to each ancestor j - 1 by
     // A_{j,j-1}^T and projected on its coordinates. Only F's rigid rows travel; A's structure,
-    // [[1, 0, 0, phi'^T], [a10, c, s, s phi^T], [a20, -s, c, c phi^T]], is used as it is.
+    // [[1, 0, 0, phi'^T], [a10, c, s, s phi^T + c a^T], [a20, -s, c, c phi^T - s a^T]] with
+    // a = -H_L d (zero without geometric stiffening), is used as it is.
     RigidForce force(3, nj);
     for (int c = 0; c < nj; ++c) {
       force.col(c) = composite.col(c == 0 ? 0 : 2 + c).head<3>();
@@ -469,7 +643,8 @@ void massMatrix(const Model& model, Workspace& workspace, const ConstVectorRef& 
         mass_matrix(po, o + col) = moment;
         mass_matrix(o + col, po) = moment;
         for (int k = 0; k < parent_link.modes; ++k) {
-          const double value = parent_link.tip_slope(k) * f0 + parent_link.tip_shape(k) * across;
+          const double value = parent_link.tip_slope(k) * f0 + parent_link.tip_shape(k) * across -
+                               parent.tip_shortening_gradient(k) * along;
           mass_matrix(po + 1 + k, o + col) = value;
           mass_matrix(o + col, po + 1 + k) = value;
         }
@@ -652,11 +827,17 @@ double gravityEnergy(const Model& model, Workspace& workspace, const ConstVector
     const LinkModel& link = model.link(i);
     const LinkState& state = workspace.links[index(i)];
     const auto d = q.segment(link.coordinate_offset + 1, link.modes);
-    // int rho y dx with y(x) = y_O + sin(alpha) x + cos(alpha) u(x).
+    // int rho y dx with y(x) = y_O + sin(alpha) (x + u_a(x)) + cos(alpha) u(x), and the tip load
+    // at the tip; int rho u_a dx = -1/2 d^T (H_t - m_tip H_L) d with geometric stiffening.
     energy += g * (link.mass * state.origin.y() + state.sin_absolute * link.first_moment +
                    state.cos_absolute * link.shape_integral.dot(d));
+    if (model.geometricStiffening() && link.modes > 0) {
+      energy -= 0.5 * g * state.sin_absolute *
+                (quadraticForm(link.foreshortening_mass, d) -
+                 link.tip_load_mass * quadraticForm(link.foreshortening_tip, d));
+    }
+    energy += g * link.tip_load_mass * state.tip_position.y();
   }
-  energy += g * model.payload().mass * workspace.links.back().tip_position.y();
   return energy;
 }
 
@@ -678,10 +859,13 @@ void tipJacobian(const Model& model, Workspace& workspace, const ConstVectorRef&
     // d_ij moves link i's tip across the link by phi_j(L) and turns the outboard links about that
     // tip by phi_j'(L).
     const Vector2d normal(-state.sin_absolute, state.cos_absolute);
+    const Vector2d tangent(state.cos_absolute, state.sin_absolute);
     const Vector2d outboard = tip - state.tip_position;
     for (int j = 0; j < link.modes; ++j) {
+      // With geometric stiffening the tip also moves back along the link by (H_L d)_j.
       workspace.tip_jacobian.col(o + 1 + j) =
-          link.tip_shape(j) * normal + link.tip_slope(j) * Vector2d(-outboard.y(), outboard.x());
+          link.tip_shape(j) * normal - state.tip_shortening_gradient(j) * tangent +
+          link.tip_slope(j) * Vector2d(-outboard.y(), outboard.x());
     }
   }
 }

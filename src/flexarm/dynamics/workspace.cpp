@@ -36,27 +36,34 @@ Workspace::Workspace(const Model& model) {
         mass(3 + j, 3 + k) = link.modal_mass(j, k);
       }
     }
-    if (i == count - 1) {
-      // The payload (eq. 10a): a point mass at r = [L, u(L)] adds m_p (b_x b_x^T + b_y b_y^T)
-      // with b_x = [-u(L), 1, 0, 0], b_y = [L, 0, 1, phi(L)^T]; its rotary inertia adds
-      // J_p b b^T with b = [1, 0, 0, phi'(L)^T]. Only the u(L) terms vary.
-      const PayloadParameters& payload = model.payload();
+    {
+      // The tip load (the link's tip mass, and the payload on the last link; eq. 10a): a point
+      // mass at r = [L, u(L)] adds m (b_x b_x^T + b_y b_y^T) with b_x = [-u(L), 1, 0, 0],
+      // b_y = [L, 0, 1, phi(L)^T]; its rotary inertia adds J b b^T with b = [1, 0, 0, phi'(L)^T].
+      // Only the u(L) terms vary.
+      const double load = link.tip_load_mass;
+      const double load_inertia = link.tip_load_inertia;
       const double length = link.parameters.length;
-      state.constant_angular_inertia += payload.mass * length * length + payload.inertia;
-      mass(1, 1) += payload.mass;
-      mass(0, 2) += payload.mass * length;
-      mass(2, 2) += payload.mass;
+      state.constant_angular_inertia += load * length * length + load_inertia;
+      mass(1, 1) += load;
+      mass(0, 2) += load * length;
+      mass(2, 2) += load;
       for (int j = 0; j < m; ++j) {
-        mass(0, 3 + j) +=
-            payload.mass * length * link.tip_shape(j) + payload.inertia * link.tip_slope(j);
-        mass(2, 3 + j) += payload.mass * link.tip_shape(j);
+        mass(0, 3 + j) += load * length * link.tip_shape(j) + load_inertia * link.tip_slope(j);
+        mass(2, 3 + j) += load * link.tip_shape(j);
         for (int k = 0; k < m; ++k) {
-          mass(3 + j, 3 + k) += payload.mass * link.tip_shape(j) * link.tip_shape(k) +
-                                payload.inertia * link.tip_slope(j) * link.tip_slope(k);
+          mass(3 + j, 3 + k) += load * link.tip_shape(j) * link.tip_shape(k) +
+                                load_inertia * link.tip_slope(j) * link.tip_slope(k);
         }
       }
     }
+    state.constant_first_moment = mass(0, 2);
+    state.tip_shortening_gradient = BodyVector::Zero(m);
     mass.triangularView<Eigen::StrictlyLower>() = mass.transpose();
+    state.constant_mass = mass;
+    state.shortening_square_d = BodyMatrix::Zero(m, m);
+    state.coupling_d = BodyMatrix::Zero(m, m);
+    state.coupling_first_d = BodyMatrix::Zero(m, m);
   }
   mass_matrix = Eigen::MatrixXd::Zero(n, n);
   generalized_forces = Eigen::VectorXd::Zero(n);

@@ -38,6 +38,10 @@ struct LinkState {
   double tip_deflection = 0.0;                             // u_i(L_i)
   double tip_slope = 0.0;                                  // gamma_i = u_i'(L_i)
   double deflection_integral = 0.0;                        // int rho u dx = c^T d
+  /// Geometric stiffening: the tip's axial shortening u_a(L) = -1/2 d^T H_L d and its gradient
+  /// H_L d (zero when off).
+  double tip_shortening = 0.0;
+  BodyVector tip_shortening_gradient;
   /// A_{i+1,i} of paper eq. 4 (its rigid rows; the elastic rows are zero): this link's extended
   /// twist mapped to its child's [omega, v_x, v_y], before adding theta_{i+1}'s rate. Zero on the
   /// last link.
@@ -50,9 +54,16 @@ struct LinkState {
   Eigen::Vector2d tip_velocity = Eigen::Vector2d::Zero();       // in this link's frame
   Eigen::Vector3d bias_acceleration = Eigen::Vector3d::Zero();  // velocity part of t-dot (rigid)
   Eigen::Vector3d outboard_twist = Eigen::Vector3d::Zero();     // A_{i+1,i} t_i
-  BodyMatrix mass;  // M_i of eq. 1, with hub (and, on the last link, payload) inertia
+  BodyMatrix mass;                        // M_i of eq. 1, with the hub inertia and the tip load
   double constant_angular_inertia = 0.0;  // the part of M_i(0, 0) that does not depend on d
-  BodyVector inertial_bias;  // gamma_i of eq. 2, plus the payload's share on the last link
+  double constant_first_moment = 0.0;     // M_i(0, 2) of the undeformed link (with its tip load)
+  /// Geometric stiffening: the constant part of M_i, and the contractions of the model's P and Q
+  /// with d that the velocity products reuse (m x m each; docs/model.md): W_kc = sum Q_kb,ce d_b
+  /// d_e, S_kb = sum P_a,kb d_a, U_kb = sum P_k,ab d_a.
+  BodyMatrix constant_mass;
+  BodyMatrix shortening_square_d, coupling_d, coupling_first_d;
+  double foreshortened_angular = 0.0;  // -d^T G_t d + 1/4 d^T W d
+  BodyVector inertial_bias;            // gamma_i of eq. 2, with the tip load's share
 
   // Acceleration and force level.
   BodyVector acceleration;                                  // d/dt of the twist's components

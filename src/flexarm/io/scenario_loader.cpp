@@ -37,7 +37,7 @@ std::string indexed(const std::string& key, std::size_t i) {
 LinkParameters readLink(const YamlReader& reader, const YAML::Node& node, const std::string& key) {
   reader.allowOnly(node, key,
                    {"length", "mass_per_length", "flexural_rigidity", "density", "youngs_modulus",
-                    "section", "modes", "hub_inertia", "modal_damping"});
+                    "section", "modes", "hub_inertia", "modal_damping", "tip_mass", "mode_shapes"});
   LinkParameters link;
   link.length = reader.positive(node["length"], key + ".length");
   link.modes = reader.integer(node["modes"], key + ".modes", 0, kMaxModesPerLink);
@@ -76,6 +76,26 @@ LinkParameters readLink(const YamlReader& reader, const YAML::Node& node, const 
       reader.fail(key + ".modal_damping", "a damping ratio in [0, 1)", node["modal_damping"]);
     }
   }
+  if (const YAML::Node tip = node["tip_mass"]) {
+    reader.requireMap(tip, key + ".tip_mass");
+    reader.allowOnly(tip, key + ".tip_mass", {"mass", "inertia"});
+    if (tip["mass"]) {
+      link.tip_mass = reader.nonNegative(tip["mass"], key + ".tip_mass.mass");
+    }
+    if (tip["inertia"]) {
+      link.tip_inertia = reader.nonNegative(tip["inertia"], key + ".tip_mass.inertia");
+    }
+  }
+  if (node["mode_shapes"]) {
+    const std::string shapes = reader.text(node["mode_shapes"], key + ".mode_shapes");
+    if (shapes == "clamped_free") {
+      link.mode_shapes = ModeShapes::kClampedFree;
+    } else if (shapes == "clamped_mass") {
+      link.mode_shapes = ModeShapes::kClampedMass;
+    } else {
+      reader.fail(key + ".mode_shapes", "clamped_free or clamped_mass", node["mode_shapes"]);
+    }
+  }
   return link;
 }
 
@@ -83,10 +103,17 @@ ArmParameters readArm(const YamlReader& reader, const YAML::Node& node) {
   if (!node) {
     reader.fail("arm", "a map with the arm's links", node);
   }
-  reader.allowOnly(node, "arm", {"gravity", "links", "payload"});
+  reader.allowOnly(node, "arm", {"gravity", "links", "payload", "geometric_stiffening"});
   ArmParameters arm;
   if (node["gravity"]) {
     arm.gravity = reader.nonNegative(node["gravity"], "arm.gravity");
+  }
+  if (const YAML::Node stiffening = node["geometric_stiffening"]) {
+    bool on = false;
+    if (!stiffening.IsScalar() || !YAML::convert<bool>::decode(stiffening, on)) {
+      reader.fail("arm.geometric_stiffening", "true or false", stiffening);
+    }
+    arm.geometric_stiffening = on;
   }
   const YAML::Node links = node["links"];
   if (!links.IsDefined() || !links.IsSequence() || links.size() == 0) {
@@ -748,6 +775,15 @@ Scenario parseScenario(const std::string& text, const std::string& source,
             trajectoryReference(scenario));
         scenario.initial.theta = scenario.checked_reference->initialConfiguration();
       }
+    }
+    // Clamped-mass modes lump the distal load at the run's initial configuration.
+    if (std::any_of(scenario.arm.links.begin(), scenario.arm.links.end(),
+                    [](const LinkParameters& link) {
+                      return link.mode_shapes == ModeShapes::kClampedMass;
+                    })) {
+      scenario.arm.load_configuration.assign(
+          scenario.initial.theta.data(),
+          scenario.initial.theta.data() + scenario.initial.theta.size());
     }
     try {
       checkShaper(reader, root["shaper"], scenario);

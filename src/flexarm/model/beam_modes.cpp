@@ -21,6 +21,59 @@ double scaledFrequencyEquationSlope(double lambda) {
 
 }  // namespace
 
+namespace {
+
+// The clamped-mass frequency equation divided by cosh(l) (of order one at every root, like the
+// clamped-free one), with t = tanh l and the ratios mu and j.
+double scaledClampedMassEquation(double l, double mu, double j) {
+  const double c = std::cos(l);
+  const double s = std::sin(l);
+  const double inverse = 1.0 / std::cosh(l);
+  const double t = std::tanh(l);
+  return inverse + c + mu * l * (c * t - s) - j * l * l * l * (c * t + s) +
+         mu * j * l * l * l * l * (inverse - c);
+}
+
+}  // namespace
+
+std::vector<double> clampedMassEigenvalues(int count, double mass_ratio, double inertia_ratio) {
+  if (count < 0 || !(mass_ratio >= 0.0) || !(inertia_ratio >= 0.0)) {
+    throw std::invalid_argument("clampedMassEigenvalues: expected count, mu, j >= 0");
+  }
+  std::vector<double> roots;
+  roots.reserve(static_cast<std::size_t>(count));
+  // Scan for sign changes in steps much finer than the roots' spacing (about pi, and never less
+  // than the smallest root's distance from 0 for these loads), then bisect each to round-off.
+  constexpr double kStep = 1e-3;
+  double lower = 1e-9;
+  double g_lower = scaledClampedMassEquation(lower, mass_ratio, inertia_ratio);
+  while (static_cast<int>(roots.size()) < count) {
+    const double upper = lower + kStep;
+    const double g_upper = scaledClampedMassEquation(upper, mass_ratio, inertia_ratio);
+    if (g_lower == 0.0) {
+      roots.push_back(lower);
+    } else if ((g_lower > 0.0) != (g_upper > 0.0)) {
+      double a = lower;
+      double b = upper;
+      double g_a = g_lower;
+      for (int iteration = 0; iteration < 200 && b - a > 4e-16 * b; ++iteration) {
+        const double middle = 0.5 * (a + b);
+        const double g_middle = scaledClampedMassEquation(middle, mass_ratio, inertia_ratio);
+        if ((g_middle > 0.0) == (g_a > 0.0)) {
+          a = middle;
+          g_a = g_middle;
+        } else {
+          b = middle;
+        }
+      }
+      roots.push_back(0.5 * (a + b));
+    }
+    lower = upper;
+    g_lower = g_upper;
+  }
+  return roots;
+}
+
 std::vector<double> clampedFreeEigenvalues(int count) {
   if (count < 0) {
     throw std::invalid_argument("clampedFreeEigenvalues: count must be non-negative");
@@ -59,7 +112,13 @@ std::vector<double> clampedFreeEigenvalues(int count) {
   return roots;
 }
 
-ClampedFreeMode::ClampedFreeMode(double length, double lambda) : beta_(lambda / length) {
+CantileverMode::CantileverMode(double beta, double sigma, double half_one_minus_sigma)
+    : beta_(beta),
+      sigma_(sigma),
+      half_one_minus_sigma_(half_one_minus_sigma),
+      half_one_plus_sigma_(0.5 * (1.0 + sigma)) {}
+
+CantileverMode::CantileverMode(double length, double lambda) : beta_(lambda / length) {
   const double sinh_l = std::sinh(lambda);
   const double sin_l = std::sin(lambda);
   const double denominator = sinh_l + sin_l;
@@ -70,7 +129,41 @@ ClampedFreeMode::ClampedFreeMode(double length, double lambda) : beta_(lambda / 
   half_one_plus_sigma_ = 0.5 * (1.0 + sigma_);
 }
 
-ModeShapeValue ClampedFreeMode::evaluate(double x) const {
+CantileverMode CantileverMode::withTipLoad(double length, double lambda, double mass_ratio,
+                                           double inertia_ratio) {
+  // sigma from either tip condition, every term divided by C = cosh l so that nothing overflows
+  // (t = tanh l; the small difference S - C = -exp(-l) is kept exactly):
+  //   moment: sigma = [(C + c) - j l^3 (S + s)] / [(S + s) - j l^3 (C - c)],
+  //   force:  sigma = [(S - s) + mu l (C - c)] / [(C + c) + mu l (S - s)];
+  // the one with the larger denominator is the better conditioned. 1 - sigma is formed from
+  // the same terms with S - C = -exp(-l) exactly.
+  const double c = std::cos(lambda);
+  const double s = std::sin(lambda);
+  const double ch = std::cosh(lambda);
+  const double t = std::tanh(lambda);
+  const double decay = std::exp(-lambda) / ch;  // (C - S) / C
+  const double jl3 = inertia_ratio * lambda * lambda * lambda;
+  const double mul = mass_ratio * lambda;
+  // Everything below is divided by C = cosh l.
+  const double moment_denominator = (t + s / ch) - jl3 * (1.0 - c / ch);
+  const double force_denominator = (1.0 + c / ch) + mul * (t - s / ch);
+  double sigma = 0.0;
+  double one_minus_sigma = 0.0;
+  if (std::abs(moment_denominator) >= std::abs(force_denominator)) {
+    const double numerator = (1.0 + c / ch) - jl3 * (t + s / ch);
+    sigma = numerator / moment_denominator;
+    // denominator - numerator = (S - C) + s - c + j l^3 ((S - C) + s + c), over C.
+    one_minus_sigma = (-decay + (s - c) / ch + jl3 * (-decay + (s + c) / ch)) / moment_denominator;
+  } else {
+    const double numerator = (t - s / ch) + mul * (1.0 - c / ch);
+    sigma = numerator / force_denominator;
+    // denominator - numerator = (C - S) + c + s + mu l ((S - C) + c - s), over C.
+    one_minus_sigma = (decay + (c + s) / ch + mul * (-decay + (c - s) / ch)) / force_denominator;
+  }
+  return {lambda / length, sigma, 0.5 * one_minus_sigma};
+}
+
+ModeShapeValue CantileverMode::evaluate(double x) const {
   const double z = beta_ * x;
   // cosh z - sigma sinh z = (1-sigma)/2 e^z + (1+sigma)/2 e^-z, and likewise for the derivatives.
   const double grow = half_one_minus_sigma_ * std::exp(z);

@@ -57,6 +57,8 @@ void validate(const ArmParameters& parameters) {
       throw InputError(out.str());
     }
     requireNonNegative(linkKey(i, "hub_inertia"), link.hub_inertia, "inertia in kg m^2");
+    requireNonNegative(linkKey(i, "tip_mass.mass"), link.tip_mass, "mass in kg");
+    requireNonNegative(linkKey(i, "tip_mass.inertia"), link.tip_inertia, "inertia in kg m^2");
     if (!std::isfinite(link.modal_damping) || link.modal_damping < 0.0 ||
         link.modal_damping >= 1.0) {
       reject(linkKey(i, "modal_damping"), "a damping ratio in [0, 1)", link.modal_damping);
@@ -64,13 +66,45 @@ void validate(const ArmParameters& parameters) {
   }
   requireNonNegative("arm.payload.mass", parameters.payload.mass, "mass in kg");
   requireNonNegative("arm.payload.inertia", parameters.payload.inertia, "inertia in kg m^2");
+  if (!parameters.load_configuration.empty() &&
+      parameters.load_configuration.size() != parameters.links.size()) {
+    throw InputError("arm: the clamped-mass modes' configuration needs one hub angle per link");
+  }
   if (!std::isfinite(parameters.gravity) || parameters.gravity < 0.0) {
     reject("arm.gravity", "a non-negative acceleration in m/s^2 (it acts along -y)",
            parameters.gravity);
   }
 }
 
-LinkModel buildLink(const LinkParameters& parameters, int offset) {
+// The load beyond link i's tip, lumped rigidly there (the links undeformed, at the hub angles
+// of `configuration`): its mass and its rotary inertia about the tip. Everything outboard counts:
+// the link's own tip mass, the next rotors, the distal links with their tip masses, the payload.
+void distalLoad(const ArmParameters& arm, std::size_t i, double& mass, double& inertia) {
+  const LinkParameters& own = arm.links[i];
+  mass = own.tip_mass;
+  inertia = own.tip_inertia;
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();  // from link i's tip, in its tip frame
+  double angle = 0.0;
+  for (std::size_t k = i + 1; k < arm.links.size(); ++k) {
+    const LinkParameters& link = arm.links[k];
+    angle += arm.load_configuration.empty() ? 0.0 : arm.load_configuration[k];
+    const Eigen::Vector2d along(std::cos(angle), std::sin(angle));
+    const double rho = link.mass_per_length;
+    const double length = link.length;
+    // int rho |p + x e|^2 dx = rho L |p|^2 + rho L^2 p.e + rho L^3 / 3.
+    inertia += link.hub_inertia + rho * length * point.squaredNorm() +
+               rho * length * length * point.dot(along) + rho * length * length * length / 3.0;
+    mass += rho * length;
+    point += length * along;
+    mass += link.tip_mass;
+    inertia += link.tip_inertia + link.tip_mass * point.squaredNorm();
+  }
+  mass += arm.payload.mass;
+  inertia += arm.payload.inertia + arm.payload.mass * point.squaredNorm();
+}
+
+LinkModel buildLink(const ArmParameters& arm, std::size_t index, int offset) {
+  const LinkParameters& parameters = arm.links[index];
   LinkModel link;
   link.parameters = parameters;
   link.modes = parameters.modes;
@@ -80,13 +114,29 @@ LinkModel buildLink(const LinkParameters& parameters, int offset) {
   link.mass = rho * length;
   link.first_moment = rho * length * length / 2.0;
   link.second_moment = rho * length * length * length / 3.0;
+  const bool last = index + 1 == arm.links.size();
+  link.tip_load_mass = parameters.tip_mass + (last ? arm.payload.mass : 0.0);
+  link.tip_load_inertia = parameters.tip_inertia + (last ? arm.payload.inertia : 0.0);
 
   const int m = parameters.modes;
-  const std::vector<double> lambdas = clampedFreeEigenvalues(m);
+  std::vector<double> lambdas;
+  double mass_ratio = 0.0;
+  double inertia_ratio = 0.0;
+  if (parameters.mode_shapes == ModeShapes::kClampedMass) {
+    distalLoad(arm, index, link.mode_load_mass, link.mode_load_inertia);
+    mass_ratio = link.mode_load_mass / (rho * length);
+    inertia_ratio = link.mode_load_inertia / (rho * length * length * length);
+    lambdas = clampedMassEigenvalues(m, mass_ratio, inertia_ratio);
+  } else {
+    lambdas = clampedFreeEigenvalues(m);
+  }
   link.lambdas = Eigen::Map<const Eigen::VectorXd>(lambdas.data(), m);
   link.shapes.reserve(static_cast<std::size_t>(m));
   for (double lambda : lambdas) {
-    link.shapes.emplace_back(length, lambda);
+    link.shapes.push_back(
+        parameters.mode_shapes == ModeShapes::kClampedMass
+            ? CantileverMode::withTipLoad(length, lambda, mass_ratio, inertia_ratio)
+            : CantileverMode(length, lambda));
   }
   link.natural_frequencies.resize(m);
   for (int j = 0; j < m; ++j) {
@@ -103,7 +153,11 @@ LinkModel buildLink(const LinkParameters& parameters, int offset) {
   link.shape_moment = Eigen::VectorXd::Zero(m);
   link.modal_mass = Eigen::MatrixXd::Zero(m, m);
   link.modal_stiffness = Eigen::MatrixXd::Zero(m, m);
+  link.foreshortening_tip = Eigen::MatrixXd::Zero(m, m);
+  link.foreshortening_mass = Eigen::MatrixXd::Zero(m, m);
+  link.foreshortening_moment = Eigen::MatrixXd::Zero(m, m);
   Eigen::VectorXd phi(m);
+  Eigen::VectorXd slope(m);
   Eigen::VectorXd curvature(m);
   for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
     const double x = rule.nodes[k];
@@ -111,16 +165,73 @@ LinkModel buildLink(const LinkParameters& parameters, int offset) {
     for (int j = 0; j < m; ++j) {
       const ModeShapeValue value = link.shapes[static_cast<std::size_t>(j)].evaluate(x);
       phi(j) = value.value;
+      slope(j) = value.slope;
       curvature(j) = value.curvature;
     }
     link.shape_integral += w * rho * phi;
     link.shape_moment += w * rho * x * phi;
     link.modal_mass += w * rho * phi * phi.transpose();
     link.modal_stiffness += w * parameters.flexural_rigidity * curvature * curvature.transpose();
+    if (arm.geometric_stiffening) {
+      // With H(x) = int_0^x phi' phi'^T: H(L), int_0^L rho H dx = int rho (L - x) phi' phi'^T dx
+      // and int_0^L rho x H dx = int rho (L^2 - x^2) / 2 phi' phi'^T dx (the order of
+      // integration exchanged).
+      const Eigen::MatrixXd outer = slope * slope.transpose();
+      link.foreshortening_tip += w * outer;
+      link.foreshortening_mass += w * rho * (length - x) * outer;
+      link.foreshortening_moment += w * rho * 0.5 * (length * length - x * x) * outer;
+    }
+  }
+  // The tip load rides at the foreshortened tip: m_tip H(L) and m_tip L H(L).
+  link.foreshortening_mass += link.tip_load_mass * link.foreshortening_tip;
+  link.foreshortening_moment += link.tip_load_mass * length * link.foreshortening_tip;
+  if (arm.geometric_stiffening && m > 0) {
+    // P and Q need H(x) itself at each node: int_0^x phi' phi'^T by its own composite rule.
+    const auto m2 = static_cast<Eigen::Index>(m) * m;
+    link.foreshortening_coupling = Eigen::VectorXd::Zero(m2 * m);
+    link.foreshortening_square = Eigen::VectorXd::Zero(m2 * m2);
+    const auto accumulate = [&](double weight, const Eigen::VectorXd& shape,
+                                const Eigen::MatrixXd& h) {
+      for (int a = 0; a < m; ++a) {
+        for (int b = 0; b < m; ++b) {
+          for (int c = 0; c < m; ++c) {
+            link.foreshortening_coupling((a * m + b) * m + c) += weight * shape(a) * h(b, c);
+            for (int e = 0; e < m; ++e) {
+              link.foreshortening_square(((a * m + b) * m + c) * m + e) +=
+                  weight * h(a, b) * h(c, e);
+            }
+          }
+        }
+      }
+    };
+    for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+      const double x = rule.nodes[k];
+      const QuadratureRule inner = compositeRule(gaussLegendre(20), 0.0, x, std::max(4, 2 * m));
+      Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m, m);
+      for (std::size_t r = 0; r < inner.nodes.size(); ++r) {
+        for (int j = 0; j < m; ++j) {
+          slope(j) = link.shapes[static_cast<std::size_t>(j)].evaluate(inner.nodes[r]).slope;
+        }
+        h += inner.weights[r] * slope * slope.transpose();
+      }
+      for (int j = 0; j < m; ++j) {
+        phi(j) = link.shapes[static_cast<std::size_t>(j)].evaluate(x).value;
+      }
+      accumulate(rule.weights[k] * rho, phi, h);
+    }
+    Eigen::VectorXd tip_phi(m);
+    for (int j = 0; j < m; ++j) {
+      tip_phi(j) = link.shapes[static_cast<std::size_t>(j)].evaluate(length).value;
+    }
+    accumulate(link.tip_load_mass, tip_phi, link.foreshortening_tip);
   }
   // Symmetrise exactly: the sums are symmetric up to the order of the floating-point operations.
   link.modal_mass = 0.5 * (link.modal_mass + link.modal_mass.transpose()).eval();
   link.modal_stiffness = 0.5 * (link.modal_stiffness + link.modal_stiffness.transpose()).eval();
+  for (Eigen::MatrixXd* integral :
+       {&link.foreshortening_tip, &link.foreshortening_mass, &link.foreshortening_moment}) {
+    *integral = 0.5 * (*integral + integral->transpose()).eval();
+  }
 
   // Modal damping: each mode of the clamped link gets the ratio zeta, D_jj = 2 zeta omega_j M_jj.
   link.modal_damping = Eigen::MatrixXd::Zero(m, m);
@@ -146,10 +257,10 @@ Model Model::build(const ArmParameters& parameters) {
   Model model;
   model.parameters_ = parameters;
   int offset = 0;
-  for (const LinkParameters& link : parameters.links) {
-    model.links_.push_back(buildLink(link, offset));
+  for (std::size_t i = 0; i < parameters.links.size(); ++i) {
+    model.links_.push_back(buildLink(parameters, i, offset));
     model.joint_indices_.push_back(offset);
-    offset += 1 + link.modes;
+    offset += 1 + parameters.links[i].modes;
   }
   model.coordinate_count_ = offset;
   return model;
@@ -169,7 +280,7 @@ std::vector<std::string> Model::coordinateNames() const {
 double Model::totalMass() const {
   double total = parameters_.payload.mass;
   for (const LinkModel& link : links_) {
-    total += link.mass;
+    total += link.mass + link.parameters.tip_mass;
   }
   return total;
 }

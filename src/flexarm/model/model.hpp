@@ -28,6 +28,12 @@ inline constexpr int kMaxLinks = 100;
 /// Size of a link's extended twist [omega, v_x, v_y, ddot_1 .. ddot_m].
 inline constexpr int kMaxBodyDimension = 3 + kMaxModesPerLink;
 
+/// Which assumed modes a link uses.
+enum class ModeShapes {
+  kClampedFree,  // the paper's: a cantilever with a free tip
+  kClampedMass,  // a cantilever carrying the load beyond its tip (its mass and rotary inertia)
+};
+
 /// What a user specifies of one link.
 struct LinkParameters {
   double length = 0.0;             // m
@@ -36,6 +42,11 @@ struct LinkParameters {
   int modes = 0;                   // assumed modes; 0 makes the link rigid
   double hub_inertia = 0.0;        // kg m^2
   double modal_damping = 0.0;      // damping ratio of every mode of the link
+  /// A point mass and rotary inertia fixed to the link's tip (a motor's stator at the next joint),
+  /// the inertia turning with the tip tangent.
+  double tip_mass = 0.0;     // kg
+  double tip_inertia = 0.0;  // kg m^2
+  ModeShapes mode_shapes = ModeShapes::kClampedFree;
 };
 
 struct PayloadParameters {
@@ -47,6 +58,12 @@ struct ArmParameters {
   std::vector<LinkParameters> links;
   PayloadParameters payload;
   double gravity = 0.0;  // m/s^2 along -y
+  /// The axial shortening of the bent links, u_x = -1/2 int_0^x (w')^2, in the kinematics, and
+  /// with it the centrifugal (and axial-load) stiffening (docs/model.md). Off: the paper's model.
+  bool geometric_stiffening = false;
+  /// The hub angles (rad, one per link) at which a clamped-mass link's distal load is lumped;
+  /// empty: the straight arm. The loader gives the run's initial configuration.
+  std::vector<double> load_configuration;
 };
 
 /// The integrals of one link that the equations of motion need, all computed once.
@@ -69,7 +86,29 @@ struct LinkModel {
   Eigen::MatrixXd modal_damping;        // 2 zeta omega_j M_jj on the diagonal
   Eigen::VectorXd tip_shape;            // phi(L)
   Eigen::VectorXd tip_slope;            // phi'(L)
-  std::vector<ClampedFreeMode> shapes;
+  std::vector<CantileverMode> shapes;
+
+  /// The load fixed to the tip that the dynamics carry: the link's tip_mass and tip_inertia,
+  /// plus the payload on the last link.
+  double tip_load_mass = 0.0;     // kg
+  double tip_load_inertia = 0.0;  // kg m^2
+  /// Clamped-mass modes: the rigid load they were designed for (everything outboard, lumped at
+  /// the tip, its inertia about the tip); zero for clamped-free modes.
+  double mode_load_mass = 0.0;
+  double mode_load_inertia = 0.0;
+
+  /// Geometric stiffening (zero when off): with H(x) = int_0^x phi' phi'^T, the foreshortening
+  /// of a point is -1/2 d^T H(x) d; H_L = H(L); the integrals the kinetic energy needs, the tip
+  /// load included: H_t = int rho H dx + m_tip H_L and G_t = int rho x H dx + m_tip L H_L.
+  Eigen::MatrixXd foreshortening_tip;     // H_L
+  Eigen::MatrixXd foreshortening_mass;    // H_t
+  Eigen::MatrixXd foreshortening_moment;  // G_t
+  /// The higher-order integrals of the foreshortened kinetic energy (kept whole, so that the link
+  /// mass matrix stays a Gram matrix, positive definite at any deflection), the tip load included:
+  ///   P_abc = int rho phi_a H_bc dx + m phi_a(L) H_L,bc     at (a m + b) m + c,
+  ///   Q_abce = int rho H_ab H_ce dx + m H_L,ab H_L,ce       at ((a m + b) m + c) m + e.
+  Eigen::VectorXd foreshortening_coupling;  // P
+  Eigen::VectorXd foreshortening_square;    // Q
 };
 
 class Model {
@@ -85,12 +124,13 @@ class Model {
   [[nodiscard]] const std::vector<LinkModel>& links() const { return links_; }
   [[nodiscard]] const PayloadParameters& payload() const { return parameters_.payload; }
   [[nodiscard]] double gravity() const { return parameters_.gravity; }
+  [[nodiscard]] bool geometricStiffening() const { return parameters_.geometric_stiffening; }
   [[nodiscard]] const ArmParameters& parameters() const { return parameters_; }
   /// Index of theta_i in q for each link.
   [[nodiscard]] const std::vector<int>& jointIndices() const { return joint_indices_; }
   /// The names of q's entries, as timeseries.csv's columns: theta_1, d_1_1, d_1_2, theta_2, ...
   [[nodiscard]] std::vector<std::string> coordinateNames() const;
-  /// Total mass of links and payload.
+  /// Total mass of links, tip masses and payload.
   [[nodiscard]] double totalMass() const;
   /// Sum of the link lengths: the reach of the straight arm.
   [[nodiscard]] double reach() const;

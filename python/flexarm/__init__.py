@@ -60,6 +60,7 @@ from ._flexarm import (  # noqa: F401  (re-exported)
     mass_matrix,
     parse_scenario,
     residual_vibration,
+    rotating_modes,
     sensitivity_curve,
     shape_samples,
     shaper_types,
@@ -116,7 +117,7 @@ __all__ = [
     "convolve", "coordinates_from_timeseries", "data_dir", "design_multi_mode", "design_shaper",
     "elastic_forces", "energies", "energy_history", "forward_dynamics", "gravity_forces",
     "insensitivity_band", "inverse_dynamics", "load_scenario", "mass_matrix", "parse_scenario",
-    "read_timeseries", "residual_vibration", "run", "sensitivity_curve", "shape_samples",
+    "read_timeseries", "residual_vibration", "rotating_modes", "run", "sensitivity_curve", "shape_samples",
     "shaper_types", "simulate", "tip_deflections", "tip_jacobian", "tip_position",
     "velocity_products",
 ]

@@ -203,6 +203,8 @@ def tip_deflections(model: Model, q: ArrayLike) -> _Array:
 def closed_loop_modes(model: Model, theta: ArrayLike, kp: Optional[ArrayLike] = None,
                       kd: Optional[ArrayLike] = None) -> _Modes:
     """Modes of the arm linearised at rest at theta, PD gains acting as joint springs (or free)."""
+def rotating_modes(model: Model, theta: ArrayLike, hub_rate: float) -> _Modes:
+    """Modes of the links about a steady rotation of the first hub at hub_rate [rad/s]."""
 def clamped_frequencies(model: Model, theta: ArrayLike) -> _Array:
     """Natural frequencies of the undamped arm with all joints locked at theta, rad/s."""
 

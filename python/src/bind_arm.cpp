@@ -454,6 +454,16 @@ void bindArm(py::module_& m) {
       "stiffness and damping (none: free joints): a dict with frequency_hz and damping_ratio "
       "(arrays, lowest first), real_eigenvalues [1/s] and the equilibrium q.");
   m.def(
+      "rotating_modes",
+      [](ArmModel& a, const Eigen::VectorXd& theta, double hub_rate) {
+        a.checkJoints(theta, "theta");
+        return modesToDict(rotatingModes(a.model(), a.workspace(), theta, hub_rate));
+      },
+      py::arg("model"), py::arg("theta"), py::arg("hub_rate"),
+      "Modes of the links about a steady rotation: the first hub turning at hub_rate [rad/s], "
+      "the other joints held at theta [rad]; the same dict as closed_loop_modes, the equilibrium "
+      "with the steady centrifugal deflections.");
+  m.def(
       "clamped_frequencies",
       [](ArmModel& a, const Eigen::VectorXd& theta) {
         a.checkJoints(theta, "theta");

@@ -194,3 +194,36 @@ def test_wrong_sizes_raise_value_error(arm):
 def test_bad_link_raises_input_error():
     with pytest.raises(flexarm.InputError, match="length"):
         flexarm.Model([flexarm.LinkParameters(0.0, 1.0, 1.0)])
+
+
+def test_rotating_beam_stiffens_with_foreshortening_and_softens_without():
+    # A unit cantilever on a hub turning at gamma (units of sqrt(EI / rho A L^4)): in the plane of
+    # rotation the stiffened frequency is sqrt(w_flap^2 - gamma^2), 3.62 at gamma = 2 (the
+    # flapwise 4.1373); the paper's model keeps only the softening, sqrt(3.5160^2 - gamma^2).
+    link = flexarm.LinkParameters(1.0, 1.0, 1.0, modes=6)
+    stiffened = flexarm.Model([link], geometric_stiffening=True)
+    plain = flexarm.Model([link])
+    assert stiffened.geometric_stiffening and not plain.geometric_stiffening
+    first = 2 * np.pi * flexarm.rotating_modes(stiffened, [0.0], 2.0)["frequency_hz"][0]
+    assert first == pytest.approx(np.sqrt(4.1373**2 - 4.0), rel=1e-3)
+    softened = 2 * np.pi * flexarm.rotating_modes(plain, [0.0], 2.0)["frequency_hz"][0]
+    assert softened == pytest.approx(np.sqrt(3.5160**2 - 4.0), rel=1e-4)
+    with pytest.raises(flexarm.InputError):
+        flexarm.rotating_modes(flexarm.Model([link], gravity=9.81), [0.0], 1.0)
+
+
+def test_clamped_mass_modes_carry_the_tip_load_of_the_motor_at_the_elbow():
+    # De Luca and Siciliano's arm: the 1 kg motor as link 1's tip mass; with each link's modes
+    # those of a cantilever carrying everything outboard, the held arm's lowest frequency is
+    # 0.438 Hz (the exact value of the issue, to 2 %).
+    def link(**extra):
+        return flexarm.LinkParameters(0.5, 0.2, 1.0, modes=2, hub_inertia=0.1,
+                                 mode_shapes="clamped_mass", **extra)
+    model = flexarm.Model([link(tip_mass=1.0), link()], payload_mass=0.1, payload_inertia=0.0005,
+                     load_configuration=[0.0, 0.0])
+    assert model.links[0].tip_mass == 1.0 and model.links[0].mode_shapes == "clamped_mass"
+    assert model.total_mass == pytest.approx(0.2 + 1.0 + 0.1)
+    lowest = flexarm.clamped_frequencies(model, [0.0, 0.0])[0] / (2 * np.pi)
+    assert lowest == pytest.approx(0.438, rel=0.02)
+    with pytest.raises(flexarm.InputError, match="mode_shapes"):
+        flexarm.LinkParameters(0.5, 0.2, 1.0, mode_shapes="pinned")

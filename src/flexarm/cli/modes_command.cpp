@@ -1,7 +1,8 @@
 // `flexarm modes SCENARIO --theta-deg A,B,...` (or --theta in rad): the modes of the arm
 // linearised at rest in that configuration under the scenario's feedback law (PD's gains as joint
 // stiffness and damping; the deflection gains of pd_deflection; the LQR gain), and gravity's
-// stiffness when gravity is on. Prints JSON.
+// stiffness when gravity is on; with --hub-rate W the links' modes about a steady rotation (the
+// first hub turning at W, the other joints held). Prints JSON.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -15,6 +16,21 @@
 #include "flexarm/modal/modal.hpp"
 
 namespace flexarm::cli {
+namespace {
+
+nlohmann::ordered_json modesJson(const ModalAnalysis& analysis, const Eigen::VectorXd& angles) {
+  nlohmann::ordered_json out;
+  out["modes"] = nlohmann::json::array();
+  for (const Mode& mode : analysis.modes) {
+    out["modes"].push_back(
+        {{"frequency_hz", mode.frequency_hz}, {"damping_ratio", mode.damping_ratio}});
+  }
+  out["real_eigenvalues"] = analysis.real_eigenvalues;
+  out["theta"] = std::vector<double>(angles.data(), angles.data() + angles.size());
+  return out;
+}
+
+}  // namespace
 
 void registerModesCommand(CLI::App& app) {
   auto* command = app.add_subcommand(
@@ -29,6 +45,11 @@ void registerModesCommand(CLI::App& app) {
       command->add_option("--theta-deg", *theta_deg, "Hub angles in degrees, comma-separated")
           ->delimiter(',');
   radians->excludes(degrees);
+  auto hub_rate = std::make_shared<double>(0.0);
+  auto* rate_option =
+      command->add_option("--hub-rate", *hub_rate,
+                          "Modes about a steady rotation: the first hub turning at this rate "
+                          "(rad/s), the other joints held; the controller takes no part");
   command->callback([=]() {
     const Scenario loaded = loadScenario(*scenario);
     const Model model = Model::build(loaded.arm);
@@ -46,6 +67,14 @@ void registerModesCommand(CLI::App& app) {
     }
     Workspace workspace(model);
     ModalAnalysis analysis;
+    if (rate_option->count() > 0) {
+      nlohmann::ordered_json out =
+          modesJson(rotatingModes(model, workspace, angles, *hub_rate), angles);
+      out["hub_rate"] = *hub_rate;
+      out["geometric_stiffening"] = model.geometricStiffening();
+      std::cout << out.dump(2) << "\n";
+      return;
+    }
     const bool feedback_law = loaded.control && loaded.control->law != ControlLaw::kPd &&
                               loaded.control->law != ControlLaw::kPrescribed;
     if (feedback_law) {
@@ -63,15 +92,7 @@ void registerModesCommand(CLI::App& app) {
       }
       analysis = closedLoopModes(model, workspace, angles, impedance);
     }
-    nlohmann::ordered_json out;
-    out["modes"] = nlohmann::json::array();
-    for (const Mode& mode : analysis.modes) {
-      out["modes"].push_back(
-          {{"frequency_hz", mode.frequency_hz}, {"damping_ratio", mode.damping_ratio}});
-    }
-    out["real_eigenvalues"] = analysis.real_eigenvalues;
-    out["theta"] = std::vector<double>(angles.data(), angles.data() + angles.size());
-    std::cout << out.dump(2) << "\n";
+    std::cout << modesJson(analysis, angles).dump(2) << "\n";
   });
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "flexarm/common/error.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 
 namespace flexarm {
@@ -176,17 +177,18 @@ ModalAnalysis feedbackModes(const Model& model, Workspace& ws,
 
 namespace {
 
-ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
-                      const MatrixXd& stiffness, const MatrixXd& damping, bool with_vectors) {
-  const int n = model.coordinateCount();
-  massMatrix(model, ws, q);
-  const MatrixXd mass = ws.mass_matrix;
+// The modes of M x'' + C x' + K x = 0 (M symmetric positive definite; K and C need not be
+// symmetric: about a steady rotation C carries gyroscopic terms), about `equilibrium`.
+ModalAnalysis eigenModes(const MatrixXd& mass, const MatrixXd& stiffness, const MatrixXd& damping,
+                         const VectorXd& equilibrium, bool with_vectors) {
+  const Eigen::Index n = mass.rows();
   const Eigen::LLT<MatrixXd> factor(mass);
   MatrixXd state(2 * n, 2 * n);
   state.setZero();
   state.topRightCorner(n, n).setIdentity();
   state.bottomLeftCorner(n, n) = -factor.solve(stiffness);
   state.bottomRightCorner(n, n) = -factor.solve(damping);
+  const VectorXd& q = equilibrium;
   const Eigen::EigenSolver<MatrixXd> solver(state, with_vectors);
   ModalAnalysis analysis;
   analysis.equilibrium = q;
@@ -212,7 +214,114 @@ ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
   return analysis;
 }
 
+ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
+                      const MatrixXd& stiffness, const MatrixXd& damping, bool with_vectors) {
+  massMatrix(model, ws, q);
+  return eigenModes(ws.mass_matrix, stiffness, damping, q, with_vectors);
+}
+
+// The elastic coordinates d_i_j, in the order of q.
+std::vector<int> elasticCoordinates(const Model& model) {
+  std::vector<int> elastic;
+  for (const LinkModel& link : model.links()) {
+    for (int j = 1; j <= link.modes; ++j) {
+      elastic.push_back(link.coordinate_offset + j);
+    }
+  }
+  return elastic;
+}
+
+// The elastic rows of the inverse dynamics with the joints prescribed: the first hub turning at
+// `hub_rate` (theta_1'' = 0), the other joints held (their relative angles constant), deflections
+// d, rates dd and accelerations ddd. Zero on a motion the links can follow.
+VectorXd prescribedElasticResidual(const Model& model, Workspace& ws, const VectorXd& hub_angles,
+                                   double hub_rate, const std::vector<int>& elastic,
+                                   const VectorXd& d, const VectorXd& dd, const VectorXd& ddd) {
+  const int n = model.coordinateCount();
+  VectorXd q = VectorXd::Zero(n), v = VectorXd::Zero(n), a = VectorXd::Zero(n);
+  for (int i = 0; i < model.linkCount(); ++i) {
+    q(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
+  }
+  v(model.jointIndices()[0]) = hub_rate;
+  for (std::size_t k = 0; k < elastic.size(); ++k) {
+    const auto e = static_cast<Eigen::Index>(k);
+    q(elastic[k]) = d(e);
+    v(elastic[k]) = dd(e);
+    a(elastic[k]) = ddd(e);
+  }
+  inverseDynamics(model, ws, q, v, a);
+  VectorXd residual(static_cast<Eigen::Index>(elastic.size()));
+  for (std::size_t k = 0; k < elastic.size(); ++k) {
+    residual(static_cast<Eigen::Index>(k)) = ws.generalized_forces(elastic[k]);
+  }
+  return residual;
+}
+
 }  // namespace
+
+ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
+                            const Eigen::Ref<const Eigen::VectorXd>& hub_angles, double hub_rate,
+                            bool with_vectors) {
+  if (model.gravity() != 0.0 && hub_rate != 0.0) {
+    // Gravity turns with respect to a rotating arm: there is no steady state to linearise about.
+    throw InputError(
+        "hub rate: a steady rotation has no equilibrium under gravity (set gravity 0)");
+  }
+  const std::vector<int> elastic = elasticCoordinates(model);
+  const auto count = static_cast<Eigen::Index>(elastic.size());
+  const VectorXd angles = hub_angles;
+  const VectorXd zero = VectorXd::Zero(count);
+  // The residual's derivatives by central differences: in d the stiffness (elastic, centrifugal
+  // softening, and with foreshortening the centrifugal stiffening), in d' the gyroscopic and
+  // modal-damping matrix; the mass is the elastic block of M, which the residual is linear in.
+  const auto residual = [&](const VectorXd& d, const VectorXd& dd, const VectorXd& ddd) {
+    return prescribedElasticResidual(model, ws, angles, hub_rate, elastic, d, dd, ddd);
+  };
+  const auto jacobian = [&](const VectorXd& d, int which) {
+    MatrixXd derivative(count, count);
+    for (Eigen::Index k = 0; k < count; ++k) {
+      const double h = which == 0 ? 1e-6 * std::max(1.0, std::abs(d(k))) : 1e-6;
+      VectorXd plus = zero, minus = zero;
+      plus(k) = h;
+      minus(k) = -h;
+      if (which == 0) {
+        derivative.col(k) =
+            (residual(d + plus, zero, zero) - residual(d + minus, zero, zero)) / (2 * h);
+      } else if (which == 1) {
+        derivative.col(k) = (residual(d, plus, zero) - residual(d, minus, zero)) / (2 * h);
+      } else {
+        derivative.col(k) = (residual(d, zero, plus) - residual(d, zero, minus)) / (2 * h);
+      }
+    }
+    return derivative;
+  };
+  // The steady deflection under the centrifugal load (zero for a straight arm; a bent elbow
+  // deflects the links), by Newton's method.
+  VectorXd d = zero;
+  for (int iteration = 0; iteration < 30 && count > 0; ++iteration) {
+    const VectorXd step = jacobian(d, 0).fullPivLu().solve(residual(d, zero, zero));
+    d -= step;
+    if (!step.allFinite()) {
+      throw InputError("hub rate: no steady deflection at " + std::to_string(hub_rate) +
+                       " rad/s (the rotating links buckle)");
+    }
+    if (step.norm() < 1e-13 * std::max(1.0, d.norm())) {
+      break;
+    }
+  }
+  ModalAnalysis analysis =
+      eigenModes(jacobian(d, 2), jacobian(d, 0), jacobian(d, 1), d, with_vectors);
+  // The equilibrium as a whole configuration, like the other analyses'.
+  VectorXd q = VectorXd::Zero(model.coordinateCount());
+  for (int i = 0; i < model.linkCount(); ++i) {
+    q(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
+  }
+  for (std::size_t k = 0; k < elastic.size(); ++k) {
+    q(elastic[k]) = d(static_cast<Eigen::Index>(k));
+  }
+  analysis.equilibrium = q;
+  return analysis;
+}
 
 Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& ws,
                                    const Eigen::Ref<const Eigen::VectorXd>& hub_angles) {
@@ -222,12 +331,7 @@ Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& ws,
     q(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
   }
   massMatrix(model, ws, q);
-  std::vector<int> elastic;
-  for (const LinkModel& link : model.links()) {
-    for (int j = 1; j <= link.modes; ++j) {
-      elastic.push_back(link.coordinate_offset + j);
-    }
-  }
+  const std::vector<int> elastic = elasticCoordinates(model);
   const auto count = static_cast<Eigen::Index>(elastic.size());
   MatrixXd mass(count, count);
   MatrixXd stiffness = MatrixXd::Zero(count, count);

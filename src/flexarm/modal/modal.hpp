@@ -77,6 +77,19 @@ struct LinearizedArm {
 LinearizedArm linearizeAtRest(const Model& model, Workspace& workspace,
                               const Eigen::Ref<const Eigen::VectorXd>& hub_angles);
 
+/// The links' modes about a steady rotation: the first hub turning at `hub_rate` [rad/s], the other
+/// joints held at their angles (hub_angles, size N), the deflections at their steady centrifugal
+/// equilibrium. Linearises the elastic rows of the dynamics with the joints prescribed,
+/// M_dd x'' + C x' + K x = 0 (K: elastic stiffness, the centrifugal softening of the transverse
+/// motion and, with geometric stiffening on, the centrifugal stiffening; C: modal damping and
+/// gyroscopic terms). The eigenvectors, when asked for, are over the elastic coordinates only.
+/// Without geometric stiffening a link's lowest frequency falls as the rate rises and the link
+/// buckles (real eigenvalues) once the rate passes it. Throws InputError under gravity with a
+/// nonzero rate (no steady state) and when no steady deflection exists.
+ModalAnalysis rotatingModes(const Model& model, Workspace& workspace,
+                            const Eigen::Ref<const Eigen::VectorXd>& hub_angles, double hub_rate,
+                            bool with_vectors = false);
+
 /// Natural frequencies (rad/s, ascending) of the undamped arm with every joint held fixed at
 /// `hub_angles` and no gravity: the generalised eigenproblem of the elastic block of K and M.
 Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& workspace,

@@ -78,7 +78,7 @@ struct LinkModel {
   double second_moment = 0.0;  // rho L^3 / 3  (int rho x^2 dx)
 
   Eigen::VectorXd lambdas;              // beta_j L
-  Eigen::VectorXd natural_frequencies;  // clamped-free omega_j, rad/s
+  Eigen::VectorXd natural_frequencies;  // the cantilever's omega_j (free or loaded tip), rad/s
   Eigen::VectorXd shape_integral;       // int rho phi dx
   Eigen::VectorXd shape_moment;         // int rho x phi dx
   Eigen::MatrixXd modal_mass;           // int rho phi phi^T dx

@@ -144,14 +144,13 @@ TEST_F(ModesCommand, AnalysesTheScenariosOwnFeedbackLaw) {
     return nlohmann::json::parse(result.out)["modes"][0];
   };
   const auto pd = nlohmann::json::parse(
-      flexarm("modes '" + source("scenarios/semicircle_flexible.yaml").string() + "'").out)
-      ["modes"][0];
+      flexarm("modes '" + source("scenarios/semicircle_flexible.yaml").string() + "'")
+          .out)["modes"][0];
   // Two assemblies of the same eigenproblem: they agree to its round-off, eps |A| / |lambda_1|
   // with |A| ~ 1e5 1/s (the fast hub decay) and |lambda_1| ~ 11 1/s, about 1e-11 relative.
   const auto zero = withLaw("zero.yaml", "  deflection_gain: [0, 0]\n");
   EXPECT_NEAR(zero["frequency_hz"].get<double>() / pd["frequency_hz"].get<double>(), 1.0, 1e-10);
-  EXPECT_NEAR(zero["damping_ratio"].get<double>() / pd["damping_ratio"].get<double>(), 1.0,
-              1e-10);
+  EXPECT_NEAR(zero["damping_ratio"].get<double>() / pd["damping_ratio"].get<double>(), 1.0, 1e-10);
   const auto damped = withLaw("damped.yaml", "  deflection_rate_gain: [8, 8]\n");
   EXPECT_GT(damped["damping_ratio"].get<double>(), 3.0 * pd["damping_ratio"].get<double>());
 }
@@ -161,6 +160,67 @@ TEST_F(ModesCommand, WrongNumberOfAnglesIsAUsageError) {
       flexarm("modes '" + source("scenarios/paper_arm.yaml").string() + "' --theta-deg 1,2,3");
   EXPECT_EQ(result.status, 2);
   EXPECT_NE(result.err.find("expected 2 angles"), std::string::npos) << result.err;
+}
+
+// A beam spun up past a fair fraction of its first frequency (3.8 rad/s) in the paper's model,
+// which leaves the centrifugal stiffening out.
+std::string spinUpScenario(double rate, bool stiffening) {
+  return std::string("arm:\n  geometric_stiffening: ") + (stiffening ? "true" : "false") +
+         "\n  links:\n"
+         "    - {length: 10.0, mass_per_length: 1.2, flexural_rigidity: 14000.0, modes: 2}\n"
+         "control: {type: prescribed}\n"
+         "trajectory:\n  start_theta: [0.0]\n  segments:\n"
+         "    - {type: spin_up, rate: [" +
+         std::to_string(rate) +
+         "], duration: 15.0}\nsimulation: {duration: 16.0, output_step: 0.01}\n";
+}
+
+TEST_F(RunCommand, WarnsOfAFastTurningLinkWithoutGeometricStiffening) {
+  const auto scenario = scratch() / "spin.yaml";
+  std::ofstream(scenario) << spinUpScenario(2.0, false);
+  const auto out = scratch() / "spin";
+  const auto result = flexarm("run '" + scenario.string() + "' -o '" + out.string() + "' -q");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.err.rfind("flexarm: warning: " + scenario.string() +
+                                 ": arm.geometric_stiffening: link 1 turns at up to 2 rad/s",
+                             0),
+            0U)
+      << result.err;
+  const auto summary = nlohmann::json::parse(testing::readText(out / "summary.json"));
+  ASSERT_EQ(summary["warnings"].size(), 1U);
+  EXPECT_NE(summary["warnings"][0].get<std::string>().find("53 % of its first frequency"),
+            std::string::npos);
+
+  // --strict: the warning is an error and nothing is written.
+  const auto strict_out = scratch() / "strict";
+  const auto strict =
+      flexarm("run '" + scenario.string() + "' -o '" + strict_out.string() + "' --strict");
+  EXPECT_EQ(strict.status, 1);
+  EXPECT_FALSE(std::filesystem::exists(strict_out));
+
+  // With the stiffening on, or turning slowly, there is nothing to warn of.
+  std::ofstream(scenario) << spinUpScenario(2.0, true);
+  const auto stiffened = flexarm("run '" + scenario.string() + "' -o '" + out.string() + "' -q");
+  ASSERT_EQ(stiffened.status, 0) << stiffened.err;
+  EXPECT_EQ(stiffened.err, "");
+  EXPECT_TRUE(nlohmann::json::parse(testing::readText(out / "summary.json"))["warnings"].empty());
+  std::ofstream(scenario) << spinUpScenario(1.0, false);  // 26 %
+  const auto slow = flexarm("run '" + scenario.string() + "' -o '" + out.string() + "' -q");
+  EXPECT_EQ(slow.err, "");
+}
+
+TEST_F(ModesCommand, AboutASteadyRotationTheStiffenedBeamsFrequencyRises) {
+  const auto scenario = scratch() / "beam.yaml";
+  std::ofstream(scenario) << "arm:\n  geometric_stiffening: true\n  links:\n"
+                             "    - {length: 1.0, mass_per_length: 1.0, flexural_rigidity: 1.0, "
+                             "modes: 6}\n";
+  const auto result = flexarm("modes '" + scenario.string() + "' --hub-rate 4");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const auto modes = nlohmann::json::parse(result.out);
+  EXPECT_EQ(modes["hub_rate"], 4.0);
+  EXPECT_EQ(modes["geometric_stiffening"], true);
+  // In-plane, sqrt(5.5850^2 - 4^2) = 3.898 (the flapwise 5.5850 of the rotating beam at 4).
+  EXPECT_NEAR(2 * M_PI * modes["modes"][0]["frequency_hz"].get<double>(), 3.898, 0.004);
 }
 
 }  // namespace

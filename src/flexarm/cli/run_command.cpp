@@ -1,5 +1,6 @@
 // `flexarm run SCENARIO -o DIR`: simulate a scenario, write DIR/timeseries.csv and
-// DIR/summary.json, print a summary.
+// DIR/summary.json, print a summary; each warning about the run goes to stderr as one
+// "flexarm: warning: FILE: ..." line (with --strict it is an error, and nothing is written).
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -20,8 +21,16 @@ void registerRunCommand(CLI::App& app) {
       ->required();
   command->add_option("-o,--output", *output, "Output folder (created if missing)")->required();
   command->add_flag("-q,--quiet", *quiet, "Print nothing on success");
-  command->callback([scenario, output, quiet]() {
+  auto strict = std::make_shared<bool>(false);
+  command->add_flag("--strict", *strict, "Make each warning an error (exit 1, nothing written)");
+  command->callback([scenario, output, quiet, strict]() {
     const Result result = runScenarioFile(*scenario);
+    if (*strict && !result.summary.warnings.empty()) {
+      throw InputError(*scenario + ": " + result.summary.warnings.front() + " (--strict)");
+    }
+    for (const std::string& warning : result.summary.warnings) {
+      std::cerr << "flexarm: warning: " << *scenario << ": " << warning << "\n";
+    }
     writeOutputs(result, *output);
     if (!*quiet) {
       printRunReport(result, *output, std::cout);

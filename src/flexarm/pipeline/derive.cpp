@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "flexarm/dynamics/dynamics.hpp"
 
@@ -27,8 +28,8 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
       metrics_.emplace(*run.path, run.settle_time, links);
     } else {
       run.unshaped->evaluate(run.unshaped->restTime(), angles_, rates_, accelerations_);
-      metrics_.emplace(run.unshaped->partTimes(), rigid_arm_->tipPosition(angles_),
-                       run.settle_time, links);
+      metrics_.emplace(run.unshaped->partTimes(), rigid_arm_->tipPosition(angles_), run.settle_time,
+                       links);
     }
   }
   result_.source = run.source;
@@ -37,6 +38,7 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
   Summary& summary = result_.summary;
   summary.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);
   summary.max_abs_torque = Eigen::VectorXd::Zero(links);
+  summary.max_abs_link_rate = Eigen::VectorXd::Zero(links);
   summary.final_theta = Eigen::VectorXd::Zero(links);
   if (keep_rows_) {
     // Sized once for the rows the settings ask for; a run stopped early is cut in finish().
@@ -64,8 +66,11 @@ void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::Vector
   const Eigen::Vector2d tip = tipPosition(model, workspace_, q);
   Summary& summary = result_.summary;
   summary.max_abs_tip_deflection = summary.max_abs_tip_deflection.cwiseMax(deflections_.cwiseAbs());
+  double link_rate = 0.0;
   for (int i = 0; i < model.linkCount(); ++i) {
     summary.max_abs_torque(i) = std::max(summary.max_abs_torque(i), std::abs(torques(i)));
+    link_rate += v(result_.joint_indices[static_cast<std::size_t>(i)]);
+    summary.max_abs_link_rate(i) = std::max(summary.max_abs_link_rate(i), std::abs(link_rate));
     summary.final_theta(i) = q(result_.joint_indices[static_cast<std::size_t>(i)]);
   }
   summary.final_tip = tip;
@@ -122,6 +127,37 @@ void RunRecorder::storeRow(double t, const Eigen::VectorXd& q, const Eigen::Vect
   }
 }
 
+std::vector<std::string> stiffeningWarnings(const Model& model,
+                                            const Eigen::VectorXd& max_abs_link_rate) {
+  std::vector<std::string> warnings;
+  if (model.geometricStiffening()) {
+    return warnings;
+  }
+  for (int i = 0; i < model.linkCount(); ++i) {
+    const LinkModel& link = model.links()[static_cast<std::size_t>(i)];
+    if (link.modes == 0 || i >= max_abs_link_rate.size()) {
+      continue;
+    }
+    // Without foreshortening a link turning at Omega keeps the centrifugal softening of its
+    // in-plane bending (omega^2 - Omega^2) and loses the stiffening (about +1.19 Omega^2 for the
+    // first clamped-free mode): at Omega = 0.3 omega_1 its first frequency is some 5 % low, and at
+    // omega_1 it buckles (docs/model.md, "Geometric stiffening").
+    const double first = link.natural_frequencies(0);
+    const double rate = max_abs_link_rate(i);
+    if (rate > kStiffeningWarningFraction * first) {
+      char text[320];
+      std::snprintf(text, sizeof text,
+                    "arm.geometric_stiffening: link %d turns at up to %.3g rad/s, %.0f %% of its "
+                    "first frequency %.3g rad/s; without geometric stiffening the model softens a "
+                    "link under rotation (its frequencies come out low, and it buckles at 100 %%): "
+                    "set arm.geometric_stiffening: true",
+                    i + 1, rate, 100.0 * rate / first, first);
+      warnings.emplace_back(text);
+    }
+  }
+  return warnings;
+}
+
 Result RunRecorder::finish(const SimulationOutcome& outcome) {
   if (keep_rows_) {
     result_.t.conservativeResize(rows_);
@@ -152,6 +188,7 @@ Result RunRecorder::finish(const SimulationOutcome& outcome) {
     summary.residual = metrics_->residual();
     summary.shaper = run_.shaper;
   }
+  summary.warnings = stiffeningWarnings(*run_.model, summary.max_abs_link_rate);
   return std::move(result_);
 }
 

@@ -46,6 +46,16 @@ enum class RowStorage { kKeep, kFiguresOnly };
 /// The sink the simulator writes into. Each row is completed and its figures gathered as it is
 /// recorded; finish() makes the Result. The model, command and path the description points to
 /// must outlive the recorder.
+/// The fraction of a link's first (cantilever) frequency above which a run without geometric
+/// stiffening is warned about.
+inline constexpr double kStiffeningWarningFraction = 0.3;
+
+/// The warnings of a run whose links turned at up to `max_abs_link_rate` (per link, rad/s): one per
+/// flexible link turning faster than kStiffeningWarningFraction of its first frequency, when the
+/// model leaves geometric stiffening out.
+std::vector<std::string> stiffeningWarnings(const Model& model,
+                                            const Eigen::VectorXd& max_abs_link_rate);
+
 class RunRecorder final : public SampleSink {
  public:
   RunRecorder(const RunDescription& run, RowStorage storage);

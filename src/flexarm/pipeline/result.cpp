@@ -121,13 +121,13 @@ std::string summaryJson(const Summary& summary) {
     ordered_json segments = ordered_json::array();
     for (std::size_t k = 0; k < summary.tracking.size(); ++k) {
       const SegmentTracking& figures = summary.tracking[k];
-      segments.push_back({{"index", k},
-                          {"type", summary.segment_types[k]},
-                          {"max_error_to_path", figures.max_error_to_path},
-                          {"max_error_time_aligned", figures.max_error_time_aligned},
-                          {"max_error_to_command", figures.max_error_to_command},
-                          {"command_max_deviation_from_path",
-                           figures.command_max_deviation_from_path}});
+      segments.push_back(
+          {{"index", k},
+           {"type", summary.segment_types[k]},
+           {"max_error_to_path", figures.max_error_to_path},
+           {"max_error_time_aligned", figures.max_error_time_aligned},
+           {"max_error_to_command", figures.max_error_to_command},
+           {"command_max_deviation_from_path", figures.command_max_deviation_from_path}});
     }
     out["tracking"] = {{"segments", segments}};
     const ResidualVibration& residual = summary.residual;
@@ -155,6 +155,7 @@ std::string summaryJson(const Summary& summary) {
                        {"rhs_evaluations", summary.rhs_evaluations},
                        {"jacobian_evaluations", summary.jacobian_evaluations}};
   out["compute_seconds"] = summary.compute_seconds;
+  out["warnings"] = summary.warnings;
   return out.dump(2) + "\n";
 }
 

@@ -41,6 +41,9 @@ struct Summary {
   std::string message;                     // why the run stopped early; empty when complete
   Eigen::VectorXd max_abs_tip_deflection;  // per link
   Eigen::VectorXd max_abs_torque;          // per joint
+  /// The largest absolute turning rate of each link's base frame (the sum of the hub rates up to
+  /// it), rad/s: what the centrifugal loading of the link scales with.
+  Eigen::VectorXd max_abs_link_rate;
   Eigen::VectorXd final_theta;
   Eigen::Vector2d final_tip = Eigen::Vector2d::Zero();
   // With a trajectory:
@@ -60,6 +63,9 @@ struct Summary {
   long rhs_evaluations = 0;
   long jacobian_evaluations = 0;
   double compute_seconds = 0.0;  // wall time of the run in memory (the files not included)
+  /// Findings about a well-formed run that is probably not what was meant, one sentence each
+  /// (summary.json "warnings"; `flexarm run` prints them as "flexarm: warning: ..." lines).
+  std::vector<std::string> warnings;
 };
 
 /// A run's rows and figures. Matrices are row-major, one row per output time.

@@ -32,7 +32,7 @@ struct ResidualVibration {
   double from_time = 0.0;  // s
   Eigen::VectorXd max_abs_tip_deflection;  // per link, m
   double max_tip_distance = 0.0;           // m, from the path's end point
-  double tip_distance_at_rest = 0.0;  // m, from the end point, when the command comes to rest
+  double tip_distance_at_rest = 0.0;       // m, from the end point, when the command comes to rest
 };
 
 /// The distance from points to a trajectory's geometric path, for a point that moves along it:

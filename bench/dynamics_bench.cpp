@@ -23,6 +23,28 @@ void BM_PaperArm_ForwardDynamics(benchmark::State& bench) {
 }
 BENCHMARK(BM_PaperArm_ForwardDynamics);
 
+// The same arm with geometric stiffening (the foreshortened kinematics) on, with a motor's mass at
+// the elbow and clamped-mass modes: the cost of the exact foreshortening terms.
+void BM_PaperArm_ForwardDynamicsStiffened(benchmark::State& bench) {
+  ArmParameters arm = paperArm();
+  arm.geometric_stiffening = true;
+  arm.links[0].tip_mass = 0.3;
+  arm.links[0].tip_inertia = 1e-4;
+  for (LinkParameters& link : arm.links) {
+    link.mode_shapes = ModeShapes::kClampedMass;
+  }
+  arm.load_configuration = {0.0, 0.0};
+  const Model model = Model::build(arm);
+  Workspace ws(model);
+  State s = sampleState(model);
+  for (auto _ : bench) {
+    forwardDynamics(model, ws, s.q, s.v, s.applied);
+    benchmark::DoNotOptimize(ws.accelerations.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_PaperArm_ForwardDynamicsStiffened);
+
 void BM_PaperArm_MassMatrix(benchmark::State& bench) {
   const Model model = Model::build(paperArm());
   Workspace ws(model);

@@ -114,7 +114,8 @@ class LinkParameters:
     @staticmethod
     def from_section(length: float, density: float, youngs_modulus: float, width: float,
                      thickness: float, *, modes: int = 2, hub_inertia: float = 0.0,
-                     modal_damping: float = 0.0) -> LinkParameters:
+                     modal_damping: float = 0.0, tip_mass: float = 0.0, tip_inertia: float = 0.0,
+                     mode_shapes: str = "clamped_free") -> LinkParameters:
         """A rectangular strip bent across its thickness (rho w t per length, EI = E w t^3/12)."""
 
 
@@ -166,7 +167,7 @@ class Model:
         """Whether the links' foreshortening (centrifugal stiffening) is modelled."""
     @property
     def total_mass(self) -> float:
-        """Mass of the links and the payload, kg."""
+        """Mass of the links, their tip masses and the payload, kg."""
     @property
     def reach(self) -> float:
         """Sum of the link lengths, m."""

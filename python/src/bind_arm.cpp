@@ -216,8 +216,12 @@ void bindArm(py::module_& m) {
       .def_static(
           "from_section",
           [](double length, double density, double youngs_modulus, double width, double thickness,
-             int modes, double hub_inertia, double modal_damping) {
+             int modes, double hub_inertia, double modal_damping, double tip_mass,
+             double tip_inertia, const std::string& mode_shapes) {
             LinkParameters link;
+            link.tip_mass = tip_mass;
+            link.tip_inertia = tip_inertia;
+            link.mode_shapes = parseModeShapes(mode_shapes);
             link.length = length;
             link.mass_per_length = density * width * thickness;
             link.flexural_rigidity =
@@ -229,7 +233,8 @@ void bindArm(py::module_& m) {
           },
           py::arg("length"), py::arg("density"), py::arg("youngs_modulus"), py::arg("width"),
           py::arg("thickness"), py::kw_only(), py::arg("modes") = 2, py::arg("hub_inertia") = 0.0,
-          py::arg("modal_damping") = 0.0,
+          py::arg("modal_damping") = 0.0, py::arg("tip_mass") = 0.0, py::arg("tip_inertia") = 0.0,
+          py::arg("mode_shapes") = "clamped_free",
           "A rectangular strip bending across its thickness: rhoA = rho w t, EI = E w t^3 / 12.")
       .def_readwrite("length", &LinkParameters::length)
       .def_readwrite("mass_per_length", &LinkParameters::mass_per_length)
@@ -457,7 +462,11 @@ void bindArm(py::module_& m) {
       "rotating_modes",
       [](ArmModel& a, const Eigen::VectorXd& theta, double hub_rate) {
         a.checkJoints(theta, "theta");
-        return modesToDict(rotatingModes(a.model(), a.workspace(), theta, hub_rate));
+        try {
+          return modesToDict(rotatingModes(a.model(), a.workspace(), theta, hub_rate));
+        } catch (const InputError& error) {
+          throw InputError(std::string("hub_rate: ") + error.what());
+        }
       },
       py::arg("model"), py::arg("theta"), py::arg("hub_rate"),
       "Modes of the links about a steady rotation: the first hub turning at hub_rate [rad/s], "

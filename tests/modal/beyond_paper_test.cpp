@@ -113,6 +113,26 @@ TEST(ClampedMassModes, WhereClampedFreeModesConvergeSlowlyUnderATipInertia) {
   EXPECT_GT(previous, 1.01 * exact) << "8 clamped-free modes";
 }
 
+TEST(ClampedMassModes, ModalDampingGivesTheLoadedCantileverTheRatioAskedFor) {
+  // Clamped-mass modes are the loaded cantilever's modes, orthogonal under its mass and stiffness:
+  // with D_jj = 2 zeta omega_j times the loaded modal mass every mode has the ratio zeta exactly.
+  ArmParameters arm;
+  arm.links = {{.length = 1.0,
+                .mass_per_length = 1.0,
+                .flexural_rigidity = 1.0,
+                .modes = 3,
+                .modal_damping = 0.02,
+                .mode_shapes = ModeShapes::kClampedMass}};
+  arm.payload = {.mass = 1.0, .inertia = 0.1};
+  const Model model = Model::build(arm);
+  Workspace ws(model);
+  const ModalAnalysis held = rotatingModes(model, ws, Eigen::VectorXd::Zero(1), 0.0);
+  ASSERT_EQ(held.modes.size(), 3U);
+  for (const Mode& mode : held.modes) {
+    EXPECT_NEAR(mode.damping_ratio, 0.02, 1e-9) << mode.frequency_hz << " Hz";
+  }
+}
+
 // ---- De Luca and Siciliano's arm (IEEE SMC 21(4), 1991) ----------------------------------------
 
 constexpr double kLength = 0.5, kDensity = 0.2, kStiffness = 1.0;

@@ -68,8 +68,14 @@ void registerModesCommand(CLI::App& app) {
     Workspace workspace(model);
     ModalAnalysis analysis;
     if (rate_option->count() > 0) {
-      nlohmann::ordered_json out =
-          modesJson(rotatingModes(model, workspace, angles, *hub_rate), angles);
+      ModalAnalysis rotating;
+      try {
+        rotating = rotatingModes(model, workspace, angles, *hub_rate);
+      } catch (const InputError& error) {
+        // Name the file and the option, as every refusal does.
+        throw InputError(*scenario + ": --hub-rate: " + error.what());
+      }
+      nlohmann::ordered_json out = modesJson(rotating, angles);
       out["hub_rate"] = *hub_rate;
       out["geometric_stiffening"] = model.geometricStiffening();
       std::cout << out.dump(2) << "\n";

@@ -265,7 +265,7 @@ ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
   if (model.gravity() != 0.0 && hub_rate != 0.0) {
     // Gravity turns with respect to a rotating arm: there is no steady state to linearise about.
     throw InputError(
-        "hub rate: a steady rotation has no equilibrium under gravity (set gravity 0)");
+        "a steady rotation has no equilibrium under gravity (arm.gravity: expected 0)");
   }
   const std::vector<int> elastic = elasticCoordinates(model);
   const auto count = static_cast<Eigen::Index>(elastic.size());
@@ -298,16 +298,18 @@ ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
   // The steady deflection under the centrifugal load (zero for a straight arm; a bent elbow
   // deflects the links), by Newton's method.
   VectorXd d = zero;
-  for (int iteration = 0; iteration < 30 && count > 0; ++iteration) {
+  bool converged = count == 0;
+  for (int iteration = 0; iteration < 30 && !converged; ++iteration) {
     const VectorXd step = jacobian(d, 0).fullPivLu().solve(residual(d, zero, zero));
     d -= step;
     if (!step.allFinite()) {
-      throw InputError("hub rate: no steady deflection at " + std::to_string(hub_rate) +
-                       " rad/s (the rotating links buckle)");
-    }
-    if (step.norm() < 1e-13 * std::max(1.0, d.norm())) {
       break;
     }
+    converged = step.norm() < 1e-12 * std::max(1.0, d.norm());
+  }
+  if (!converged) {
+    throw InputError("no steady deflection found at " + std::to_string(hub_rate) +
+                     " rad/s (the rotating links buckle, or deflect beyond the linear range)");
   }
   ModalAnalysis analysis =
       eigenModes(jacobian(d, 2), jacobian(d, 0), jacobian(d, 1), d, with_vectors);

@@ -84,8 +84,9 @@ LinearizedArm linearizeAtRest(const Model& model, Workspace& workspace,
 /// motion and, with geometric stiffening on, the centrifugal stiffening; C: modal damping and
 /// gyroscopic terms). The eigenvectors, when asked for, are over the elastic coordinates only.
 /// Without geometric stiffening a link's lowest frequency falls as the rate rises and the link
-/// buckles (real eigenvalues) once the rate passes it. Throws InputError under gravity with a
-/// nonzero rate (no steady state) and when no steady deflection exists.
+/// buckles (real eigenvalues) once the rate passes it. Throws InputError (a message without the
+/// caller's key, which the caller adds) under gravity with a nonzero rate (no steady state) and
+/// when Newton's method finds no steady deflection.
 ModalAnalysis rotatingModes(const Model& model, Workspace& workspace,
                             const Eigen::Ref<const Eigen::VectorXd>& hub_angles, double hub_rate,
                             bool with_vectors = false);

@@ -233,19 +233,25 @@ LinkModel buildLink(const ArmParameters& arm, std::size_t index, int offset) {
     *integral = 0.5 * (*integral + integral->transpose()).eval();
   }
 
-  // Modal damping: each mode of the clamped link gets the ratio zeta, D_jj = 2 zeta omega_j M_jj.
-  link.modal_damping = Eigen::MatrixXd::Zero(m, m);
-  for (int j = 0; j < m; ++j) {
-    link.modal_damping(j, j) =
-        2.0 * parameters.modal_damping * link.natural_frequencies(j) * link.modal_mass(j, j);
-  }
-
   link.tip_shape.resize(m);
   link.tip_slope.resize(m);
   for (int j = 0; j < m; ++j) {
     const ModeShapeValue tip = link.shapes[static_cast<std::size_t>(j)].evaluate(length);
     link.tip_shape(j) = tip.value;
     link.tip_slope(j) = tip.slope;
+  }
+
+  // Modal damping: each mode of the clamped link gets the ratio zeta, D_jj = 2 zeta omega_j M_jj,
+  // M_jj the mass of the mode. Clamped-mass modes are the modes of the link carrying its distal
+  // load, so their mass includes it (M_jj + M phi_j(L)^2 + J phi_j'(L)^2): the loaded cantilever
+  // then has exactly the ratio asked for. Clamped-free modes keep the paper's M_jj.
+  link.modal_damping = Eigen::MatrixXd::Zero(m, m);
+  for (int j = 0; j < m; ++j) {
+    const double modal_mass = link.modal_mass(j, j) +
+                              link.mode_load_mass * link.tip_shape(j) * link.tip_shape(j) +
+                              link.mode_load_inertia * link.tip_slope(j) * link.tip_slope(j);
+    link.modal_damping(j, j) =
+        2.0 * parameters.modal_damping * link.natural_frequencies(j) * modal_mass;
   }
   return link;
 }

@@ -4,9 +4,12 @@
 // A planar serial chain of links, base to tip. Link i is an Euler–Bernoulli beam of length L_i,
 // mass per length rhoA_i and flexural rigidity EI_i, clamped to its joint; its transverse
 // deflection in its own frame (x along the tangent at its root) is u_i(x) = sum_j phi_ij(x) d_ij
-// with the clamped-free modes phi_ij (beam_modes.hpp). A rotor of inertia J_i at joint i turns
-// with the absolute angle of link i's root tangent. The payload is a point mass at the last link's
-// tip with an optional rotary inertia turning with the tip tangent. Gravity acts along -y.
+// with the clamped-free modes phi_ij (the paper's) or the clamped-mass modes of a cantilever
+// carrying the link's distal load (beam_modes.hpp). A rotor of inertia J_i at joint i turns with
+// the absolute angle of link i's root tangent. A tip mass (a motor's stator) may sit at any link's
+// tip, and the payload is a point mass at the last link's tip, each with a rotary inertia turning
+// with the tip tangent. With geometric stiffening each link's points also move along it by the
+// foreshortening u_a(x) = -1/2 d^T H(x) d. Gravity acts along -y.
 //
 // Everything that depends only on the parameters (the modal integrals of eqs. 1, 2 and 7 of the
 // paper) is computed here, once; algorithms read the model and write only their Workspace.

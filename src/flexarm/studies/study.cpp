@@ -19,6 +19,7 @@
 #include "flexarm/io/yaml_reader.hpp"
 #include "flexarm/modal/modal.hpp"
 #include "flexarm/pipeline/run.hpp"
+#include "flexarm/studies/modal_tables.hpp"
 #include "flexarm/studies/paper_comparison.hpp"
 #include "flexarm/studies/paper_values.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
@@ -71,7 +72,7 @@ StudySpec loadStudy(const fs::path& file) {
   }
   reader.allowOnly(root, "",
                    {"name", "title", "text", "kind", "runs", "columns", "scenario", "payloads",
-                    "points", "step"});
+                    "points", "step", "modal_tables"});
   StudySpec study;
   study.file = file;
   study.name = reader.text(root["name"], "name");
@@ -121,6 +122,15 @@ StudySpec loadStudy(const fs::path& file) {
     }
   } else {
     reader.fail("kind", "runs or frequencies", root["kind"]);
+  }
+  if (const YAML::Node tables = root["modal_tables"]) {
+    if (!tables.IsSequence()) {
+      reader.fail("modal_tables", "a list of tables", tables);
+    }
+    for (std::size_t k = 0; k < tables.size(); ++k) {
+      study.modal_tables.push_back(
+          readModalTable(reader, tables[k], "modal_tables[" + std::to_string(k) + "]", folder));
+    }
   }
   return study;
 }
@@ -613,7 +623,7 @@ void reportSection(const StudySpec& study, const ordered_json& tables, std::ostr
     report << study.text << "\n\n";
   }
   for (const auto& table : tables) {
-    if (study.kind != "runs") {
+    if (study.kind != "runs" || &table != &tables.front()) {
       report << "**" << table["title"].get<std::string>() << "**\n\n";
     }
     report << markdownTable(table) << "\n";
@@ -678,6 +688,9 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
       const ordered_json runs = runsStudy(study, jobs, options.data, paper, result);
       out["runs"] = runs["runs"];
       out["tables"] = runs["tables"];
+    }
+    for (const ModalTable& table : study.modal_tables) {
+      out["tables"].push_back(computeModalTable(table));
     }
     fs::create_directories(options.output / study.name);
     io::writeFileAtomically(options.output / study.name / "study.json", out.dump(2) + "\n");

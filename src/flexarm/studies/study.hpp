@@ -28,6 +28,33 @@ struct FrequencyPoint {
   Eigen::Vector2d tip = Eigen::Vector2d::Zero();
 };
 
+/// Tables of natural frequencies in a study (`modal_tables:`; computed in modal_tables.cpp): each
+/// row an arm (a scenario with changes) analysed one way, its lowest frequencies beside reference
+/// values (published or exact) where the manifest gives them.
+enum class ModalAnalysisKind {
+  kHeld,             // every joint held at the scenario's initial hub angles (clampedFrequencies)
+  kRotating,         // the first hub turning steadily at hub_rate, the others held (rotatingModes)
+  kLinkCantilevers,  // each link's own cantilever frequencies (its assumed modes' eigenvalues)
+};
+
+struct ModalRow {
+  std::string label;
+  std::filesystem::path scenario;
+  std::vector<ScenarioOverride> set;
+  ModalAnalysisKind analysis = ModalAnalysisKind::kHeld;
+  double hub_rate = 0.0;          // rad/s, for kRotating
+  std::vector<double> reference;  // in the table's unit, lowest first; may be shorter or empty
+};
+
+struct ModalTable {
+  std::string title;
+  std::string note;
+  int frequencies = 4;          // how many of the lowest are tabulated
+  bool radians = false;         // rad/s instead of Hz
+  std::string reference_label;  // the header of the reference columns ("exact", "published")
+  std::vector<ModalRow> rows;
+};
+
 struct StudySpec {
   std::filesystem::path file;
   std::string name;
@@ -41,6 +68,8 @@ struct StudySpec {
   std::vector<double> payloads;  // kg
   std::vector<FrequencyPoint> points;
   double step = 0.01;  // s, along the path
+  // Any study may add tables of frequencies after its own.
+  std::vector<ModalTable> modal_tables;
 };
 
 /// Reads one manifest (throws flexarm::InputError naming the file and key).

@@ -133,7 +133,8 @@ trajectory::SegmentSpec segmentFromDict(const py::dict& segment, const std::stri
     case trajectory::SegmentType::joint:
     case trajectory::SegmentType::spin_up:
       // Joint-space motions are commands of the hub angles, not tip paths.
-      throw InputError(key + ".type: expected line, arc or bspline (joint-space moves are "
+      throw InputError(key +
+                       ".type: expected line, arc or bspline (joint-space moves are "
                        "flexarm.JointMoves)");
   }
   return spec;
@@ -266,7 +267,7 @@ void bindMotion(py::module_& m) {
       [](const std::string& type, double frequency_hz, double damping_ratio, double tolerance,
          double band_low, double band_high) {
         shaping::ShaperSpec spec;
-        spec.type = type;
+        spec.type = shaping::canonicalShaperType(type);
         spec.frequency_hz = frequency_hz;
         spec.damping_ratio = damping_ratio;
         spec.tolerance = tolerance;
@@ -285,7 +286,8 @@ void bindMotion(py::module_& m) {
       "design_multi_mode",
       [](const std::string& type, const std::vector<double>& frequencies,
          const std::vector<double>& damping, double tolerance) {
-        return shaping::designMultiMode(type, frequencies, damping, tolerance);
+        return shaping::designMultiMode(shaping::canonicalShaperType(type), frequencies, damping,
+                                        tolerance);
       },
       py::arg("type"), py::arg("frequencies_hz"), py::arg("damping_ratios"),
       py::arg("tolerance") = 0.05, "The convolution of one design per mode.");

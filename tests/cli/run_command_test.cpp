@@ -223,5 +223,30 @@ TEST_F(ModesCommand, AboutASteadyRotationTheStiffenedBeamsFrequencyRises) {
   EXPECT_NEAR(2 * M_PI * modes["modes"][0]["frequency_hz"].get<double>(), 3.898, 0.004);
 }
 
+TEST_F(RunCommand, FiguresARunDidNotMeasureAreNullNeverZero) {
+  // A run of 1 s on a 3 s motion: segment 2 is never reached and the residual never measured.
+  const auto out = scratch() / "short";
+  const auto result = flexarm(
+      "run '" +
+      source("tests/cli/suspicious_scenarios/duration_shorter_than_the_motion.yaml").string() +
+      "' -o '" + out.string() + "' -q");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const auto summary = nlohmann::json::parse(testing::readText(out / "summary.json"));
+  const auto& segments = summary["tracking"]["segments"];
+  ASSERT_EQ(segments.size(), 2U);
+  EXPECT_EQ(segments[0]["reached"], true);
+  EXPECT_TRUE(segments[0]["max_error_to_path"].is_number());
+  EXPECT_EQ(segments[1]["reached"], false);
+  for (const char* figure : {"max_error_to_path", "max_error_time_aligned", "max_error_to_command",
+                             "command_max_deviation_from_path"}) {
+    EXPECT_TRUE(segments[1][figure].is_null()) << figure;
+  }
+  EXPECT_EQ(summary["residual"]["measured"], false);
+  for (const char* figure :
+       {"max_abs_tip_deflection", "max_tip_distance", "tip_distance_at_rest"}) {
+    EXPECT_TRUE(summary["residual"][figure].is_null()) << figure;
+  }
+}
+
 }  // namespace
 }  // namespace flexarm

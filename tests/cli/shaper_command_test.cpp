@@ -203,4 +203,12 @@ TEST_F(ShaperCommand, UsageErrorsExitTwoWithOneLine) {
   }
 }
 
+TEST_F(ShaperCommand, TypeNamesAreCaseInsensitive) {
+  const auto lower = flexarm("shaper --type zvdd --frequency 1.8 --damping 0.02 --json");
+  const auto upper = flexarm("shaper --type ZVDD --frequency 1.8 --damping 0.02 --json");
+  ASSERT_EQ(upper.status, 0) << upper.err;
+  EXPECT_EQ(upper.out, lower.out);
+  EXPECT_EQ(flexarm("shaper --type Ei2 --frequency 1.8 --damping 0.02").status, 0);
+}
+
 }  // namespace

@@ -29,14 +29,22 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
+// The fields of a CSV row (RFC 4180: a quoted field may hold commas and doubled quotes).
 std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::istringstream in(line);
-  for (std::string field; std::getline(in, field, ',');) {
-    fields.push_back(field);
-  }
-  if (!line.empty() && line.back() == ',') {
-    fields.emplace_back();
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char c = line[k];
+    if (quoted && c == '"' && k + 1 < line.size() && line[k + 1] == '"') {
+      fields.back() += '"';
+      ++k;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
   }
   return fields;
 }
@@ -101,7 +109,7 @@ TEST_F(SweepCommandTest, WritesOneRowPerRunInIndexOrder) {
             "max_abs_tip_deflection_2,max_error_time_aligned_1,max_error_time_aligned_2,"
             "max_error_to_path_1,max_error_to_path_2,residual_max_tip_distance,"
             "residual_max_abs_tip_deflection_1,residual_max_abs_tip_deflection_2,shaper_delay,"
-            "compute_seconds,message");
+            "compute_seconds,message,shaper_frequency,shaper_damping,warnings");
   EXPECT_EQ(rows[1].rfind("0,0,150,1,0.5,", 0), 0U) << rows[1];
   EXPECT_EQ(rows[6].rfind("5,0.03,250,1,0.5,", 0), 0U) << rows[6];
   for (std::size_t k = 1; k < rows.size(); ++k) {
@@ -247,6 +255,44 @@ TEST_F(SweepCommandTest, BadInputExitsWithOneAndBadUsageWithTwo) {
   EXPECT_NE(result.err.find("--shard"), std::string::npos) << result.err;
   result = flexarm("sweep '" + good.string() + "'");
   EXPECT_EQ(result.status, 2);
+}
+
+TEST_F(SweepCommandTest, SweepsWordsAndListsAndLeavesUnmeasuredFiguresEmpty) {
+  // Shaper types (in any case) and whole gain lists, on runs shorter than the 3 s motion: the
+  // second segment is never reached and the residual never measured, so their cells are empty.
+  const fs::path spec = writeSpec("words.yaml", R"(mode: grid
+parameters:
+  - {key: shaper.frequency, values: [1.82]}
+  - {key: shaper.damping, values: [0.02]}
+  - {key: shaper.type, values: [zv, ZVD]}
+  - {key: control.kp, values: [[150, 150], [250, 250]]}
+)",
+                                  "1.0");
+  const CommandResult result =
+      flexarm("sweep '" + spec.string() + "' -o '" + (scratch() / "words").string() + "'");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const auto rows = table(readText(scratch() / "words" / "results.csv"));
+  ASSERT_EQ(rows.size(), 5U);
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(at, rows[0].end()) << name;
+    return static_cast<std::size_t>(at - rows[0].begin());
+  };
+  EXPECT_EQ(rows[1][column("shaper.type")], "zv");
+  EXPECT_EQ(rows[3][column("shaper.type")], "ZVD");
+  EXPECT_EQ(rows[2][column("control.kp")], "[250, 250]");
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k][column("complete")], "1");
+    EXPECT_EQ(std::stod(rows[k][column("shaper_frequency")]), 1.82);
+    EXPECT_EQ(std::stod(rows[k][column("shaper_damping")]), 0.02);
+    EXPECT_FALSE(rows[k][column("max_error_to_path_1")].empty());
+    EXPECT_EQ(rows[k][column("max_error_to_path_2")], "") << "segment 2 is never reached";
+    EXPECT_EQ(rows[k][column("max_error_time_aligned_2")], "");
+    EXPECT_EQ(rows[k][column("residual_max_tip_distance")], "") << "the run ends moving";
+    EXPECT_EQ(rows[k][column("residual_max_abs_tip_deflection_1")], "");
+    EXPECT_NE(rows[k][column("warnings")].find("simulation.duration: the run ends at 1 s"),
+              std::string::npos);
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "flexarm/common/error.hpp"
 #include "flexarm/io/scenario.hpp"
+#include "support/corpus.hpp"
 
 namespace flexarm {
 namespace {
@@ -16,11 +17,7 @@ std::filesystem::path corpus() {
 }
 
 std::string expectedMessage(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string first;
-  std::getline(in, first);
-  const std::string marker = "# expect: ";
-  return first.rfind(marker, 0) == 0 ? first.substr(marker.size()) : std::string();
+  return testing::announcedLine(file, "# expect: ");
 }
 
 TEST(ScenarioErrors, EveryMalformedFileIsRefusedWithItsMessage) {

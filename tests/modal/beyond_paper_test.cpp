@@ -333,5 +333,17 @@ TEST(RotatingModes, RefuseGravityWithATurningHub) {
   EXPECT_NO_THROW(rotatingModes(model, ws, Eigen::VectorXd::Zero(1), 0.0));
 }
 
+TEST(RigidArms, HaveNoClampedOrRotatingElasticModes) {
+  ArmParameters arm;
+  arm.links = {{.length = 0.5, .mass_per_length = 0.4, .modes = 0, .hub_inertia = 0.01},
+               {.length = 0.5, .mass_per_length = 0.4, .modes = 0}};
+  const Model model = Model::build(arm);
+  Workspace ws(model);
+  EXPECT_EQ(clampedFrequencies(model, ws, Eigen::VectorXd::Zero(2)).size(), 0);
+  const ModalAnalysis rotating = rotatingModes(model, ws, Eigen::VectorXd::Zero(2), 3.0);
+  EXPECT_TRUE(rotating.modes.empty());
+  EXPECT_TRUE(rotating.real_eigenvalues.empty());
+}
+
 }  // namespace
 }  // namespace flexarm

@@ -119,5 +119,40 @@ TEST(StartTheta, AThreeLinkPathStartsFromTheGivenHubAngles) {
   }
 }
 
+TEST(DefaultDuration, WithoutASimulationBlockARunLastsItsCommandAndTheSettlingTime) {
+  // The paper's semicircle and line (3 s of motion) with no simulation block: 3 s + 2 s.
+  const char* const text = R"(
+arm:
+  links:
+    - {length: 0.5, mass_per_length: 0.4239, flexural_rigidity: 3.78, modes: 2}
+    - {length: 0.5, mass_per_length: 0.4239, flexural_rigidity: 3.78, modes: 2}
+trajectory:
+  start: [0.9, 0.0]
+  segments:
+    - {type: arc, center: [0.75, 0.0], sweep_deg: 180, duration: 2.0, timing: bang_bang}
+    - {type: line, to: [0.9, 0.0], duration: 1.0, timing: bang_bang}
+control: {kp: [200, 200], kd: [10, 10]}
+)";
+  const Result result = runScenario(parseScenario(text, "default.yaml"));
+  ASSERT_TRUE(result.summary.complete);
+  EXPECT_NEAR(result.t(result.rows() - 1), 3.0 + kSettlingTime, 1e-12);
+  EXPECT_TRUE(result.summary.residual.measured);
+  EXPECT_TRUE(result.summary.warnings.empty());
+  // Without a trajectory there is no command to measure the duration by: refused, naming the key.
+  const char* const held = R"(
+arm:
+  links:
+    - {length: 0.5, mass_per_length: 0.4239, flexural_rigidity: 3.78, modes: 2}
+control: {kp: [200], kd: [10]}
+)";
+  try {
+    (void)runScenario(parseScenario(held, "held.yaml"));
+    FAIL() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("held.yaml: simulation.duration: expected", 0), 0U)
+        << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace flexarm

@@ -46,7 +46,8 @@ std::string number(double value, int precision = 10) {
 // The library checks the physics; these checks name the options, as the interface asks. One spec
 // per mode (a multi-mode shaper convolves their designs).
 std::vector<shaping::ShaperSpec> specsFrom(const ShaperOptions& options, const CLI::App& command) {
-  if (!shaping::isKnownShaperType(options.type)) {
+  const std::string type = shaping::canonicalShaperType(options.type);
+  if (!shaping::isKnownShaperType(type)) {
     std::string names;
     for (const std::string& name : shaping::knownShaperTypes()) {
       names += (names.empty() ? "" : ", ") + name;
@@ -77,13 +78,13 @@ std::vector<shaping::ShaperSpec> specsFrom(const ShaperOptions& options, const C
                      number(options.tolerance));
   }
   shaping::ShaperSpec spec;
-  spec.type = options.type;
+  spec.type = type;
   spec.frequency_hz = options.frequencies_hz.front();
   spec.damping_ratio = options.damping_ratios.front();
   spec.tolerance = options.tolerance;
   const bool has_band = command.count("--band") > 0;
   const bool has_width = command.count("--insensitivity") > 0;
-  if ((has_band || has_width) && options.type != "si") {
+  if ((has_band || has_width) && type != "si") {
     throw UsageError("--band and --insensitivity apply to --type si only");
   }
   if (has_band) {

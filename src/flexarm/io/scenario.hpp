@@ -35,17 +35,17 @@ enum class ShaperSpace { kJoint, kPath };
 
 /// The `shaper:` block: command shaping of the hub-angle command.
 struct ShaperSettings {
-  std::string type = "none";            // none, or a type of `flexarm shaper`
+  std::string type = "none";  // none, or a type of `flexarm shaper`
   /// The closed-loop modes to shape (1 the lowest); one shaper per mode, convolved.
   std::vector<int> modes = {1};
-  std::optional<double> frequency_hz;   // one frequency for every part (mode 1); absent: auto
+  std::optional<double> frequency_hz;  // one frequency for every part (mode 1); absent: auto
   /// Or one entry per segment (or one for all), each a frequency per mode in `modes`, Hz.
   std::vector<std::vector<double>> segment_frequencies_hz;
   std::optional<double> damping_ratio;  // absent: auto (each mode's damping ratio)
   ShaperScheme scheme = ShaperScheme::kOverlapped;
   ShaperSpace space = ShaperSpace::kJoint;
-  double tolerance = 0.05;              // EI family and si: the vibration tolerance
-  double band_low = 0.8;                // si: the band of frequency ratios to cover
+  double tolerance = 0.05;  // EI family and si: the vibration tolerance
+  double band_low = 0.8;    // si: the band of frequency ratios to cover
   double band_high = 1.2;
   /// auto only: the payload mass (kg) of the model the modes are computed for; absent: the arm's
   /// own payload. A shaper tuned for one payload and run with another shows its robustness.
@@ -62,6 +62,10 @@ struct ShaperSettings {
   [[nodiscard]] bool automatic() const { return !frequenciesGiven() || !damping_ratio; }
 };
 
+/// Largest number of output rows a run may ask for (duration / output_step); checked before
+/// anything is allocated.
+inline constexpr double kMaxOutputRows = 1e8;
+
 struct Scenario {
   std::string source;  // the file it came from, for messages
   ArmParameters arm;
@@ -75,6 +79,10 @@ struct Scenario {
   std::shared_ptr<const trajectory::PathInverseKinematics> checked_reference;
   /// The same for a joint-space trajectory (moves and spin-ups).
   std::shared_ptr<const trajectory::JointTrajectory> checked_joint_trajectory;
+  /// What the file says that is well-formed but probably not what was meant (angles in radian
+  /// keys beyond a turn, an arc of many turns), one sentence each, naming the key path; the run
+  /// adds its own and lists them all in summary.json "warnings" (docs/errors.md, "Warnings").
+  std::vector<std::string> warnings;
 };
 
 /// Reads and validates a scenario file. Throws flexarm::InputError with one line

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <numbers>
 #include <sstream>
 
@@ -17,9 +18,6 @@ namespace flexarm {
 namespace {
 
 using io::YamlReader;
-
-// Largest number of output rows a run may ask for; checked before anything is allocated.
-constexpr double kMaxOutputRows = 1e8;
 
 // Largest scenario text, checked before parsing: yaml-cpp holds some 60 bytes per byte of input,
 // and a scenario of the largest arm with a long B-spline is far below this.
@@ -355,12 +353,14 @@ ControllerSettings readControl(const YamlReader& reader, const YAML::Node& node,
 SimulationSettings readSimulation(const YamlReader& reader, const YAML::Node& node) {
   SimulationSettings settings;
   if (!node) {
-    settings.duration = 0.0;  // `flexarm run` requires it; `flexarm modes` does not
+    settings.duration = 0.0;  // the command's length plus a settling time, or refused without one
     return settings;
   }
   reader.allowOnly(node, "simulation",
                    {"duration", "output_step", "rtol", "atol", "method", "max_steps"});
-  settings.duration = reader.positive(node["duration"], "simulation.duration");
+  // Without a duration a run lasts its command's length plus kSettlingTime (pipeline/plan.cpp).
+  settings.duration =
+      node["duration"] ? reader.positive(node["duration"], "simulation.duration") : 0.0;
   if (node["output_step"]) {
     settings.output_step = reader.positive(node["output_step"], "simulation.output_step");
   }
@@ -518,7 +518,7 @@ ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
                    {"type", "frequency", "damping", "tolerance", "band", "design_payload",
                     "frequency_scale", "modes", "scheme", "space"});
   ShaperSettings shaper;
-  shaper.type = reader.text(node["type"], "shaper.type");
+  shaper.type = shaping::canonicalShaperType(reader.text(node["type"], "shaper.type"));
   if (shaper.type != "none" && !shaping::isKnownShaperType(shaper.type)) {
     std::string known = "none";
     for (const std::string& name : shaping::knownShaperTypes()) {
@@ -703,6 +703,68 @@ void checkShaper(const YamlReader& reader, const YAML::Node& node, const Scenari
   }
 }
 
+// Four significant digits, for messages.
+std::string formatValue(double value) {
+  std::ostringstream text;
+  text << std::setprecision(4) << value;
+  return text.str();
+}
+
+// Angles given under a radian key beyond one turn: most likely degrees.
+void warnTurns(const YAML::Node& parent, const std::string& parent_key, const std::string& name,
+               const std::string& what, std::vector<std::string>& warnings) {
+  const YAML::Node radians = parent[name];
+  if (!radians || !radians.IsSequence()) {
+    return;
+  }
+  for (std::size_t k = 0; k < radians.size(); ++k) {
+    const double value = radians[k].as<double>();
+    if (std::abs(value) > 2.0 * std::numbers::pi) {
+      warnings.push_back(parent_key + "." + name + ": " + formatValue(value) + " rad (" + what +
+                         " " + std::to_string(k + 1) + ") is " +
+                         formatValue(std::abs(value) / (2.0 * std::numbers::pi)) +
+                         " turns; if degrees were meant, use " + name + "_deg");
+      return;  // one finding per key
+    }
+  }
+}
+
+// Findings about a well-formed file that probably does not say what was meant (the keys it used,
+// not only their values, tell).
+std::vector<std::string> meaningWarnings(const YAML::Node& root) {
+  std::vector<std::string> warnings;
+  if (const YAML::Node initial = root["initial"]; initial && initial.IsMap()) {
+    warnTurns(initial, "initial", "theta", "the hub angle of link", warnings);
+  }
+  const YAML::Node trajectory = root["trajectory"];
+  if (!trajectory || !trajectory.IsMap()) {
+    return warnings;
+  }
+  warnTurns(trajectory, "trajectory", "start_theta", "the hub angle of link", warnings);
+  const YAML::Node segments = trajectory["segments"];
+  for (std::size_t k = 0; segments && segments.IsSequence() && k < segments.size(); ++k) {
+    const YAML::Node segment = segments[k];
+    const std::string key = indexed("trajectory.segments", k);
+    const std::string words = "segment " + std::to_string(k + 1);
+    warnTurns(segment, key, "to", "the target of joint", warnings);
+    if (const YAML::Node sweep = segment["sweep"]) {
+      const double value = sweep.as<double>();
+      if (std::abs(value) > 2.0 * std::numbers::pi) {
+        warnings.push_back(key + ".sweep: " + formatValue(value) + " rad (" + words +
+                           "'s arc) is " + formatValue(std::abs(value) / (2.0 * std::numbers::pi)) +
+                           " turns of the circle; if degrees were meant, use sweep_deg");
+      }
+    } else if (const YAML::Node degrees = segment["sweep_deg"]) {
+      const double value = degrees.as<double>();
+      if (std::abs(value) > 360.0) {
+        warnings.push_back(key + ".sweep_deg: " + formatValue(value) + " degrees (" + words +
+                           "'s arc) goes round the circle more than once");
+      }
+    }
+  }
+  return warnings;
+}
+
 }  // namespace
 
 Scenario parseScenario(const std::string& text, const std::string& source,
@@ -796,6 +858,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
                   "a controller (or control.type: prescribed) to hold the arm: free joints have "
                   "no static equilibrium to start from");
     }
+    scenario.warnings = meaningWarnings(root);
     return scenario;
   } catch (const YAML::Exception& error) {
     // A structural surprise yaml-cpp detected while we walked the tree (e.g. a map key that is

@@ -269,6 +269,14 @@ ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
   }
   const std::vector<int> elastic = elasticCoordinates(model);
   const auto count = static_cast<Eigen::Index>(elastic.size());
+  if (count == 0) {
+    ModalAnalysis rigid;  // rigid links: no elastic motion about the rotation
+    rigid.equilibrium = VectorXd::Zero(model.coordinateCount());
+    for (int i = 0; i < model.linkCount(); ++i) {
+      rigid.equilibrium(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
+    }
+    return rigid;
+  }
   const VectorXd angles = hub_angles;
   const VectorXd zero = VectorXd::Zero(count);
   // The residual's derivatives by central differences: in d the stiffness (elastic, centrifugal
@@ -335,6 +343,9 @@ Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& ws,
   massMatrix(model, ws, q);
   const std::vector<int> elastic = elasticCoordinates(model);
   const auto count = static_cast<Eigen::Index>(elastic.size());
+  if (count == 0) {
+    return VectorXd();  // rigid links: nothing to vibrate
+  }
   MatrixXd mass(count, count);
   MatrixXd stiffness = MatrixXd::Zero(count, count);
   for (Eigen::Index r = 0; r < count; ++r) {

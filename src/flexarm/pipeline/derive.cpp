@@ -16,6 +16,9 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
   angles_ = Eigen::VectorXd::Zero(links);
   rates_ = Eigen::VectorXd::Zero(links);
   accelerations_ = Eigen::VectorXd::Zero(links);
+  command_angles_ = Eigen::VectorXd::Zero(links);
+  command_rates_ = Eigen::VectorXd::Zero(links);
+  command_accelerations_ = Eigen::VectorXd::Zero(links);
   if (run.command != nullptr) {
     // The rigid arm's tip at the commanded angles (what the tip is asked to do, shaping
     // included); for joint moves also the desired tip, at the unshaped angles.
@@ -66,10 +69,16 @@ void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::Vector
   const Eigen::Vector2d tip = tipPosition(model, workspace_, q);
   Summary& summary = result_.summary;
   summary.max_abs_tip_deflection = summary.max_abs_tip_deflection.cwiseMax(deflections_.cwiseAbs());
+  // The links' turning rates: the command's where there is one (what the user asked for, also in
+  // a run that diverges), else the arm's own.
+  if (run_.command != nullptr) {
+    run_.command->evaluate(t, command_angles_, command_rates_, command_accelerations_);
+  }
   double link_rate = 0.0;
   for (int i = 0; i < model.linkCount(); ++i) {
     summary.max_abs_torque(i) = std::max(summary.max_abs_torque(i), std::abs(torques(i)));
-    link_rate += v(result_.joint_indices[static_cast<std::size_t>(i)]);
+    link_rate += run_.command != nullptr ? command_rates_(i)
+                                         : v(result_.joint_indices[static_cast<std::size_t>(i)]);
     summary.max_abs_link_rate(i) = std::max(summary.max_abs_link_rate(i), std::abs(link_rate));
     summary.final_theta(i) = q(result_.joint_indices[static_cast<std::size_t>(i)]);
   }
@@ -188,7 +197,21 @@ Result RunRecorder::finish(const SimulationOutcome& outcome) {
     summary.residual = metrics_->residual();
     summary.shaper = run_.shaper;
   }
-  summary.warnings = stiffeningWarnings(*run_.model, summary.max_abs_link_rate);
+  summary.warnings = run_.warnings;
+  if (metrics_ && run_.settings.duration < run_.settle_time - 1e-9) {
+    // The residual vibration and the tracking of the last parts are then not measured.
+    char text[320];
+    std::snprintf(
+        text, sizeof text,
+        "simulation.duration: the run ends at %.4g s, before the command comes to rest at "
+        "%.4g s: what the motion leaves behind is not measured (give a longer duration, "
+        "or none for the command's length plus 2 s)",
+        run_.settings.duration, run_.settle_time);
+    summary.warnings.emplace_back(text);
+  }
+  const std::vector<std::string> rotation =
+      stiffeningWarnings(*run_.model, summary.max_abs_link_rate);
+  summary.warnings.insert(summary.warnings.end(), rotation.begin(), rotation.end());
   return std::move(result_);
 }
 

@@ -38,6 +38,8 @@ struct RunDescription {
   double settle_time = 0.0;  // when the command comes to rest (the residual is measured after)
   ShaperFigures shaper;
   std::vector<std::string> segment_types;  // per segment of the path
+  /// The scenario's and the plan's warnings; the recorder adds the run's own after them.
+  std::vector<std::string> warnings;
 };
 
 /// Whether a Result keeps its rows or only its figures.
@@ -75,6 +77,7 @@ class RunRecorder final : public SampleSink {
   const bool keep_rows_;
   Workspace workspace_;
   Eigen::VectorXd deflections_, angles_, rates_, accelerations_;
+  Eigen::VectorXd command_angles_, command_rates_, command_accelerations_;
   std::optional<trajectory::RigidArmKinematics> rigid_arm_;  // joint moves: the desired tip
   std::optional<TrackingMetrics> metrics_;
   long rows_ = 0;

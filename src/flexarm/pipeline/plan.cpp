@@ -1,4 +1,5 @@
 #include "flexarm/pipeline/plan.hpp"
+#include "flexarm/pipeline/input_checks.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -263,9 +264,10 @@ Eigen::VectorXd equilibriumStart(const Model& model, Controller* controller,
 
 RunPlan::RunPlan(const Scenario& scenario)
     : source(scenario.source), model(Model::build(scenario.arm)), settings(scenario.simulation) {
-  if (settings.duration <= 0.0) {
+  if (settings.duration <= 0.0 && !scenario.trajectory) {
     throw InputError(scenario.source +
-                     ": simulation.duration: expected a positive duration in s, got nothing");
+                     ": simulation.duration: expected a positive duration in s (without a "
+                     "trajectory there is no command whose length could set it), got nothing");
   }
   initialState(scenario, model, q0, v0);
   has_trajectory = scenario.trajectory.has_value();
@@ -285,6 +287,18 @@ RunPlan::RunPlan(const Scenario& scenario)
   if (scenario.initial.equilibrium) {
     q0 = equilibriumStart(model, controller.get(), q0, scenario.source);
   }
+  if (settings.duration <= 0.0) {
+    // No duration given: the command's length and time to see what it leaves behind.
+    settings.duration = command->restTime() + kSettlingTime;
+    if (settings.duration / settings.output_step > kMaxOutputRows) {
+      throw InputError(scenario.source +
+                       ": simulation.output_step: expected at most 1e8 output rows over the "
+                       "command's length plus the settling time");
+    }
+  }
+  warnings = scenario.warnings;
+  const std::vector<std::string> found = planWarnings(scenario, model, settings);
+  warnings.insert(warnings.end(), found.begin(), found.end());
 }
 
 SimulationOutcome RunPlan::simulate(SampleSink& sink) const {
@@ -308,6 +322,7 @@ RunDescription RunPlan::description() const {
     run.shaper = shaper;
     run.segment_types = segment_types;
   }
+  run.warnings = warnings;
   return run;
 }
 

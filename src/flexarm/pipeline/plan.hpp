@@ -21,6 +21,10 @@ namespace flexarm {
 
 /// Everything one run of a scenario simulates. Built in place and never moved: the controller
 /// refers to the model and the command.
+/// The settling time a run gets after its command comes to rest when the scenario gives no
+/// simulation.duration, s (long enough to see a residual vibration of 1 Hz or more twice).
+inline constexpr double kSettlingTime = 2.0;
+
 class RunPlan {
  public:
   /// Builds the model, the command, the controller and the initial state. Throws
@@ -48,6 +52,9 @@ class RunPlan {
   bool has_trajectory = false;
   ShaperFigures shaper;
   std::vector<std::string> segment_types;  // per trajectory segment ("arc", "line", ...)
+  /// The scenario's warnings and the plan's own (a shaper frequency far from every closed-loop
+  /// mode, a loop faster than the output step shows): the run adds its findings after them.
+  std::vector<std::string> warnings;
 
   /// What the RunRecorder needs to know of this run.
   [[nodiscard]] RunDescription description() const;

@@ -1,5 +1,7 @@
 #include "flexarm/pipeline/result.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
@@ -121,9 +123,11 @@ std::string summaryJson(const Summary& summary) {
     ordered_json segments = ordered_json::array();
     for (std::size_t k = 0; k < summary.tracking.size(); ++k) {
       const SegmentTracking& figures = summary.tracking[k];
+      // A segment the run never reached has no figures: null (NaN dumps as null), never 0.
       segments.push_back(
           {{"index", k},
            {"type", summary.segment_types[k]},
+           {"reached", !std::isnan(figures.max_error_time_aligned)},
            {"max_error_to_path", figures.max_error_to_path},
            {"max_error_time_aligned", figures.max_error_time_aligned},
            {"max_error_to_command", figures.max_error_to_command},

@@ -587,6 +587,14 @@ std::vector<std::string> knownShaperTypes() {
   return {"zv", "zvd", "zvdd", "zvddd", "zvd<k>", "mzv", "ei", "ei2", "ei3", "si"};
 }
 
+std::string canonicalShaperType(std::string_view type) {
+  std::string canonical(type);
+  for (char& c : canonical) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return canonical;
+}
+
 bool isKnownShaperType(std::string_view type) {
   return zvdkOrder(type) >= 0 || type == "mzv" || type == "ei" || type == "ei2" || type == "ei3" ||
          type == "si";

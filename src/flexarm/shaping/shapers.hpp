@@ -72,6 +72,9 @@ struct ShaperSpec {
 [[nodiscard]] std::vector<std::string> knownShaperTypes();
 /// Whether designShaper accepts `type` (zvd<k> for 1 <= k <= 20 included).
 [[nodiscard]] bool isKnownShaperType(std::string_view type);
+/// A type name as designShaper spells it: type names are case-insensitive (`ZVD`, `Ei2`), and
+/// every entry point (scenarios, `flexarm shaper --type`, Python) passes them through this.
+[[nodiscard]] std::string canonicalShaperType(std::string_view type);
 
 /// A shaper for several modes: the convolution of one design of `type` per (frequency, damping).
 [[nodiscard]] ImpulseSequence designMultiMode(std::string_view type,

@@ -292,7 +292,7 @@ class PrescribedJoints final : public System {
 
   const JointCommand& motion_;
   Workspace workspace_;
-  std::vector<int> elastic_;   // indices of the modal coordinates in q
+  std::vector<int> elastic_;  // indices of the modal coordinates in q
   Eigen::VectorXd angles_, rates_, joint_accelerations_, accelerations_;
   Eigen::MatrixXd elastic_mass_;
   Eigen::VectorXd elastic_forces_;
@@ -565,11 +565,21 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
   check(CVodeSetStopTime(memory, restarts[next_restart]), "CVodeSetStopTime");
   double t = 0.0;
   long row = 1;
-  auto fail = [&](const std::string& why) {
+  // What went wrong, when, and what it most likely means (docs/errors.md, "Runs").
+  auto fail = [&](const std::string& why, const std::string& meaning = "") {
     std::ostringstream message;
     message << why << " at t = " << t << " s";
+    if (!meaning.empty()) {
+      message << ": " << meaning;
+    }
     outcome.message = message.str();
   };
+  const std::string stiff_meaning =
+      settings.method == IntegrationMethod::kAdams
+          ? "the arm is stiffer than an explicit-like method can follow; use simulation.method: bdf"
+          : "the arm is stiffer than the steps can follow, most often a loop made very stiff by "
+            "the gains or a tiny hub inertia (see the warnings), or a controller driving the arm "
+            "unstable; lower the gains, add hub inertia, or raise simulation.max_steps";
   while (row < rows) {
     const double t_row =
         std::min(static_cast<double>(row) * settings.output_step, settings.duration);
@@ -580,7 +590,8 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
     const long remaining = settings.max_steps - outcome.steps - integrator.stepsSinceRestart();
     if (remaining <= 0) {
       fail("the integrator used up simulation.max_steps (" + std::to_string(settings.max_steps) +
-           " steps)");
+               " steps)",
+           stiff_meaning);
       break;
     }
     check(CVodeSetMaxNumSteps(memory, remaining), "CVodeSetMaxNumSteps");
@@ -590,11 +601,16 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
     }
     if (flag == CV_TOO_MUCH_WORK) {
       fail("the integrator used up simulation.max_steps (" + std::to_string(settings.max_steps) +
-           " steps)");
+               " steps)",
+           stiff_meaning);
       break;
     }
     if (flag < 0) {
-      fail("the integrator failed (" + flagName(flag) + ")");
+      fail("the integrator failed (" + flagName(flag) + ")",
+           flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE
+               ? "no step meets the tolerances: simulation.rtol and atol tighter than the problem "
+                 "allows (raise them), or the arm diverging under its controller (lower the gains)"
+               : "");
       break;
     }
     // The row's state, and its torques at the row's time (not those of the last step).
@@ -602,7 +618,9 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
       break;
     }
     if (diverged(model, system.q, system.v)) {
-      fail("the simulation diverged (a deflection exceeded its link's length)");
+      fail("the simulation diverged (a deflection exceeded its link's length)",
+           "gains too high for the links' stiffness, a motion too fast for its modes, a link "
+           "turning fast without arm.geometric_stiffening, or an unstable controller");
       break;
     }
     const bool at_restart = std::abs(t - segment_end) <= time_scale;

@@ -65,6 +65,14 @@ std::string formatValue(double value, bool integer) {
   return integer ? std::to_string(std::llround(value)) : formatNumber(value);
 }
 
+/// A parameter's value as the scenario reads it: a number, or the word or list it stands for.
+std::string parameterText(const Parameter& parameter, double value) {
+  if (!parameter.words.empty()) {
+    return parameter.words[static_cast<std::size_t>(std::llround(value))];
+  }
+  return formatValue(value, parameter.integer);
+}
+
 /// Counts (modes per link, a B-spline's degree) take integers.
 bool isIntegerKey(const std::string& key) {
   std::string last = key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1);
@@ -117,14 +125,29 @@ Parameter readParameter(const io::YamlReader& reader, const YAML::Node& node,
                       std::to_string(kMaxRuns) + " runs in all)",
                   values);
     }
+    // Numbers, or else words and lists taken as the scenario's own text (any key it takes).
+    bool numeric = true;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      double number = 0.0;
+      numeric = numeric && values[k].IsScalar() && YAML::convert<double>::decode(values[k], number);
+    }
     for (std::size_t k = 0; k < values.size(); ++k) {
       const std::string key = where + ".values[" + std::to_string(k) + "]";
+      if (!numeric) {
+        if (!values[k].IsScalar() && !values[k].IsSequence() && !values[k].IsMap()) {
+          reader.fail(key, "a number, a word or a list", values[k]);
+        }
+        parameter.words.push_back(flowText(values[k]));
+        parameter.values.push_back(static_cast<double>(k));
+        continue;
+      }
       const double value = reader.number(values[k], key);
       if (parameter.integer && value != std::round(value)) {
         reader.fail(key, "an integer (" + parameter.key + " is a count)", values[k]);
       }
       parameter.values.push_back(value);
     }
+    parameter.integer = parameter.integer && numeric;
   } else if (const YAML::Node range = node["range"]) {
     if (mode != Mode::kGrid) {
       reader.fail(where + ".range",
@@ -245,7 +268,7 @@ std::string header(const Spec& spec, const Layout& layout) {
   for (std::size_t i = 1; i <= layout.links; ++i) {
     line += ",residual_max_abs_tip_deflection_" + std::to_string(i);
   }
-  line += ",shaper_delay,compute_seconds,message";
+  line += ",shaper_delay,compute_seconds,message,shaper_frequency,shaper_damping,warnings";
   return line;
 }
 
@@ -270,11 +293,15 @@ std::string row(const Spec& spec, const Layout& layout, std::uint64_t index,
   std::string line = std::to_string(index);
   for (std::size_t k = 0; k < values.size(); ++k) {
     line += ',';
-    line += formatValue(values[k], spec.parameters[k].integer);
+    const std::string text =
+        parameterText(spec.parameters[k], values[k]);  // const: not std::quoted
+    line += spec.parameters[k].words.empty() ? text : quoted(text);
   }
+  // A figure not measured (a segment never reached, a residual of a run that ended moving) is an
+  // empty cell, never 0 or "nan".
   auto cell = [&line](bool present, double value) {
     line += ",";
-    if (present) {
+    if (present && std::isfinite(value)) {
       line += formatNumber(value);
     }
   };
@@ -306,6 +333,17 @@ std::string row(const Spec& spec, const Layout& layout, std::uint64_t index,
   cell(true, seconds);
   line += ',';
   line += quoted(message);
+  // The shaper as designed (at the start, for a frequency that follows the path), and the run's
+  // warnings joined by " | ".
+  cell(shaped, shaped ? summary->shaper.frequency_hz : 0.0);
+  cell(shaped, shaped ? summary->shaper.damping_ratio : 0.0);
+  std::string warnings;
+  for (std::size_t k = 0; ran && k < summary->warnings.size(); ++k) {
+    warnings += (k == 0 ? "" : " | ") + summary->warnings[k];
+  }
+  line += ',';
+  const std::string& joined = warnings;
+  line += quoted(joined);
   line += '\n';
   return line;
 }
@@ -358,7 +396,7 @@ Layout checkScenario(const Spec& spec, const std::string& text) {
   std::vector<ScenarioOverride> base = spec.set;
   std::vector<double> first = runValues(spec, 0);
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
-    base.push_back({spec.parameters[k].key, formatValue(first[k], spec.parameters[k].integer)});
+    base.push_back({spec.parameters[k].key, parameterText(spec.parameters[k], first[k])});
   }
   const Scenario scenario = check(base, "run 0");
   // Each parameter's extremes (the others at run 0's values): a bad value is refused before
@@ -368,7 +406,9 @@ Layout checkScenario(const Spec& spec, const std::string& text) {
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     const Parameter& parameter = spec.parameters[k];
     std::vector<double> extremes;
-    if (parameter.distribution == Distribution::kValues) {
+    if (!parameter.words.empty()) {
+      extremes = parameter.values;  // words and lists: each is tried
+    } else if (parameter.distribution == Distribution::kValues) {
       const auto [low, high] =
           std::minmax_element(parameter.values.begin(), parameter.values.end());
       extremes = {*low, *high};
@@ -379,7 +419,7 @@ Layout checkScenario(const Spec& spec, const std::string& text) {
     }
     for (double value : extremes) {
       std::vector<ScenarioOverride> overrides = base;
-      overrides[offset + k].value = formatValue(value, parameter.integer);
+      overrides[offset + k].value = parameterText(parameter, value);
       (void)check(overrides, "parameters[" + std::to_string(k) + "] (" + parameter.key + " = " +
                                  overrides[offset + k].value + ")");
     }
@@ -516,8 +556,7 @@ std::vector<ScenarioOverride> runOverrides(const Spec& spec, std::uint64_t index
   std::vector<ScenarioOverride> overrides = spec.set;
   const std::vector<double> values = runValues(spec, index);
   for (std::size_t k = 0; k < values.size(); ++k) {
-    overrides.push_back(
-        {spec.parameters[k].key, formatValue(values[k], spec.parameters[k].integer)});
+    overrides.push_back({spec.parameters[k].key, parameterText(spec.parameters[k], values[k])});
   }
   return overrides;
 }

@@ -26,6 +26,9 @@ struct Parameter {
   bool integer = false;  // a count (modes, degree): values are rounded to integers
   Distribution distribution = Distribution::kValues;
   std::vector<double> values;    // grid: the values in order; Monte Carlo: picked uniformly
+  /// Values that are words or lists (shaper.type: [zv, zvd], control.kp: [[100, 100], ...]): their
+  /// YAML text, in order; `values` then holds their positions 0, 1, ... in this list.
+  std::vector<std::string> words;
   double low = 0.0, high = 0.0;  // uniform
   double mean = 0.0, std = 0.0;  // normal
 };

@@ -171,8 +171,8 @@ class Model:
     @property
     def reach(self) -> float:
         """Sum of the link lengths, m."""
-    def natural_frequencies(self, link: int) -> _Array:
-        """Clamped-free natural frequencies of one link's modes (0-based link), rad/s."""
+    def natural_frequencies(self, link: int, *, unit: str = "Hz") -> _Array:
+        """Frequencies of one link's own cantilever modes (link from 0), Hz or unit='rad/s'."""
     def mode_shapes(self, link: int, x: ArrayLike, derivative: int = 0) -> _Array:
         """phi_ij(x) of a link at x [m], an array (modes, len(x)); derivative 1: phi', 2: phi''."""
     def deformed_points(self, q: ArrayLike, points_per_link: int = 21,
@@ -206,8 +206,8 @@ def closed_loop_modes(model: Model, theta: ArrayLike, kp: Optional[ArrayLike] = 
     """Modes of the arm linearised at rest at theta, PD gains acting as joint springs (or free)."""
 def rotating_modes(model: Model, theta: ArrayLike, hub_rate: float) -> _Modes:
     """Modes of the links about a steady rotation of the first hub at hub_rate [rad/s]."""
-def clamped_frequencies(model: Model, theta: ArrayLike) -> _Array:
-    """Natural frequencies of the undamped arm with all joints locked at theta, rad/s."""
+def clamped_frequencies(model: Model, theta: ArrayLike, *, unit: str = "Hz") -> _Array:
+    """Natural frequencies of the undamped arm with all joints locked at theta, Hz or rad/s."""
 
 
 # ---- Scenarios -------------------------------------------------------------------------------

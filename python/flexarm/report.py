@@ -3,7 +3,8 @@
 Reads what ``flexarm reproduce -o DIR`` wrote (DIR/report.md, DIR/<study>/study.json and the runs'
 outputs) and writes DIR/figures/*.png and *.svg, DIR/animation.gif and DIR/report.html: one
 self-contained page (figures embedded as base64 data URIs, no external resource) with each study's
-text, tables and figures. Missing studies or runs are left out; a figure that fails to draw is
+text, tables and figures. Given the folder of one ``flexarm run`` (summary.json and
+timeseries.csv), it writes that run's page: its figures of merit, warnings and figures. Missing studies or runs are left out; a figure that fails to draw is
 reported on stderr and in the page, the others are still drawn, and the exit status is 1.
 """
 
@@ -13,6 +14,7 @@ import argparse
 import base64
 import datetime
 import html
+import json
 import math
 import os
 import re
@@ -20,8 +22,8 @@ import sys
 import traceback
 from typing import Dict, List, Optional, Sequence
 
-from .figures import FigureRecord, study_figures
-from .results import Study, load_studies
+from .figures import FigureRecord, generic_figures, study_figures
+from .results import Run, Study, load_studies
 
 #: Larger images than this are linked rather than embedded (the page must stay loadable).
 MAX_EMBEDDED_BYTES = 12 * 1024 * 1024
@@ -280,6 +282,16 @@ def build_html(root: str, studies: Sequence[Study], figures: Dict[str, List[Figu
     return "\n".join(parts)
 
 
+def _write_page(root: str, page: str) -> str:
+    """Writes root/report.html whole or not at all; returns its path."""
+    path = os.path.join(root, "report.html")
+    temporary = path + ".tmp"
+    with open(temporary, "w", encoding="utf-8") as stream:
+        stream.write(page)
+    os.replace(temporary, path)
+    return path
+
+
 def write_report(root: str, animation: bool = True, magnification: Optional[float] = None,
                  verbose: bool = True) -> int:
     """Writes the figures, the animation and report.html into `root`; returns the number of
@@ -322,14 +334,84 @@ def write_report(root: str, animation: bool = True, magnification: Optional[floa
             problems.setdefault("semicircle" if semicircle else "", []).append(
                 f"The animation failed: {type(error).__name__}: {error}")
             traceback.print_exc()
-    page = build_html(root, studies, figures, animation_entry, problems)
-    path = os.path.join(root, "report.html")
-    temporary = path + ".tmp"
-    with open(temporary, "w", encoding="utf-8") as stream:
-        stream.write(page)
-    os.replace(temporary, path)
+    path = _write_page(root, build_html(root, studies, figures, animation_entry, problems))
     if verbose:
         print(f"flexarm.report: wrote {path}", file=sys.stderr)
+    return failures
+
+
+def is_run_folder(root: str) -> bool:
+    """Whether `root` holds one run's outputs (flexarm run -o DIR) rather than a reproduction."""
+    return (os.path.isfile(os.path.join(root, "summary.json"))
+            and os.path.isfile(os.path.join(root, "timeseries.csv")))
+
+
+def _millimetres(value) -> object:
+    return None if value is None else 1e3 * float(value)
+
+
+def run_summary_table(summary: Dict) -> Dict:
+    """The figures of merit of one run's summary.json, as a report table (null: not measured)."""
+    rows: List[List[object]] = [
+        ["outcome", "complete" if summary.get("complete") else
+         f"stopped: {summary.get('message', '')}"],
+        ["simulated to [s]", summary.get("time_reached")],
+    ]
+    for i, value in enumerate(summary.get("max_abs_tip_deflection") or []):
+        rows.append([f"peak tip deflection, link {i + 1} [mm]", _millimetres(value)])
+    for i, value in enumerate(summary.get("max_abs_torque") or []):
+        rows.append([f"peak torque, joint {i + 1} [N m]", value])
+    segments = (summary.get("tracking") or {}).get("segments") or []
+    for k, segment in enumerate(segments):
+        words = f"segment {k + 1} ({segment.get('type', '')})"
+        if not segment.get("reached", True):
+            rows.append([words, "not reached"])
+            continue
+        rows.append([f"{words}: max error to the path [mm]",
+                     _millimetres(segment.get("max_error_to_path"))])
+        rows.append([f"{words}: max error to the command [mm]",
+                     _millimetres(segment.get("max_error_to_command"))])
+    residual = summary.get("residual") or {}
+    if residual:
+        rows.append(["residual tip motion after the command rests [mm]",
+                     _millimetres(residual.get("max_tip_distance")) if residual.get("measured")
+                     else "not measured (the run ends first)"])
+    shaper = summary.get("shaper") or {}
+    if shaper.get("type") not in (None, "none"):
+        rows.append([f"shaper {shaper.get('type')}: frequency [Hz], damping",
+                     f"{shaper.get('frequency_hz')}, {shaper.get('damping_ratio')}"])
+    rows.append(["compute [ms]", _millimetres(summary.get("compute_seconds"))])
+    return {"title": "Figures of merit (summary.json)", "columns": ["figure", "value"],
+            "rows": rows}
+
+
+def write_run_report(root: str, verbose: bool = True) -> int:
+    """report.html for one run's folder: its figures of merit, warnings and figures."""
+    with open(os.path.join(root, "summary.json"), encoding="utf-8") as stream:
+        summary = json.load(stream)
+    name = os.path.basename(os.path.normpath(os.path.abspath(root))) or "run"
+    warnings = summary.get("warnings") or []
+    text = "The run's outputs: summary.json and timeseries.csv in this folder."
+    if warnings:
+        text += "\n\nWarnings:\n\n" + "\n".join(f"- {warning}" for warning in warnings)
+    study = Study(root=os.path.dirname(os.path.abspath(root)), name=name, title=f"Run {name}",
+                  text=text, folder=os.path.abspath(root), kind="runs")
+    study.runs.append(Run(study=study, name=name, label=name, folder=os.path.abspath(root),
+                          scenario=None, payload_kg=None, shaper=None, rigid=False,
+                          summary=summary))
+    study.tables.append(run_summary_table(summary))
+    problems: Dict[str, List[str]] = {}
+    failures = 0
+    try:
+        records = generic_figures(study, os.path.join(root, "figures"))
+    except Exception as error:  # the page still shows the figures of merit
+        failures += 1
+        records = []
+        problems[name] = [f"The figures failed: {type(error).__name__}: {error}"]
+        traceback.print_exc()
+    path = _write_page(root, build_html(root, [study], {name: records}, None, problems))
+    if verbose:
+        print(f"flexarm.report: {len(records)} figures; wrote {path}", file=sys.stderr)
     return failures
 
 
@@ -337,8 +419,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = argparse.ArgumentParser(
         prog="python3 -m flexarm.report",
         description="Figures, animation and a self-contained report.html from the output folder "
-                    "of `flexarm reproduce -o DIR`.")
-    parser.add_argument("dir", help="the folder flexarm reproduce wrote")
+                    "of `flexarm reproduce -o DIR`, or of one `flexarm run -o DIR`.")
+    parser.add_argument("dir", help="the folder flexarm reproduce (or flexarm run) wrote")
     parser.add_argument("--no-animation", action="store_true", help="skip animation.gif")
     parser.add_argument("--magnification", type=float, default=None,
                         help="factor for the deflections in the animation (default: chosen so the "
@@ -346,9 +428,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser.add_argument("-q", "--quiet", action="store_true")
     args = parser.parse_args(argv)
     if not os.path.isdir(args.dir):
-        print(f"{args.dir}: not a folder (expected the output of flexarm reproduce -o DIR)",
-              file=sys.stderr)
+        print(f"{args.dir}: not a folder (expected the output of flexarm reproduce -o DIR or "
+              "flexarm run -o DIR)", file=sys.stderr)
         return 2
+    if is_run_folder(args.dir):
+        return 1 if write_run_report(args.dir, verbose=not args.quiet) else 0
     failures = write_report(args.dir, animation=not args.no_animation,
                             magnification=args.magnification, verbose=not args.quiet)
     return 1 if failures else 0

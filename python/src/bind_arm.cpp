@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <chrono>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,17 @@ ModeShapes parseModeShapes(const std::string& name) {
     return ModeShapes::kClampedMass;
   }
   throw InputError("mode_shapes: expected 'clamped_free' or 'clamped_mass', got '" + name + "'");
+}
+
+// One unit for frequencies across the Python API: Hz, or rad/s when asked for by name.
+double frequencyUnitScale(const std::string& unit) {
+  if (unit == "Hz") {
+    return 1.0 / (2.0 * std::numbers::pi);
+  }
+  if (unit == "rad/s") {
+    return 1.0;
+  }
+  throw InputError("unit: expected 'Hz' or 'rad/s', got '" + unit + "'");
 }
 
 std::string modeShapesName(ModeShapes shapes) {
@@ -330,13 +342,20 @@ void bindArm(py::module_& m) {
           "sum of the link lengths, m")
       .def(
           "natural_frequencies",
-          [](const ArmModel& a, int link) {
+          [](const ArmModel& a, int link, const std::string& unit) {
             if (link < 0 || link >= a.model().linkCount()) {
-              throw py::index_error("link: index out of range");
+              throw py::index_error("link: expected an index from 0 to " +
+                                    std::to_string(a.model().linkCount() - 1) + " (links 1 to " +
+                                    std::to_string(a.model().linkCount()) + "), got " +
+                                    std::to_string(link));
             }
-            return Eigen::VectorXd(a.model().link(link).natural_frequencies);
+            return Eigen::VectorXd(a.model().link(link).natural_frequencies *
+                                   frequencyUnitScale(unit));
           },
-          py::arg("link"), "Clamped-free natural frequencies of one link's modes, rad/s.")
+          py::arg("link"), py::kw_only(), py::arg("unit") = "Hz",
+          "Natural frequencies of one link's own cantilever modes (clamped-free, or clamped-mass "
+          "with its distal load), lowest first, in Hz (unit='rad/s' for angular frequencies); "
+          "link counts from 0.")
       .def("mode_shapes", &modeShapes, py::arg("link"), py::arg("x"), py::arg("derivative") = 0,
            "phi_ij(x) of link `link` (0-based) at positions x [m] along it: an array (modes, "
            "len(x)); derivative 1 gives phi', 2 phi''. Normalised so that |phi_ij(L)| = 2.")
@@ -474,12 +493,14 @@ void bindArm(py::module_& m) {
       "with the steady centrifugal deflections.");
   m.def(
       "clamped_frequencies",
-      [](ArmModel& a, const Eigen::VectorXd& theta) {
+      [](ArmModel& a, const Eigen::VectorXd& theta, const std::string& unit) {
         a.checkJoints(theta, "theta");
-        return clampedFrequencies(a.model(), a.workspace(), theta);
+        return Eigen::VectorXd(clampedFrequencies(a.model(), a.workspace(), theta) *
+                               frequencyUnitScale(unit));
       },
-      py::arg("model"), py::arg("theta"),
-      "Natural frequencies (rad/s) of the undamped arm with every joint held at theta.");
+      py::arg("model"), py::arg("theta"), py::kw_only(), py::arg("unit") = "Hz",
+      "Natural frequencies of the undamped arm with every joint held at theta, lowest first, in Hz "
+      "(unit='rad/s' for angular frequencies).");
 
   py::class_<Scenario>(m, "Scenario", "A scenario file, read and validated.")
       .def_readonly("source", &Scenario::source)

@@ -180,7 +180,8 @@ def test_closed_loop_modes(arm):
     stiffer = flexarm.closed_loop_modes(arm, theta, kp=[2000, 2000], kd=[10, 10])
     assert stiffer["frequency_hz"][0] > frequency[0]
     # Clamped joints: the limit of infinitely stiff joints lies above every finite stiffness.
-    clamped = flexarm.clamped_frequencies(arm, theta) / (2 * np.pi)
+    clamped = flexarm.clamped_frequencies(arm, theta)
+    assert np.allclose(flexarm.clamped_frequencies(arm, theta, unit="rad/s"), 2 * np.pi * clamped)
     assert clamped[0] > stiffer["frequency_hz"][0]
 
 
@@ -223,7 +224,7 @@ def test_clamped_mass_modes_carry_the_tip_load_of_the_motor_at_the_elbow():
                      load_configuration=[0.0, 0.0])
     assert model.links[0].tip_mass == 1.0 and model.links[0].mode_shapes == "clamped_mass"
     assert model.total_mass == pytest.approx(0.2 + 1.0 + 0.1)
-    lowest = flexarm.clamped_frequencies(model, [0.0, 0.0])[0] / (2 * np.pi)
+    lowest = flexarm.clamped_frequencies(model, [0.0, 0.0])[0]
     assert lowest == pytest.approx(0.438, rel=0.02)
     with pytest.raises(flexarm.InputError, match="mode_shapes"):
         flexarm.LinkParameters(0.5, 0.2, 1.0, mode_shapes="pinned")

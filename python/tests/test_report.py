@@ -150,3 +150,20 @@ def test_table_notes_and_comparison_studies_render(fake_output, tmp_path):
     assert ('<p class="table-note">Read off the paper&#x27;s figure for '
             "<code>paper_comparison</code>.</p>") in section
     assert "<figure" not in section and "Runs of this study" not in section
+
+
+def test_a_single_run_folder_gets_its_own_page(tmp_path, data_dir):
+    # The folder of one `flexarm run`: its figures of merit (a segment never reached says so, not
+    # 0), its warnings and its figures.
+    import flexarm as fa
+    scenario = os.path.join(data_dir, "scenarios", "semicircle_flexible.yaml")
+    folder = tmp_path / "one_run"
+    fa.run(scenario, overrides={"simulation.duration": 1.0, "simulation.output_step": 0.01},
+           output_dir=str(folder))
+    assert report.main([str(folder), "-q"]) == 0
+    page = (folder / "report.html").read_text()
+    assert "Figures of merit" in page
+    assert re.search(r"segment 2 \(line\)</td><td[^>]*>not reached", page)
+    assert "simulation.duration: the run ends at 1 s" in page
+    assert os.path.isfile(folder / "figures" / "one_run_tip_deflections.png")
+    assert "data:image/png;base64," in page

@@ -248,5 +248,17 @@ TEST_F(RunCommand, FiguresARunDidNotMeasureAreNullNeverZero) {
   }
 }
 
+TEST_F(RunCommand, ReproduceRefusesAnUnknownStudyNamingTheStudies) {
+  const auto out = scratch() / "typo";
+  const auto result = flexarm("reproduce -o '" + out.string() + "' --only semicirle --no-figures");
+  EXPECT_EQ(result.status, 2);
+  EXPECT_EQ(result.err.rfind("flexarm: --only: unknown study 'semicirle', expected one of: "
+                             "free_fall, semicircle, ",
+                             0),
+            0U)
+      << result.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace flexarm

@@ -69,7 +69,8 @@ TEST(ScenarioLimits, ABillionModesAndATrillionRowsAreRefused) {
   const std::string arm = "arm: {links: [" + std::string(kLink) + "]}\n";
   EXPECT_EQ(refusal("arm: {links: [{length: 0.5, mass_per_length: 0.42, flexural_rigidity: 3.78, "
                     "modes: 1000000000}]}\n"),
-            "big.yaml: arm.links[0].modes: expected an integer from 0 to 12, got '1000000000'");
+            "big.yaml: arm.links[0].modes: expected an integer from 0 to 12, got '1000000000' "
+            "(arm.links[0] is link 1)");
   EXPECT_EQ(refusal(arm + "simulation: {duration: 1e6, output_step: 1e-6}\n"),
             "big.yaml: simulation.output_step: expected at most 1e+08 output rows "
             "(duration / output_step), got 1e+12");
@@ -93,7 +94,7 @@ TEST(ScenarioLimits, TenThousandAndOneSegmentsOrControlPointsAreRefused) {
   points += "]}\n";
   EXPECT_EQ(refusal(head + points),
             "big.yaml: trajectory.segments[0].control_points: expected at most 10000 points, got a "
-            "list of 10001");
+            "list of 10001 (trajectory.segments[0] is segment 1)");
 }
 
 TEST(ScenarioLimits, AnEndlessFileIsRefusedNotReadForever) {

@@ -1,6 +1,8 @@
 // `flexarm reproduce -o DIR`: every study of the data folder's scenarios/studies/, into
 // DIR/<study>/, DIR/report.md, and, with the Python package, the figures and DIR/report.html.
 #include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -65,6 +67,17 @@ void registerReproduceCommand(CLI::App& app) {
     options->output = *output;
     options->only = *only;
     options->data = dataDirectory(*data);
+    // A misspelt study is a usage error naming the studies there are (not an empty report).
+    const std::vector<std::string> names = studyNames(options->data / "scenarios" / "studies");
+    for (const std::string& name : options->only) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        std::string known;
+        for (const std::string& study : names) {
+          known += (known.empty() ? "" : ", ") + study;
+        }
+        throw UsageError("--only: unknown study '" + name + "', expected one of: " + known);
+      }
+    }
     std::cout << "flexarm reproduce: studies from "
               << (options->data / "scenarios" / "studies").string() << "\n";
     const ReproduceResult result = reproduce(*options, std::cout);

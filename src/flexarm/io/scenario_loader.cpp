@@ -823,7 +823,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     try {
       (void)Model::build(scenario.arm);
     } catch (const InputError& error) {
-      throw InputError(source + ": " + error.what());
+      throw InputError(source + ": " + error.what() + io::inWords(error.what()));
     }
     if (scenario.trajectory) {
       // The path's geometry, its reach and its singularities (or the joint moves), before

@@ -1,5 +1,8 @@
 #include "flexarm/io/yaml_reader.hpp"
 
+#include <charconv>
+#include <utility>
+
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -23,13 +26,40 @@ std::string describe(const YAML::Node& node) {
   return "a map";
 }
 
+std::string inWords(const std::string& text) {
+  // Key paths keep the file's list index from 0; prose counts links and segments from 1.
+  for (const auto& [list, noun] : {std::pair<const char*, const char*>{"links[", "link"},
+                                   std::pair<const char*, const char*>{"segments[", "segment"}}) {
+    const std::size_t at = text.find(list);
+    if (at == std::string::npos) {
+      continue;
+    }
+    const std::size_t open = at + std::string(list).size();
+    const std::size_t close = text.find(']', open);
+    if (close == std::string::npos) {
+      continue;
+    }
+    std::size_t index = 0;
+    const auto [end, error] = std::from_chars(text.data() + open, text.data() + close, index);
+    if (error != std::errc() || end != text.data() + close) {
+      continue;
+    }
+    const std::size_t start =
+        text.rfind(' ', at) == std::string::npos ? 0 : text.rfind(' ', at) + 1;
+    return " (" + text.substr(start, close + 1 - start) + " is " + noun + " " +
+           std::to_string(index + 1) + ")";
+  }
+  return "";
+}
+
 void YamlReader::fail(const std::string& key, const std::string& expected,
                       const YAML::Node& got) const {
-  throw InputError(source_ + ": " + key + ": expected " + expected + ", got " + describe(got));
+  throw InputError(source_ + ": " + key + ": expected " + expected + ", got " + describe(got) +
+                   inWords(key));
 }
 
 void YamlReader::fail(const std::string& key, const std::string& message) const {
-  throw InputError(source_ + ": " + key + ": " + message);
+  throw InputError(source_ + ": " + key + ": " + message + inWords(key));
 }
 
 void YamlReader::requireMap(const YAML::Node& map, const std::string& key) const {

@@ -37,6 +37,10 @@ class YamlReader {
   std::string source_;
 };
 
+/// " (arm.links[1] is link 2)" for a key path (or message) naming a link or a trajectory segment
+/// by its list index; empty otherwise. Key paths count from 0 as the file does, prose from 1.
+std::string inWords(const std::string& text);
+
 /// Printable form of a YAML node for messages (scalars as written, others by kind).
 std::string describe(const YAML::Node& node);
 

@@ -69,7 +69,8 @@ from ._flexarm import (  # noqa: F401  (re-exported)
     tip_position,
     velocity_products,
 )
-from ._flexarm import PathInverseKinematics, __version__  # noqa: F401
+from ._flexarm import PathInverseKinematics, SweepPlan, __version__  # noqa: F401
+from ._sweep import sweep  # noqa: F401  (python3 -m flexarm.sweep is its command line)
 from ._flexarm import (  # noqa: F401  (controllers and commands)
     PD,
     Command,
@@ -118,7 +119,7 @@ __all__ = [
     "elastic_forces", "energies", "energy_history", "forward_dynamics", "gravity_forces",
     "insensitivity_band", "inverse_dynamics", "load_scenario", "mass_matrix", "parse_scenario",
     "read_timeseries", "residual_vibration", "rotating_modes", "run", "sensitivity_curve", "shape_samples",
-    "shaper_types", "simulate", "tip_deflections", "tip_jacobian", "tip_position",
+    "shaper_types", "simulate", "sweep", "SweepPlan", "tip_deflections", "tip_jacobian", "tip_position",
     "velocity_products",
 ]
 

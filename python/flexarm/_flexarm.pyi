@@ -557,3 +557,33 @@ def _simulate(model: Model, *, q0: Optional[ArrayLike] = None, v0: Optional[Arra
 def _lqr_gain(A: ArrayLike, B: ArrayLike, Q: ArrayLike,
               R: ArrayLike) -> Tuple[_Array, _Array, float]:
     """flexarm's own Riccati solver: (K, P, relative residual)."""
+
+
+# ---- Sweeps ----------------------------------------------------------------------------------
+
+class SweepPlan:
+    """A sweep spec read and checked with its base scenario; flexarm.sweep drives it."""
+
+    def __init__(self, spec: str, file: str = "") -> None:
+        """spec: a spec file's path, or its YAML text with `file` naming it."""
+    @property
+    def header(self) -> str:
+        """results.csv's first line."""
+    @property
+    def run_count(self) -> int:
+        """Runs in the sweep."""
+    @property
+    def spec_text(self) -> str:
+        """The spec's YAML text."""
+    @property
+    def spec_file(self) -> str:
+        """The spec's file name (relative scenario paths start from its folder)."""
+    @property
+    def parameter_count(self) -> int:
+        """Swept keys."""
+    def rows(self, indices: Sequence[int]) -> List[str]:
+        """The results.csv lines of these runs, simulated in order with the GIL released."""
+    def resume(self, partial: str) -> Tuple[int, int, List[int]]:
+        """Opens the partial file: (rows resumed, of them incomplete, pending indices)."""
+    def merge(self, partial: str, results: str) -> None:
+        """Writes results.csv from the partial file and removes it."""

@@ -51,5 +51,7 @@ void bindMotion(pybind11::module_& module);
 void bindResult(pybind11::module_& module);
 /// Controllers, commands and flexarm.simulate.
 void bindControl(pybind11::module_& module);
+/// Sweeps driven from Python: flexarm.SweepPlan (bind_sweep.cpp).
+void bindSweep(pybind11::module_& module);
 
 }  // namespace flexarm::python

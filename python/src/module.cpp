@@ -20,4 +20,5 @@ PYBIND11_MODULE(_flexarm, module) {
   flexarm::python::bindMotion(module);
   flexarm::python::bindResult(module);
   flexarm::python::bindControl(module);
+  flexarm::python::bindSweep(module);
 }

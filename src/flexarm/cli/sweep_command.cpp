@@ -1,10 +1,13 @@
 // `flexarm sweep SPEC -o DIR [--shard K/N] [--threads N]`: a grid or Monte Carlo sweep over
-// scenario keys (docs/sweeps.md), one row per run in DIR/results.csv.
+// scenario keys (docs/sweeps.md), one row per run in DIR/results.csv. With --scheduler ADDRESS
+// the sweep goes to a Dask cluster through the Python package (`python3 -m flexarm.sweep`).
+#include <sys/wait.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -12,6 +15,7 @@
 #include <string>
 
 #include "flexarm/cli/commands.hpp"
+#include "flexarm/cli/installation.hpp"
 #include "flexarm/common/error.hpp"
 #include "flexarm/sweep/sweep.hpp"
 
@@ -54,6 +58,35 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
+// The sweep on a Dask scheduler: the Python package's driver, with this command's arguments.
+void sweepOnScheduler(const std::string& spec, const std::string& output,
+                      const std::string& scheduler, unsigned chunk) {
+  const PythonForFigures python = findPythonForFigures();
+  if (python.interpreter.empty()) {
+    throw InputError(
+        "--scheduler: a sweep on a Dask cluster runs through the Python package, and no Python 3 "
+        "here imports it (install python3-distributed and the flexarm package; set "
+        "FLEXARM_PYTHON and FLEXARM_PYTHONPATH if they are elsewhere)");
+  }
+  std::string command;
+  if (!python.package_root.empty()) {
+    command = "PYTHONPATH=" + shellQuoted(python.package_root.string()) + " ";
+  }
+  command += shellQuoted(python.interpreter) + " -m flexarm.sweep " + shellQuoted(spec) + " -o " +
+             shellQuoted(output) + " --scheduler " + shellQuoted(scheduler);
+  if (chunk > 0) {
+    command += " --chunk " + std::to_string(chunk);
+  }
+  const int status = std::system(command.c_str());  // NOLINT(cert-env33-c): quoted arguments
+  if (status != 0) {
+    // The driver has said why on stderr.
+    throw InputError("--scheduler " + scheduler +
+                     ": the sweep did not finish (python3 -m "
+                     "flexarm.sweep exited with status " +
+                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) + ")");
+  }
+}
+
 }  // namespace
 
 void registerSweepCommand(CLI::App& app) {
@@ -68,7 +101,21 @@ void registerSweepCommand(CLI::App& app) {
   command->add_option("--shard", *shard,
                       "Run only shard K of N (a contiguous block of run indices), e.g. 3/16");
   command->add_option("--threads", *threads, "Runs at a time (default: all cores)");
+  auto scheduler = std::make_shared<std::string>();
+  auto chunk = std::make_shared<unsigned>(0);
+  auto* scheduler_option = command->add_option(
+      "--scheduler", *scheduler,
+      "Run on a Dask scheduler (e.g. tcp://10.0.0.1:8786) through python3 -m flexarm.sweep");
+  command->add_option("--chunk", *chunk, "With --scheduler: runs per task (default 25)")
+      ->needs(scheduler_option);
   command->callback([=]() {
+    if (!scheduler->empty()) {
+      if (*shard != "1/1") {
+        throw UsageError("--scheduler and --shard: the scheduler spreads the whole sweep itself");
+      }
+      sweepOnScheduler(*spec_path, *output, *scheduler, *chunk);
+      return;
+    }
     sweep::Options options;
     options.shard = sweep::parseShard(*shard);
     options.output = *output;

@@ -112,7 +112,9 @@ def settling_time(result: Any, tolerance: float, link: Optional[int] = None) -> 
     deflection = np.abs(np.asarray(result.tip_deflection))
     if link is not None:
         if not 0 <= link < deflection.shape[1]:
-            raise IndexError(f"link: expected 0 to {deflection.shape[1] - 1}, got {link}")
+            count = deflection.shape[1]
+            raise IndexError(f"link: expected an index from 0 to {count - 1} (links 1 to "
+                             f"{count}), got {link}")
         deflection = deflection[:, link:link + 1]
     outside = np.flatnonzero((deflection > tolerance).any(axis=1))
     t = np.asarray(result.t)

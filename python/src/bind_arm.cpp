@@ -53,6 +53,13 @@ ModeShapes parseModeShapes(const std::string& name) {
   throw InputError("mode_shapes: expected 'clamped_free' or 'clamped_mass', got '" + name + "'");
 }
 
+// Python indices count from 0, prose from 1: the message says both.
+py::index_error linkIndexError(int link, int count) {
+  return py::index_error("link: expected an index from 0 to " + std::to_string(count - 1) +
+                         " (links 1 to " + std::to_string(count) + "), got " +
+                         std::to_string(link));
+}
+
 // One unit for frequencies across the Python API: Hz, or rad/s when asked for by name.
 double frequencyUnitScale(const std::string& unit) {
   if (unit == "Hz") {
@@ -73,8 +80,7 @@ Eigen::MatrixXd modeShapes(const ArmModel& arm, int link, const Eigen::VectorXd&
                            int derivative) {
   const Model& model = arm.model();
   if (link < 0 || link >= model.linkCount()) {
-    throw py::index_error("link: expected an index in [0, " + std::to_string(model.linkCount()) +
-                          "), got " + std::to_string(link));
+    throw linkIndexError(link, model.linkCount());
   }
   if (derivative < 0 || derivative > 2) {
     throw py::value_error("derivative: expected 0 (shape), 1 (slope) or 2 (curvature)");
@@ -344,10 +350,7 @@ void bindArm(py::module_& m) {
           "natural_frequencies",
           [](const ArmModel& a, int link, const std::string& unit) {
             if (link < 0 || link >= a.model().linkCount()) {
-              throw py::index_error("link: expected an index from 0 to " +
-                                    std::to_string(a.model().linkCount() - 1) + " (links 1 to " +
-                                    std::to_string(a.model().linkCount()) + "), got " +
-                                    std::to_string(link));
+              throw linkIndexError(link, a.model().linkCount());
             }
             return Eigen::VectorXd(a.model().link(link).natural_frequencies *
                                    frequencyUnitScale(unit));

@@ -746,7 +746,7 @@ std::vector<std::string> meaningWarnings(const YAML::Node& root) {
     const YAML::Node segment = segments[k];
     const std::string key = indexed("trajectory.segments", k);
     const std::string words = "segment " + std::to_string(k + 1);
-    warnTurns(segment, key, "to", "the target of joint", warnings);
+    warnTurns(segment, key, "to", words + "'s target for joint", warnings);
     if (const YAML::Node sweep = segment["sweep"]) {
       const double value = sweep.as<double>();
       if (std::abs(value) > 2.0 * std::numbers::pi) {

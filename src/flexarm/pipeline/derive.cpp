@@ -16,9 +16,6 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
   angles_ = Eigen::VectorXd::Zero(links);
   rates_ = Eigen::VectorXd::Zero(links);
   accelerations_ = Eigen::VectorXd::Zero(links);
-  command_angles_ = Eigen::VectorXd::Zero(links);
-  command_rates_ = Eigen::VectorXd::Zero(links);
-  command_accelerations_ = Eigen::VectorXd::Zero(links);
   if (run.command != nullptr) {
     // The rigid arm's tip at the commanded angles (what the tip is asked to do, shaping
     // included); for joint moves also the desired tip, at the unshaped angles.
@@ -69,16 +66,10 @@ void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::Vector
   const Eigen::Vector2d tip = tipPosition(model, workspace_, q);
   Summary& summary = result_.summary;
   summary.max_abs_tip_deflection = summary.max_abs_tip_deflection.cwiseMax(deflections_.cwiseAbs());
-  // The links' turning rates: the command's where there is one (what the user asked for, also in
-  // a run that diverges), else the arm's own.
-  if (run_.command != nullptr) {
-    run_.command->evaluate(t, command_angles_, command_rates_, command_accelerations_);
-  }
   double link_rate = 0.0;
   for (int i = 0; i < model.linkCount(); ++i) {
     summary.max_abs_torque(i) = std::max(summary.max_abs_torque(i), std::abs(torques(i)));
-    link_rate += run_.command != nullptr ? command_rates_(i)
-                                         : v(result_.joint_indices[static_cast<std::size_t>(i)]);
+    link_rate += v(result_.joint_indices[static_cast<std::size_t>(i)]);
     summary.max_abs_link_rate(i) = std::max(summary.max_abs_link_rate(i), std::abs(link_rate));
     summary.final_theta(i) = q(result_.joint_indices[static_cast<std::size_t>(i)]);
   }
@@ -209,8 +200,11 @@ Result RunRecorder::finish(const SimulationOutcome& outcome) {
         run_.settings.duration, run_.settle_time);
     summary.warnings.emplace_back(text);
   }
-  const std::vector<std::string> rotation =
-      stiffeningWarnings(*run_.model, summary.max_abs_link_rate);
+  // The links' turning rates: the command's where there is one (what the user asked for, also in
+  // a run that diverges), else the arm's own.
+  const std::vector<std::string> rotation = stiffeningWarnings(
+      *run_.model,
+      run_.commanded_link_rates.size() > 0 ? run_.commanded_link_rates : summary.max_abs_link_rate);
   summary.warnings.insert(summary.warnings.end(), rotation.begin(), rotation.end());
   return std::move(result_);
 }

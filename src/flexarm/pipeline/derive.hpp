@@ -40,6 +40,9 @@ struct RunDescription {
   std::vector<std::string> segment_types;  // per segment of the path
   /// The scenario's and the plan's warnings; the recorder adds the run's own after them.
   std::vector<std::string> warnings;
+  /// With a command: the largest turning rate it asks of each link's base frame (the sum of the
+  /// commanded hub rates up to it), rad/s; empty without one.
+  Eigen::VectorXd commanded_link_rates;
 };
 
 /// Whether a Result keeps its rows or only its figures.
@@ -77,7 +80,6 @@ class RunRecorder final : public SampleSink {
   const bool keep_rows_;
   Workspace workspace_;
   Eigen::VectorXd deflections_, angles_, rates_, accelerations_;
-  Eigen::VectorXd command_angles_, command_rates_, command_accelerations_;
   std::optional<trajectory::RigidArmKinematics> rigid_arm_;  // joint moves: the desired tip
   std::optional<TrackingMetrics> metrics_;
   long rows_ = 0;

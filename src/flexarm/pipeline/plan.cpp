@@ -262,6 +262,28 @@ Eigen::VectorXd equilibriumStart(const Model& model, Controller* controller,
 
 }  // namespace
 
+namespace {
+
+// The largest turning rate a command asks of each link's base frame over a run of `duration`,
+// sampled at 200 instants (the end included, where a spin-up keeps its final rate).
+Eigen::VectorXd commandedLinkRates(const JointCommand& command, double duration) {
+  const Eigen::Index links = command.jointCount();
+  Eigen::VectorXd angles(links), rates(links), accelerations(links);
+  Eigen::VectorXd largest = Eigen::VectorXd::Zero(links);
+  constexpr int kSamples = 200;
+  for (int k = 0; k <= kSamples; ++k) {
+    command.evaluate(duration * k / kSamples, angles, rates, accelerations);
+    double link_rate = 0.0;
+    for (Eigen::Index i = 0; i < links; ++i) {
+      link_rate += rates(i);
+      largest(i) = std::max(largest(i), std::abs(link_rate));
+    }
+  }
+  return largest;
+}
+
+}  // namespace
+
 RunPlan::RunPlan(const Scenario& scenario)
     : source(scenario.source), model(Model::build(scenario.arm)), settings(scenario.simulation) {
   if (settings.duration <= 0.0 && !scenario.trajectory) {
@@ -323,6 +345,9 @@ RunDescription RunPlan::description() const {
     run.segment_types = segment_types;
   }
   run.warnings = warnings;
+  if (has_trajectory) {
+    run.commanded_link_rates = commandedLinkRates(*command, settings.duration);
+  }
   return run;
 }
 

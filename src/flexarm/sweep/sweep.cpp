@@ -121,7 +121,7 @@ Parameter readParameter(const io::YamlReader& reader, const YAML::Node& node,
     refuse({"count", "low", "high", "mean", "std"}, "not used with values");
     if (!values.IsSequence() || values.size() == 0 || values.size() > max_count) {
       reader.fail(where + ".values",
-                  "a list of 1 to " + std::to_string(max_count) + " numbers (at most " +
+                  "a list of 1 to " + std::to_string(max_count) + " values (at most " +
                       std::to_string(kMaxRuns) + " runs in all)",
                   values);
     }

@@ -1,4 +1,4 @@
-# warns: trajectory.segments[0].to: 45 rad (the target of joint 1) is 7.162 turns; if degrees were meant, use to_deg
+# warns: trajectory.segments[0].to: 45 rad (segment 1's target for joint 1) is 7.162 turns; if degrees were meant, use to_deg
 arm:
   links:
     - {length: 0.5, mass_per_length: 0.4239, flexural_rigidity: 3.78, modes: 2}

@@ -1,4 +1,4 @@
-# warns: trajectory.segments[1].to: 9 rad (the target of joint 2)
+# warns: trajectory.segments[1].to: 9 rad (segment 2's target for joint 2)
 arm:
   links:
     - {length: 0.5, mass_per_length: 0.4239, flexural_rigidity: 3.78, modes: 2}

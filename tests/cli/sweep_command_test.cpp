@@ -112,8 +112,17 @@ TEST_F(SweepCommandTest, WritesOneRowPerRunInIndexOrder) {
             "compute_seconds,message,shaper_frequency,shaper_damping,warnings");
   EXPECT_EQ(rows[1].rfind("0,0,150,1,0.5,", 0), 0U) << rows[1];
   EXPECT_EQ(rows[6].rfind("5,0.03,250,1,0.5,", 0), 0U) << rows[6];
+  const std::vector<std::string> header = split(rows[0]);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
+                                    header.begin());
+  };
   for (std::size_t k = 1; k < rows.size(); ++k) {
-    EXPECT_EQ(split(rows[k]).size(), split(rows[0]).size()) << rows[k];
+    const std::vector<std::string> fields = split(rows[k]);
+    ASSERT_EQ(fields.size(), header.size()) << rows[k];
+    // No shaper: nothing was designed, so its frequency and damping are empty, not 0.
+    EXPECT_EQ(fields[column("shaper_frequency")], "") << rows[k];
+    EXPECT_EQ(fields[column("shaper_damping")], "") << rows[k];
   }
 }
 

@@ -75,7 +75,9 @@ void registerReproduceCommand(CLI::App& app) {
         for (const std::string& study : names) {
           known += (known.empty() ? "" : ", ") + study;
         }
-        throw UsageError("--only: unknown study '" + name + "', expected one of: " + known);
+        std::string message = "--only: unknown study '";
+        message.append(name).append("', expected one of: ").append(known);
+        throw UsageError(message);
       }
     }
     std::cout << "flexarm reproduce: studies from "

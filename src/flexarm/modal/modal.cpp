@@ -344,7 +344,7 @@ Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& ws,
   const std::vector<int> elastic = elasticCoordinates(model);
   const auto count = static_cast<Eigen::Index>(elastic.size());
   if (count == 0) {
-    return VectorXd();  // rigid links: nothing to vibrate
+    return {};  // rigid links: nothing to vibrate
   }
   MatrixXd mass(count, count);
   MatrixXd stiffness = MatrixXd::Zero(count, count);

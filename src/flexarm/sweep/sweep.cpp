@@ -127,9 +127,9 @@ Parameter readParameter(const io::YamlReader& reader, const YAML::Node& node,
     }
     // Numbers, or else words and lists taken as the scenario's own text (any key it takes).
     bool numeric = true;
-    for (std::size_t k = 0; k < values.size(); ++k) {
+    for (const YAML::Node& value : values) {
       double number = 0.0;
-      numeric = numeric && values[k].IsScalar() && YAML::convert<double>::decode(values[k], number);
+      numeric = numeric && value.IsScalar() && YAML::convert<double>::decode(value, number);
     }
     for (std::size_t k = 0; k < values.size(); ++k) {
       const std::string key = where + ".values[" + std::to_string(k) + "]";

@@ -1723,17 +1723,24 @@ def _de_luca_figure(study: Study, folder: str) -> Optional[FigureRecord]:
 
 def beyond_figures(study: Study, folder: str) -> List[FigureRecord]:
     runs = [run for run in study.runs_with_data() if run.name.startswith("semicircle")]
-    overrides = distinct_colours(runs)
-    run_style_override.update(overrides)
+    # One colour per command (unshaped red, ZVDD blue); the paper's model dashed over the
+    # stiffened run, so that both stay visible where they coincide.
+    colours = {run.name: SHAPED if "zvdd" in run.name else UNSHAPED for run in runs}
+    dashes = {run.name: TWIN_DASH for run in runs if run.name.endswith("_paper")}
+    run_style_override.update(colours)
+    run_dash_override.update(dashes)
     try:
         task = tip_deflections_figure(study, runs, folder, "beyond_paper_task_deflections",
                                       "The paper's task with and without geometric stiffening",
-                                      "Tip deflections of the paper's semicircle, unshaped and "
-                                      "ZVDD, in the paper's model and with the links' "
-                                      "foreshortening: the curves lie on each other.")
+                                      "Tip deflections of the paper's semicircle, unshaped (red) "
+                                      "and ZVDD (blue), with the links' foreshortening (solid) "
+                                      "and in the paper's model (dashed): the curves lie on each "
+                                      "other, peaks within 0.5 %.")
     finally:
-        for name in overrides:
+        for name in colours:
             run_style_override.pop(name, None)
+        for name in dashes:
+            run_dash_override.pop(name, None)
     records = [_spin_up_figure(study, folder), _rotating_beam_figure(study, folder),
                _de_luca_figure(study, folder), task]
     return [record for record in records if record]

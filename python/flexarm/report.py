@@ -223,8 +223,16 @@ window.addEventListener("load", function () {
 """
 
 
+REPRODUCTION_HEADING = "flexarm: reproduction report"
+REPRODUCTION_SUBJECT = ("Command shaped trajectory tracking of a two-link flexible manipulator: "
+                        "every study of <code>flexarm reproduce</code>, its tables and figures.")
+
+
 def build_html(root: str, studies: Sequence[Study], figures: Dict[str, List[FigureRecord]],
-               animation: Optional[dict], problems: Dict[str, List[str]]) -> str:
+               animation: Optional[dict], problems: Dict[str, List[str]],
+               heading: str = REPRODUCTION_HEADING, subject: str = REPRODUCTION_SUBJECT) -> str:
+    """The page: `heading` and `subject` (HTML) say what it reports; a table of contents when
+    there is more than one study."""
     report_md = ""
     try:
         with open(os.path.join(root, "report.md"), encoding="utf-8") as stream:
@@ -233,17 +241,15 @@ def build_html(root: str, studies: Sequence[Study], figures: Dict[str, List[Figu
         pass
     parts = ['<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">',
              '<meta name="viewport" content="width=device-width, initial-scale=1">',
-             "<title>flexarm reproduction report</title>",
+             f"<title>{html.escape(heading)}</title>",
              f"<style>{STYLE}</style><script>{CHECK_SCRIPT}</script></head><body><main>",
-             "<h1>flexarm: reproduction report</h1>",
+             f"<h1>{html.escape(heading)}</h1>",
              f'<p class="meta">From <code>{html.escape(os.path.abspath(root))}</code>, '
-             f"{datetime.datetime.now().strftime('%Y-%m-%d %H:%M')}. Command shaped trajectory "
-             "tracking of a two-link flexible manipulator: every study of "
-             "<code>flexarm reproduce</code>, its tables and figures.</p>"]
+             f"{datetime.datetime.now().strftime('%Y-%m-%d %H:%M')}. {subject}</p>"]
     intro = report_md_intro(report_md)
     if intro:
         parts.append(markdown_to_html(intro))
-    if studies:
+    if len(studies) > 1:
         parts.append("<nav><h2>Studies</h2><ol>" + "".join(
             f'<li><a href="#{html.escape(s.name)}">{html.escape(s.title)}</a></li>'
             for s in studies) + "</ol></nav>")
@@ -409,7 +415,9 @@ def write_run_report(root: str, verbose: bool = True) -> int:
         records = []
         problems[name] = [f"The figures failed: {type(error).__name__}: {error}"]
         traceback.print_exc()
-    path = _write_page(root, build_html(root, [study], {name: records}, None, problems))
+    path = _write_page(root, build_html(
+        root, [study], {name: records}, None, problems, heading=f"flexarm: run {name}",
+        subject="One <code>flexarm run</code>: its figures of merit, warnings and figures."))
     if verbose:
         print(f"flexarm.report: {len(records)} figures; wrote {path}", file=sys.stderr)
     return failures

@@ -773,15 +773,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     refuseOversized(source);
   }
   YamlReader reader(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& error) {
-    std::ostringstream message;
-    message << source << ": line " << error.mark.line + 1 << ", column " << error.mark.column + 1
-            << ": YAML syntax error: " << error.msg;
-    throw InputError(message.str());
-  }
+  YAML::Node root = io::parseYaml(text, source);
   try {
     for (const ScenarioOverride& override : overrides) {
       io::applyOverride(root, override, source);

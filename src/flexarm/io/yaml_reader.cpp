@@ -4,6 +4,7 @@
 #include <utility>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -24,6 +25,26 @@ std::string describe(const YAML::Node& node) {
     return out.str();
   }
   return "a map";
+}
+
+YAML::Node parseYaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    std::ostringstream message;
+    message << source << ": line " << error.mark.line + 1 << ", column " << error.mark.column + 1
+            << ": YAML syntax error: " << error.msg;
+    throw InputError(message.str());
+  }
+}
+
+YAML::Node loadYamlFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  if (!in || !(text << in.rdbuf())) {
+    throw InputError(file.string() + ": cannot open the file");
+  }
+  return parseYaml(text.str(), file.string());
 }
 
 std::string inWords(const std::string& text) {

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -36,6 +37,13 @@ class YamlReader {
  private:
   std::string source_;
 };
+
+/// YAML text parsed, or InputError "SOURCE: line L, column C: YAML syntax error: ..." (scenarios,
+/// sweep specs, study manifests and the paper's values all read their files through this).
+YAML::Node parseYaml(const std::string& text, const std::string& source);
+/// A file's YAML: InputError "FILE: cannot open the file" when it cannot be read, else as
+/// parseYaml.
+YAML::Node loadYamlFile(const std::filesystem::path& file);
 
 /// " (arm.links[1] is link 2)" for a key path (or message) naming a link or a trajectory segment
 /// by its list index; empty otherwise. Key paths count from 0 as the file does, prose from 1.

@@ -34,13 +34,7 @@ PaperValues loadPaperValues(const std::filesystem::path& file) {
     return values;
   }
   const io::YamlReader reader(file.string());
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& error) {
-    throw InputError(file.string() + ": line " + std::to_string(error.mark.line + 1) +
-                     ": YAML syntax error: " + error.msg);
-  }
+  const YAML::Node root = io::loadYamlFile(file);
   reader.allowOnly(root, "", {"frequencies", "time_delay_s", "runs"});
   if (const YAML::Node frequencies = root["frequencies"]) {
     reader.allowOnly(frequencies, "frequencies", {"shaper_damping_ratio", "points", "rows"});

@@ -63,13 +63,7 @@ StudyRun readRun(const io::YamlReader& reader, const YAML::Node& node, const std
 
 StudySpec loadStudy(const fs::path& file) {
   const io::YamlReader reader(file.string());
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& error) {
-    throw InputError(file.string() + ": line " + std::to_string(error.mark.line + 1) +
-                     ": YAML syntax error: " + error.msg);
-  }
+  const YAML::Node root = io::loadYamlFile(file);
   reader.allowOnly(root, "",
                    {"name", "title", "text", "kind", "runs", "columns", "scenario", "payloads",
                     "points", "step", "modal_tables"});

@@ -449,13 +449,7 @@ Spec loadSpec(const fs::path& file) {
 
 Spec parseSpec(const std::string& text, const fs::path& file) {
   const io::YamlReader reader(file.string());
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& error) {
-    throw InputError(file.string() + ": line " + std::to_string(error.mark.line + 1) + ", column " +
-                     std::to_string(error.mark.column + 1) + ": YAML syntax error: " + error.msg);
-  }
+  const YAML::Node root = io::parseYaml(text, file.string());
   try {
     if (!root.IsMap()) {
       reader.fail("(top level)", "a map with scenario, mode and parameters", root);

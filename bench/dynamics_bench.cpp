@@ -11,8 +11,8 @@ namespace {
 
 // The paper's arm, two modes per link: forward dynamics (mass matrix, velocity products, forces
 // and solve, all in one O(N) recursion).
-void BM_PaperArm_ForwardDynamics(benchmark::State& bench) {
-  const Model model = Model::build(paperArm());
+void timeForwardDynamics(benchmark::State& bench, const ArmParameters& arm) {
+  const Model model = Model::build(arm);
   Workspace ws(model);
   State s = sampleState(model);
   for (auto _ : bench) {
@@ -20,6 +20,10 @@ void BM_PaperArm_ForwardDynamics(benchmark::State& bench) {
     benchmark::DoNotOptimize(ws.accelerations.data());
     benchmark::ClobberMemory();
   }
+}
+
+void BM_PaperArm_ForwardDynamics(benchmark::State& bench) {
+  timeForwardDynamics(bench, paperArm());
 }
 BENCHMARK(BM_PaperArm_ForwardDynamics);
 
@@ -34,14 +38,7 @@ void BM_PaperArm_ForwardDynamicsStiffened(benchmark::State& bench) {
     link.mode_shapes = ModeShapes::kClampedMass;
   }
   arm.load_configuration = {0.0, 0.0};
-  const Model model = Model::build(arm);
-  Workspace ws(model);
-  State s = sampleState(model);
-  for (auto _ : bench) {
-    forwardDynamics(model, ws, s.q, s.v, s.applied);
-    benchmark::DoNotOptimize(ws.accelerations.data());
-    benchmark::ClobberMemory();
-  }
+  timeForwardDynamics(bench, arm);
 }
 BENCHMARK(BM_PaperArm_ForwardDynamicsStiffened);
 

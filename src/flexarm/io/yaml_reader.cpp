@@ -47,6 +47,25 @@ YAML::Node loadYamlFile(const std::filesystem::path& file) {
   return parseYaml(text.str(), file.string());
 }
 
+std::string flowText(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+std::vector<ScenarioOverride> readOverrides(const YamlReader& reader, const YAML::Node& set,
+                                            const std::string& key) {
+  std::vector<ScenarioOverride> overrides;
+  if (!set) {
+    return overrides;
+  }
+  reader.requireMap(set, key);
+  for (const auto& entry : set) {
+    overrides.push_back({entry.first.as<std::string>(), flowText(entry.second)});
+  }
+  return overrides;
+}
+
 std::string inWords(const std::string& text) {
   // Key paths keep the file's list index from 0; prose counts links and segments from 1.
   for (const auto& [list, noun] : {std::pair<const char*, const char*>{"links[", "link"},

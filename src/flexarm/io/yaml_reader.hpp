@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/io/overrides.hpp"
+
 namespace flexarm::io {
 
 class YamlReader {
@@ -44,6 +46,14 @@ YAML::Node parseYaml(const std::string& text, const std::string& source);
 /// A file's YAML: InputError "FILE: cannot open the file" when it cannot be read, else as
 /// parseYaml.
 YAML::Node loadYamlFile(const std::filesystem::path& file);
+
+/// A node as one line of YAML flow text ("0.025", "zvdd", "[200, 200]"): an override's value.
+std::string flowText(const YAML::Node& node);
+
+/// The overrides of a `set:` map at `key` (key path -> value, as study manifests, modal tables
+/// and sweep specs give them); none when `set` is undefined, InputError when it is not a map.
+std::vector<ScenarioOverride> readOverrides(const YamlReader& reader, const YAML::Node& set,
+                                            const std::string& key);
 
 /// " (arm.links[1] is link 2)" for a key path (or message) naming a link or a trajectory segment
 /// by its list index; empty otherwise. Key paths count from 0 as the file does, prose from 1.

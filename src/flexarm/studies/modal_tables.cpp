@@ -13,21 +13,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-std::vector<ScenarioOverride> readSet(const io::YamlReader& reader, const YAML::Node& set,
-                                      const std::string& key) {
-  std::vector<ScenarioOverride> overrides;
-  if (!set) {
-    return overrides;
-  }
-  reader.requireMap(set, key);
-  for (const auto& entry : set) {
-    YAML::Emitter text;
-    text << YAML::Flow << entry.second;
-    overrides.push_back({entry.first.as<std::string>(), text.c_str()});
-  }
-  return overrides;
-}
-
 ModalAnalysisKind readAnalysis(const io::YamlReader& reader, const YAML::Node& node,
                                const std::string& key) {
   const std::string name = reader.text(node, key);
@@ -113,7 +98,7 @@ ModalTable readModalTable(const io::YamlReader& reader, const YAML::Node& node,
     ModalRow row;
     row.label = reader.text(entry["label"], row_key + ".label");
     row.scenario = folder / reader.text(entry["scenario"], row_key + ".scenario");
-    row.set = readSet(reader, entry["set"], row_key + ".set");
+    row.set = io::readOverrides(reader, entry["set"], row_key + ".set");
     if (entry["analysis"]) {
       row.analysis = readAnalysis(reader, entry["analysis"], row_key + ".analysis");
     }

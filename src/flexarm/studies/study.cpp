@@ -30,12 +30,6 @@ namespace {
 using nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
-std::string scalarText(const YAML::Node& node) {
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
-}
-
 StudyRun readRun(const io::YamlReader& reader, const YAML::Node& node, const std::string& key,
                  const fs::path& folder) {
   reader.allowOnly(node, key, {"name", "label", "scenario", "set", "expect"});
@@ -50,12 +44,7 @@ StudyRun readRun(const io::YamlReader& reader, const YAML::Node& node, const std
     }
     run.expect_divergence = expect == "divergence";
   }
-  if (const YAML::Node set = node["set"]) {
-    reader.requireMap(set, key + ".set");
-    for (const auto& entry : set) {
-      run.set.push_back({entry.first.as<std::string>(), scalarText(entry.second)});
-    }
-  }
+  run.set = io::readOverrides(reader, node["set"], key + ".set");
   return run;
 }
 

@@ -48,12 +48,6 @@ std::string readFile(const fs::path& path, std::size_t limit, const std::string&
   return text;
 }
 
-std::string flowText(const YAML::Node& node) {
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
-}
-
 /// Shortest text that reads back as the same double.
 std::string formatNumber(double value) {
   std::array<char, 64> buffer{};
@@ -137,7 +131,7 @@ Parameter readParameter(const io::YamlReader& reader, const YAML::Node& node,
         if (!values[k].IsScalar() && !values[k].IsSequence() && !values[k].IsMap()) {
           reader.fail(key, "a number, a word or a list", values[k]);
         }
-        parameter.words.push_back(flowText(values[k]));
+        parameter.words.push_back(io::flowText(values[k]));
         parameter.values.push_back(static_cast<double>(k));
         continue;
       }
@@ -464,12 +458,7 @@ Spec parseSpec(const std::string& text, const fs::path& file) {
     if (root["description"]) {
       (void)reader.text(root["description"], "description");
     }
-    if (const YAML::Node set = root["set"]) {
-      reader.requireMap(set, "set");
-      for (const auto& entry : set) {
-        spec.set.push_back({entry.first.as<std::string>(), flowText(entry.second)});
-      }
-    }
+    spec.set = io::readOverrides(reader, root["set"], "set");
     const std::string mode = root["mode"] ? reader.text(root["mode"], "mode") : "grid";
     if (mode == "grid") {
       spec.mode = Mode::kGrid;

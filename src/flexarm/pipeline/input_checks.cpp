@@ -11,16 +11,12 @@
 namespace flexarm {
 namespace {
 
-// The closed-loop modes at the start under the scenario's feedback law.
+// The closed-loop modes at the start under the scenario's feedback law, as an `auto` shaper
+// computes them (pipeline/plan.cpp): the law's linear feedback, PD included.
 ModalAnalysis startModes(const Scenario& scenario, const Model& model) {
   Workspace workspace(model);
-  const ControllerSettings& control = *scenario.control;
-  if (control.law == ControlLaw::kPd) {
-    const JointImpedance impedance{control.kp, control.kd};
-    return closedLoopModes(model, workspace, scenario.initial.theta, impedance);
-  }
   return feedbackModes(model, workspace, scenario.initial.theta,
-                       linearFeedback(model, control, scenario.initial.theta));
+                       linearFeedback(model, *scenario.control, scenario.initial.theta));
 }
 
 // A shaper frequency (Hz) given for closed-loop mode `mode` (1 the lowest) against that mode at the

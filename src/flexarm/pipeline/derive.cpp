@@ -189,17 +189,6 @@ Result RunRecorder::finish(const SimulationOutcome& outcome) {
     summary.shaper = run_.shaper;
   }
   summary.warnings = run_.warnings;
-  if (metrics_ && run_.settings.duration < run_.settle_time - 1e-9) {
-    // The residual vibration and the tracking of the last parts are then not measured.
-    char text[320];
-    std::snprintf(
-        text, sizeof text,
-        "simulation.duration: the run ends at %.4g s, before the command comes to rest at "
-        "%.4g s: what the motion leaves behind is not measured (give a longer duration, "
-        "or none for the command's length plus 2 s)",
-        run_.settings.duration, run_.settle_time);
-    summary.warnings.emplace_back(text);
-  }
   // The links' turning rates: the command's where there is one (what the user asked for, also in
   // a run that diverges), else the arm's own.
   const std::vector<std::string> rotation = stiffeningWarnings(

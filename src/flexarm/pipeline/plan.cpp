@@ -1,10 +1,12 @@
 #include "flexarm/pipeline/plan.hpp"
-#include "flexarm/pipeline/input_checks.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
+
+#include "flexarm/pipeline/input_checks.hpp"
 
 #include "flexarm/command/mode_schedule.hpp"
 #include "flexarm/common/error.hpp"
@@ -321,6 +323,16 @@ RunPlan::RunPlan(const Scenario& scenario)
   warnings = scenario.warnings;
   const std::vector<std::string> found = planWarnings(scenario, model, settings);
   warnings.insert(warnings.end(), found.begin(), found.end());
+  if (has_trajectory && settings.duration < command->restTime() - 1e-9) {
+    // The residual vibration and the tracking of the last parts are then not measured.
+    std::ostringstream text;
+    text << std::setprecision(4) << "simulation.duration: the run ends at " << settings.duration
+         << " s, before the command comes to rest at " << command->restTime()
+         << " s: what the motion leaves behind is not measured (give a longer duration, or none "
+            "for the command's length plus "
+         << kSettlingTime << " s)";
+    warnings.push_back(text.str());
+  }
 }
 
 SimulationOutcome RunPlan::simulate(SampleSink& sink) const {

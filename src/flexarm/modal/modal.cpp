@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +15,44 @@ namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+
+// The elastic coordinates d_i_j, in the order of q.
+std::vector<int> elasticCoordinates(const Model& model) {
+  std::vector<int> elastic;
+  for (const LinkModel& link : model.links()) {
+    for (int j = 1; j <= link.modes; ++j) {
+      elastic.push_back(link.coordinate_offset + j);
+    }
+  }
+  return elastic;
+}
+
+// The configuration with hub angles `hub_angles` and the elastic coordinates `elastic` at `d`
+// (undeformed when d is empty).
+VectorXd configurationAt(const Model& model, const VectorXd& hub_angles,
+                         const std::vector<int>& elastic = {}, const VectorXd& d = VectorXd()) {
+  VectorXd q = VectorXd::Zero(model.coordinateCount());
+  for (int i = 0; i < model.linkCount(); ++i) {
+    q(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
+  }
+  for (Eigen::Index k = 0; k < d.size(); ++k) {
+    q(elastic[static_cast<std::size_t>(k)]) = d(k);
+  }
+  return q;
+}
+
+// The rows and columns `elastic` of a full n x n matrix.
+MatrixXd elasticBlock(const MatrixXd& full, const std::vector<int>& elastic) {
+  const auto count = static_cast<Eigen::Index>(elastic.size());
+  MatrixXd block(count, count);
+  for (Eigen::Index r = 0; r < count; ++r) {
+    for (Eigen::Index c = 0; c < count; ++c) {
+      block(r, c) =
+          full(elastic[static_cast<std::size_t>(r)], elastic[static_cast<std::size_t>(c)]);
+    }
+  }
+  return block;
+}
 
 bool hasImpedance(const JointImpedance& impedance) {
   return impedance.stiffness.size() > 0;
@@ -58,11 +97,7 @@ MatrixXd tangentStiffness(const Model& model, Workspace& ws, const VectorXd& q,
 // PD control; only the deflections (hub angles held where they are put) for free joints.
 VectorXd staticEquilibrium(const Model& model, Workspace& ws, const VectorXd& commanded,
                            const JointImpedance& impedance) {
-  const int n = model.coordinateCount();
-  VectorXd q = VectorXd::Zero(n);
-  for (int i = 0; i < model.linkCount(); ++i) {
-    q(model.jointIndices()[static_cast<std::size_t>(i)]) = commanded(i);
-  }
+  VectorXd q = configurationAt(model, commanded);
   std::vector<int> unknowns;
   for (const LinkModel& link : model.links()) {
     for (int j = hasImpedance(impedance) ? 0 : 1; j <= link.modes; ++j) {
@@ -220,17 +255,6 @@ ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
   return eigenModes(ws.mass_matrix, stiffness, damping, q, with_vectors);
 }
 
-// The elastic coordinates d_i_j, in the order of q.
-std::vector<int> elasticCoordinates(const Model& model) {
-  std::vector<int> elastic;
-  for (const LinkModel& link : model.links()) {
-    for (int j = 1; j <= link.modes; ++j) {
-      elastic.push_back(link.coordinate_offset + j);
-    }
-  }
-  return elastic;
-}
-
 // The elastic rows of the inverse dynamics with the joints prescribed: the first hub turning at
 // `hub_rate` (theta_1'' = 0), the other joints held (their relative angles constant), deflections
 // d, rates dd and accelerations ddd. Zero on a motion the links can follow.
@@ -238,16 +262,12 @@ VectorXd prescribedElasticResidual(const Model& model, Workspace& ws, const Vect
                                    double hub_rate, const std::vector<int>& elastic,
                                    const VectorXd& d, const VectorXd& dd, const VectorXd& ddd) {
   const int n = model.coordinateCount();
-  VectorXd q = VectorXd::Zero(n), v = VectorXd::Zero(n), a = VectorXd::Zero(n);
-  for (int i = 0; i < model.linkCount(); ++i) {
-    q(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
-  }
+  const VectorXd q = configurationAt(model, hub_angles, elastic, d);
+  VectorXd v = VectorXd::Zero(n), a = VectorXd::Zero(n);
   v(model.jointIndices()[0]) = hub_rate;
   for (std::size_t k = 0; k < elastic.size(); ++k) {
-    const auto e = static_cast<Eigen::Index>(k);
-    q(elastic[k]) = d(e);
-    v(elastic[k]) = dd(e);
-    a(elastic[k]) = ddd(e);
+    v(elastic[k]) = dd(static_cast<Eigen::Index>(k));
+    a(elastic[k]) = ddd(static_cast<Eigen::Index>(k));
   }
   inverseDynamics(model, ws, q, v, a);
   VectorXd residual(static_cast<Eigen::Index>(elastic.size()));
@@ -269,46 +289,38 @@ ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
   }
   const std::vector<int> elastic = elasticCoordinates(model);
   const auto count = static_cast<Eigen::Index>(elastic.size());
+  const VectorXd angles = hub_angles;
   if (count == 0) {
     ModalAnalysis rigid;  // rigid links: no elastic motion about the rotation
-    rigid.equilibrium = VectorXd::Zero(model.coordinateCount());
-    for (int i = 0; i < model.linkCount(); ++i) {
-      rigid.equilibrium(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
-    }
+    rigid.equilibrium = configurationAt(model, angles);
     return rigid;
   }
-  const VectorXd angles = hub_angles;
   const VectorXd zero = VectorXd::Zero(count);
-  // The residual's derivatives by central differences: in d the stiffness (elastic, centrifugal
-  // softening, and with foreshortening the centrifugal stiffening), in d' the gyroscopic and
-  // modal-damping matrix; the mass is the elastic block of M, which the residual is linear in.
-  const auto residual = [&](const VectorXd& d, const VectorXd& dd, const VectorXd& ddd) {
-    return prescribedElasticResidual(model, ws, angles, hub_rate, elastic, d, dd, ddd);
+  // The elastic rows with deflections, rates and accelerations (d, d', d'') = motion.
+  const auto residual = [&](const std::array<VectorXd, 3>& motion) {
+    return prescribedElasticResidual(model, ws, angles, hub_rate, elastic, motion[0], motion[1],
+                                     motion[2]);
   };
-  const auto jacobian = [&](const VectorXd& d, int which) {
-    MatrixXd derivative(count, count);
+  // Its derivative with respect to d (which = 0: the stiffness: elastic, centrifugal softening
+  // and, with foreshortening, the centrifugal stiffening) or d' (which = 1: modal damping and
+  // gyroscopic terms), by central differences about (d, 0, 0).
+  const auto derivative = [&](const VectorXd& d, std::size_t which) {
+    MatrixXd jacobian(count, count);
     for (Eigen::Index k = 0; k < count; ++k) {
-      const double h = which == 0 ? 1e-6 * std::max(1.0, std::abs(d(k))) : 1e-6;
-      VectorXd plus = zero, minus = zero;
-      plus(k) = h;
-      minus(k) = -h;
-      if (which == 0) {
-        derivative.col(k) =
-            (residual(d + plus, zero, zero) - residual(d + minus, zero, zero)) / (2 * h);
-      } else if (which == 1) {
-        derivative.col(k) = (residual(d, plus, zero) - residual(d, minus, zero)) / (2 * h);
-      } else {
-        derivative.col(k) = (residual(d, zero, plus) - residual(d, zero, minus)) / (2 * h);
-      }
+      const double h = 1e-6 * (which == 0 ? std::max(1.0, std::abs(d(k))) : 1.0);
+      std::array<VectorXd, 3> plus{d, zero, zero}, minus{d, zero, zero};
+      plus[which](k) += h;
+      minus[which](k) -= h;
+      jacobian.col(k) = (residual(plus) - residual(minus)) / (2 * h);
     }
-    return derivative;
+    return jacobian;
   };
   // The steady deflection under the centrifugal load (zero for a straight arm; a bent elbow
   // deflects the links), by Newton's method.
   VectorXd d = zero;
-  bool converged = count == 0;
+  bool converged = false;
   for (int iteration = 0; iteration < 30 && !converged; ++iteration) {
-    const VectorXd step = jacobian(d, 0).fullPivLu().solve(residual(d, zero, zero));
+    const VectorXd step = derivative(d, 0).fullPivLu().solve(residual({d, zero, zero}));
     d -= step;
     if (!step.allFinite()) {
       break;
@@ -319,41 +331,25 @@ ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
     throw InputError("no steady deflection found at " + std::to_string(hub_rate) +
                      " rad/s (the rotating links buckle, or deflect beyond the linear range)");
   }
-  ModalAnalysis analysis =
-      eigenModes(jacobian(d, 2), jacobian(d, 0), jacobian(d, 1), d, with_vectors);
-  // The equilibrium as a whole configuration, like the other analyses'.
-  VectorXd q = VectorXd::Zero(model.coordinateCount());
-  for (int i = 0; i < model.linkCount(); ++i) {
-    q(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
-  }
-  for (std::size_t k = 0; k < elastic.size(); ++k) {
-    q(elastic[k]) = d(static_cast<Eigen::Index>(k));
-  }
-  analysis.equilibrium = q;
+  // The residual is linear in d'': its mass is the elastic block of M there.
+  const VectorXd q = configurationAt(model, angles, elastic, d);
+  massMatrix(model, ws, q);
+  ModalAnalysis analysis = eigenModes(elasticBlock(ws.mass_matrix, elastic), derivative(d, 0),
+                                      derivative(d, 1), d, with_vectors);
+  analysis.equilibrium = q;  // as a whole configuration, like the other analyses'
   return analysis;
 }
 
 Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& ws,
                                    const Eigen::Ref<const Eigen::VectorXd>& hub_angles) {
-  const int n = model.coordinateCount();
-  VectorXd q = VectorXd::Zero(n);
-  for (int i = 0; i < model.linkCount(); ++i) {
-    q(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
-  }
-  massMatrix(model, ws, q);
   const std::vector<int> elastic = elasticCoordinates(model);
   const auto count = static_cast<Eigen::Index>(elastic.size());
   if (count == 0) {
     return {};  // rigid links: nothing to vibrate
   }
-  MatrixXd mass(count, count);
+  massMatrix(model, ws, configurationAt(model, hub_angles));
+  const MatrixXd mass = elasticBlock(ws.mass_matrix, elastic);
   MatrixXd stiffness = MatrixXd::Zero(count, count);
-  for (Eigen::Index r = 0; r < count; ++r) {
-    for (Eigen::Index c = 0; c < count; ++c) {
-      mass(r, c) = ws.mass_matrix(elastic[static_cast<std::size_t>(r)],
-                                  elastic[static_cast<std::size_t>(c)]);
-    }
-  }
   Eigen::Index row = 0;
   for (const LinkModel& link : model.links()) {
     stiffness.block(row, row, link.modes, link.modes) = link.modal_stiffness;

@@ -19,6 +19,10 @@ option(FLEXARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(FLEXARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang++; see scripts/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
+# Where the Python package installs, relative to the prefix (Debian's layout for /usr/bin/python3);
+# the tool looks for it there beside its own bin/.
+set(FLEXARM_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Install folder of the Python package, relative to the prefix")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # simulate/sundials_operations.cpp fills SUNDIALS 6's operation tables; version 7 changed them.
@@ -70,6 +74,8 @@ add_executable(flexarm)
 add_subdirectory(src/flexarm/cli)
 target_link_libraries(flexarm PRIVATE flexarm_lib flexarm_warnings CLI11::CLI11
                       nlohmann_json::nlohmann_json)
+target_compile_definitions(flexarm PRIVATE
+                           FLEXARM_PYTHON_INSTALL_DIR="${FLEXARM_PYTHON_INSTALL_DIR}")
 # The build tree laid out as an installed prefix where the tool looks for its data:
 # build/<preset>/share/flexarm/scenarios is the source tree's scenarios/.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/flexarm)

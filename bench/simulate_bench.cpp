@@ -10,7 +10,7 @@
 
 #include "arms.hpp"
 #include "flexarm/control/controller.hpp"
-#include "flexarm/control/joint_command.hpp"
+#include "flexarm/control/command.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/simulate/simulator.hpp"
 

@@ -13,7 +13,7 @@ find_package(pybind11 2.6 CONFIG REQUIRED
 
 set(FLEXARM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/flexarm)
 
-# Three translation units so that an edit recompiles only part of the Eigen-heavy bindings.
+# Several translation units so that an edit recompiles only part of the Eigen-heavy bindings.
 # NO_EXTRAS: no link-time optimisation (it doubles the link time for nothing measurable here).
 pybind11_add_module(_flexarm NO_EXTRAS src/module.cpp src/bind_arm.cpp src/bind_motion.cpp
                     src/bind_result.cpp src/bind_control.cpp src/bind_sweep.cpp)
@@ -37,6 +37,5 @@ endforeach()
 add_custom_target(flexarm_python_package ALL DEPENDS ${FLEXARM_PYTHON_COPIES})
 add_dependencies(_flexarm flexarm_python_package)
 
-set(FLEXARM_PYTHON_INSTALL_DIR lib/python3/dist-packages/flexarm)  # Debian's layout, as the tool expects
-install(TARGETS _flexarm LIBRARY DESTINATION ${FLEXARM_PYTHON_INSTALL_DIR})
-install(FILES ${FLEXARM_PYTHON_SOURCES} DESTINATION ${FLEXARM_PYTHON_INSTALL_DIR})
+install(TARGETS _flexarm LIBRARY DESTINATION ${FLEXARM_PYTHON_INSTALL_DIR}/flexarm)
+install(FILES ${FLEXARM_PYTHON_SOURCES} DESTINATION ${FLEXARM_PYTHON_INSTALL_DIR}/flexarm)

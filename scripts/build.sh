@@ -5,4 +5,4 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 scripts/install-deps.sh
 cmake --preset release > /dev/null
-cmake --build --preset release
+cmake --build --preset release --parallel "$(nproc)"

@@ -12,7 +12,7 @@ seconds=${1:-300}
 shift || true
 targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=(scenario shaper)
-jobs=${FLEXARM_FUZZ_BUILD_JOBS:-2}
+jobs=${FLEXARM_FUZZ_BUILD_JOBS:-$(nproc)}
 
 FLEXARM_WITH_PYTHON=0 scripts/install-deps.sh
 if ! command -v clang++ > /dev/null ||

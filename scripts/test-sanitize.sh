@@ -5,7 +5,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-jobs=${1:-2}
+jobs=${1:-$(nproc)}
 FLEXARM_WITH_PYTHON=0 scripts/install-deps.sh
 # Leaks are errors (detect_leaks=1 is ASan's default on Linux; said here so it stays so), and any
 # undefined behaviour aborts with a stack trace instead of a warning that a test could miss.

@@ -6,6 +6,6 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 scripts/build.sh
-ctest --preset release -j 2
+ctest --preset release -j "$(nproc)"
 PYTHONPATH=build/release/python /usr/bin/python3 -m pytest -q python/tests
 tests/install/test_install.sh build/release

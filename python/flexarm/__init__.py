@@ -104,16 +104,12 @@ from .metrics import (  # noqa: F401  (figures of merit of any Result)
     tracking_error,
 )
 
-#: The older name of PathInverseKinematics (the hub-angle command of a tip path).
-JointReference = PathInverseKinematics
-
-
 __all__ = [
     "PD", "PDDeflection", "StateFeedback", "Command", "HoldCommand", "JointCommand", "JointMoves",
     "PathCommand", "ShapedCommand", "linearize", "lqr", "lqr_weights", "shape",
     "error_to_path", "peak_tip_deflection", "peak_torque", "residual_motion", "settling_time",
     "tracking_error",
-    "InputError", "LinkParameters", "Model", "PathInverseKinematics", "JointReference", "Result",
+    "InputError", "LinkParameters", "Model", "PathInverseKinematics", "Result",
     "RigidArm", "Scenario", "Shaper", "Trajectory", "clamped_frequencies", "closed_loop_modes",
     "convolve", "coordinates_from_timeseries", "data_dir", "design_multi_mode", "design_shaper",
     "elastic_forces", "energies", "energy_history", "forward_dynamics", "gravity_forces",

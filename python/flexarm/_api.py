@@ -68,8 +68,7 @@ def run(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]] = No
 def simulate(model: _flexarm.Model, *, q0=None, v0=None, duration: float = 1.0,
              output_step: float = 1e-3, controller=None, command=None, prescribed=None,
              rtol: float = 1e-8, atol: float = 1e-10, sample_rate: float = 0.0,
-             method: str = "bdf", max_steps: int = 500000, kp=None, kd=None, hold=None,
-             torque_limit=None) -> Result:
+             method: str = "bdf", max_steps: int = 500000) -> Result:
     """Integrates ``model`` from (q0, v0) (zero by default) for ``duration`` s; a :class:`Result`.
 
     - ``controller``: None (free joints), a built-in law (:class:`PD`, :class:`PDDeflection`,
@@ -87,19 +86,7 @@ def simulate(model: _flexarm.Model, *, q0=None, v0=None, duration: float = 1.0,
       ddtheta)`` or a command; the modal coordinates integrate and the result's torques are those
       that drive the joints so. Not with a controller.
     - ``sample_rate`` [Hz]: the controller sampled with a zero-order hold (0: continuous).
-    - ``kp``, ``kd`` (with ``hold``, ``torque_limit``): the older form of ``controller=PD(kp, kd)``
-      holding the angles ``hold``.
     """
-    if kp is not None or kd is not None:
-        if controller is not None:
-            raise ValueError("kp, kd: give either controller= or kp and kd, not both")
-        if kp is None or kd is None:
-            raise ValueError("kp, kd: give both PD gains or neither")
-        controller = _flexarm.PD(kp, kd, torque_limit=torque_limit)
-        if hold is not None and command is None:
-            command = _flexarm.HoldCommand(hold)
-    elif hold is not None or torque_limit is not None:
-        raise ValueError("hold, torque_limit: only with kp and kd (or use controller=PD(...))")
     try:
         native = _flexarm._simulate(model, q0=q0, v0=v0, duration=duration,
                                     output_step=output_step, controller=controller,

@@ -1,22 +1,13 @@
-"""``python3 -m flexarm.sweep SPEC -o DIR [--scheduler tcp://HOST:PORT]``, and :func:`flexarm.sweep`.
+"""``python3 -m flexarm.sweep SPEC -o DIR [--scheduler tcp://HOST:PORT]``: a sweep on Dask.
 
-The implementation is in :mod:`flexarm._sweep`. This module is also callable, so that
-``flexarm.sweep(spec, ...)`` is the function whether or not ``flexarm.sweep`` was imported as a
-module.
+This module is only the command line; the function is :func:`flexarm.sweep` (``flexarm._sweep``).
+Import the package (``import flexarm``), not this module: importing ``flexarm.sweep`` as a module
+would shadow the function of the same name.
 """
 
 import sys
-import types
 
-from ._sweep import DEFAULT_CHUNK, main, run_chunk, run_sweep, sweep  # noqa: F401
-
-
-class _CallableModule(types.ModuleType):
-    def __call__(self, *args, **kwargs):
-        return sweep(*args, **kwargs)
-
-
-sys.modules[__name__].__class__ = _CallableModule
+from ._sweep import main
 
 if __name__ == "__main__":
     sys.exit(main())

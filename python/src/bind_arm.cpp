@@ -14,8 +14,8 @@
 
 #include "bindings.hpp"
 #include "flexarm/common/error.hpp"
+#include "flexarm/control/command.hpp"
 #include "flexarm/control/controller.hpp"
-#include "flexarm/control/joint_command.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/dynamics/workspace.hpp"
 #include "flexarm/io/scenario.hpp"
@@ -44,13 +44,7 @@ ArmParameters armParameters(const std::vector<LinkParameters>& links, double pay
 }
 
 ModeShapes parseModeShapes(const std::string& name) {
-  if (name == "clamped_free") {
-    return ModeShapes::kClampedFree;
-  }
-  if (name == "clamped_mass") {
-    return ModeShapes::kClampedMass;
-  }
-  throw InputError("mode_shapes: expected 'clamped_free' or 'clamped_mass', got '" + name + "'");
+  return parseName(kModeShapesNames, name, "mode_shapes");
 }
 
 // Python indices count from 0, prose from 1: the message says both.
@@ -72,7 +66,7 @@ double frequencyUnitScale(const std::string& unit) {
 }
 
 std::string modeShapesName(ModeShapes shapes) {
-  return shapes == ModeShapes::kClampedMass ? "clamped_mass" : "clamped_free";
+  return std::string(nameOf(kModeShapesNames, shapes));
 }
 
 /// phi_ij(x) (or a derivative) of link i's modes at the points x: one row per mode.

@@ -31,7 +31,7 @@ namespace py = pybind11;
 namespace flexarm::python {
 namespace {
 
-using CommandPointer = std::shared_ptr<const JointCommand>;
+using CommandPointer = std::shared_ptr<const Command>;
 
 // ---- Controller descriptions (what Python holds; the C++ law is made per simulation) ---------
 
@@ -60,14 +60,7 @@ struct StateFeedbackSpec {
 };
 
 Feedforward parseFeedforward(const std::string& name) {
-  if (name == "none") {
-    return Feedforward::kNone;
-  }
-  if (name == "rigid_inverse_dynamics") {
-    return Feedforward::kRigidInverseDynamics;
-  }
-  throw py::value_error("feedforward: expected None or 'rigid_inverse_dynamics', got '" + name +
-                        "'");
+  return parseName(kFeedforwardNames, name, "feedforward");
 }
 
 std::string feedforwardName(const py::object& value) {
@@ -78,7 +71,7 @@ std::string feedforwardName(const py::object& value) {
 /// the call). Its exception ends the simulation and reaches the caller of simulate.
 class CallableController final : public Controller {
  public:
-  CallableController(const Model& model, py::function law, const JointCommand* command)
+  CallableController(const Model& model, py::function law, const Command* command)
       : Controller(model, command), law_(std::move(law)) {}
 
  protected:
@@ -100,7 +93,7 @@ class CallableController final : public Controller {
 };
 
 /// A Python callable motion(t) -> (theta, dtheta, ddtheta) as the prescribed command.
-class CallableMotion final : public JointCommand {
+class CallableMotion final : public Command {
  public:
   CallableMotion(py::function motion, int joints) : motion_(std::move(motion)), joints_(joints) {}
   [[nodiscard]] int jointCount() const override { return joints_; }
@@ -144,7 +137,7 @@ void applyOptions(Controller& controller, const ActuatorOptions& options, const 
 
 // The C++ law of a controller description, following `command` (held by the caller).
 std::unique_ptr<Controller> makeLaw(const ArmModel& arm, const py::object& description,
-                                    const JointCommand& command) {
+                                    const Command& command) {
   const Model& model = arm.model();
   std::unique_ptr<Controller> controller;
   ActuatorOptions options;
@@ -152,7 +145,7 @@ std::unique_ptr<Controller> makeLaw(const ArmModel& arm, const py::object& descr
     const auto& pd = description.cast<const PdSpec&>();
     arm.checkJoints(pd.kp, "kp");
     arm.checkJoints(pd.kd, "kd");
-    controller = std::make_unique<PdController>(model, pd.kp, pd.kd, command);
+    controller = std::make_unique<PD>(model, pd.kp, pd.kd, command);
     options = pd.options;
   } else if (py::isinstance<PdDeflectionSpec>(description)) {
     const auto& law = description.cast<const PdDeflectionSpec&>();
@@ -160,8 +153,8 @@ std::unique_ptr<Controller> makeLaw(const ArmModel& arm, const py::object& descr
     arm.checkJoints(law.kd, "kd");
     arm.checkJoints(law.deflection_gain, "deflection_gain");
     arm.checkJoints(law.deflection_rate_gain, "deflection_rate_gain");
-    controller = std::make_unique<PdDeflectionController>(
-        model, law.kp, law.kd, law.deflection_gain, law.deflection_rate_gain, command);
+    controller = std::make_unique<PDDeflection>(model, law.kp, law.kd, law.deflection_gain,
+                                                law.deflection_rate_gain, command);
     options = law.options;
   } else if (py::isinstance<StateFeedbackSpec>(description)) {
     const auto& law = description.cast<const StateFeedbackSpec&>();
@@ -181,8 +174,8 @@ std::unique_ptr<Controller> makeLaw(const ArmModel& arm, const py::object& descr
         law.reference_torques ? *law.reference_torques : Eigen::VectorXd::Zero(model.linkCount());
     arm.checkJoints(torques, "tau_ref");
     // Without an x_ref of its own the law follows the command's hub angles and rates.
-    controller = std::make_unique<StateFeedbackController>(model, law.gain, reference, torques,
-                                                           law.reference ? nullptr : &command);
+    controller = std::make_unique<StateFeedback>(model, law.gain, reference, torques,
+                                                 law.reference ? nullptr : &command);
     options = law.options;
   } else if (py::isinstance<py::function>(description) || py::hasattr(description, "__call__")) {
     controller =
@@ -202,7 +195,7 @@ std::unique_ptr<Controller> makeLaw(const ArmModel& arm, const py::object& descr
 
 // The command for a Python object: a Command, or a Trajectory (its inverse kinematics for the arm).
 CommandPointer commandFor(const ArmModel& arm, const py::object& command) {
-  if (py::isinstance<JointCommand>(command)) {
+  if (py::isinstance<Command>(command)) {
     return command.cast<CommandPointer>();
   }
   if (py::isinstance<trajectory::Trajectory>(command)) {
@@ -211,7 +204,7 @@ CommandPointer commandFor(const ArmModel& arm, const py::object& command) {
       lengths.push_back(link.parameters.length);
     }
     return std::make_shared<PathCommand>(trajectory::PathInverseKinematics(
-        command.cast<const trajectory::Trajectory&>(), trajectory::RigidArmKinematics(lengths)));
+        command.cast<const trajectory::Trajectory&>(), trajectory::RigidArm(lengths)));
   }
   throw py::value_error(
       "command: expected a flexarm command (JointCommand, PathCommand, JointMoves, a shaped one) "
@@ -239,13 +232,7 @@ Result simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
   settings.rtol = rtol;
   settings.atol = atol;
   settings.max_steps = max_steps;
-  if (method == "bdf") {
-    settings.method = IntegrationMethod::kBdf;
-  } else if (method == "adams") {
-    settings.method = IntegrationMethod::kAdams;
-  } else {
-    throw py::value_error("method: expected 'bdf' or 'adams', got '" + method + "'");
-  }
+  settings.method = parseName(kIntegrationMethodNames, method, "method");
   if (!prescribed.is_none() && !controller_description.is_none()) {
     throw py::value_error(
         "controller, prescribed: the joints either follow a law or a prescribed "
@@ -255,8 +242,7 @@ Result simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
   CommandPointer command;
   if (!prescribed.is_none()) {
     command =
-        py::isinstance<JointCommand>(prescribed) ||
-                py::isinstance<trajectory::Trajectory>(prescribed)
+        py::isinstance<Command>(prescribed) || py::isinstance<trajectory::Trajectory>(prescribed)
             ? commandFor(arm, prescribed)
             : std::make_shared<CallableMotion>(prescribed.cast<py::function>(), model.linkCount());
   } else if (!command_object.is_none()) {
@@ -295,9 +281,9 @@ Result simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
   description.source = "simulate";
   description.model = &model;
   description.settings = settings;
-  const bool described = !command_object.is_none() || py::isinstance<JointCommand>(prescribed) ||
+  const bool described = !command_object.is_none() || py::isinstance<Command>(prescribed) ||
                          py::isinstance<trajectory::Trajectory>(prescribed);
-  const auto* shaped = dynamic_cast<const ShapedJointCommand*>(command.get());
+  const auto* shaped = dynamic_cast<const ShapedCommand*>(command.get());
   if (described) {
     description.command = command.get();
     description.unshaped = shaped != nullptr ? &shaped->unshaped() : command.get();
@@ -430,13 +416,13 @@ void bindControl(py::module_& m) {
       .def_readonly("K", &StateFeedbackSpec::gain);
 
   // ---- Commands ----------------------------------------------------------------------------
-  py::class_<JointCommand, std::shared_ptr<JointCommand>>(
+  py::class_<Command, std::shared_ptr<Command>>(
       m, "Command",
       "A hub-angle command theta(t) (PathCommand, JointMoves, JointCommand, or one shaped by "
       "flexarm.shape).")
       .def(
           "evaluate",
-          [](const JointCommand& command, double t) {
+          [](const Command& command, double t) {
             const int joints = command.jointCount();
             Eigen::VectorXd angles(joints), rates(joints), accelerations(joints);
             command.evaluate(t, angles, rates, accelerations);
@@ -447,21 +433,19 @@ void bindControl(py::module_& m) {
             return out;
           },
           py::arg("t"), "theta [rad], theta_rate, theta_acceleration at t [s].")
-      .def_property_readonly("rest_time", &JointCommand::restTime,
-                             "when the command comes to rest, s")
-      .def_property_readonly("part_times", &JointCommand::partTimes,
+      .def_property_readonly("rest_time", &Command::restTime, "when the command comes to rest, s")
+      .def_property_readonly("part_times", &Command::partTimes,
                              "the boundaries of its rest-to-rest parts, s")
-      .def_property_readonly("joint_count", &JointCommand::jointCount);
-  py::class_<SampledJointCommand, JointCommand, std::shared_ptr<SampledJointCommand>>(
+      .def_property_readonly("joint_count", &Command::jointCount);
+  py::class_<JointCommand, Command, std::shared_ptr<JointCommand>>(
       m, "JointCommand",
       "Hub angles from arrays: t (K,) ascending and theta (K, N), interpolated by a natural cubic "
       "spline (continuous rates and accelerations); at rest before and after.")
       .def(py::init([](std::vector<double> t, Eigen::MatrixXd theta) {
-             return std::make_shared<SampledJointCommand>(std::move(t), std::move(theta),
-                                                          "command");
+             return std::make_shared<JointCommand>(std::move(t), std::move(theta), "command");
            }),
            py::arg("t"), py::arg("theta"));
-  py::class_<PathCommand, JointCommand, std::shared_ptr<PathCommand>>(
+  py::class_<PathCommand, Command, std::shared_ptr<PathCommand>>(
       m, "PathCommand",
       "The hub angles that make the rigid arm's tip follow a Trajectory (its inverse kinematics).")
       .def(py::init([](const trajectory::Trajectory& path, const std::vector<double>& link_lengths,
@@ -471,10 +455,10 @@ void bindControl(py::module_& m) {
                options.initial_seed = *start_theta;
              }
              return std::make_shared<PathCommand>(trajectory::PathInverseKinematics(
-                 path, trajectory::RigidArmKinematics(link_lengths), options));
+                 path, trajectory::RigidArm(link_lengths), options));
            }),
            py::arg("trajectory"), py::arg("link_lengths"), py::arg("start_theta") = py::none());
-  py::class_<JointMovesCommand, JointCommand, std::shared_ptr<JointMovesCommand>>(
+  py::class_<JointMoves, Command, std::shared_ptr<JointMoves>>(
       m, "JointMoves",
       "Joint-space moves from start_theta [rad]: segments as dicts {'type': 'joint', 'to': "
       "[...], 'duration': T, 'timing': 'quintic'} or {'type': 'spin_up', 'rate': [...], "
@@ -486,12 +470,13 @@ void bindControl(py::module_& m) {
                const std::string key = "segments[" + std::to_string(k++) + "]";
                const auto segment = item.cast<py::dict>();
                trajectory::SegmentSpec spec;
-               spec.type = trajectory::parseSegmentType(
-                   py::str(segment["type"]).cast<std::string>(), key + ".type");
+               spec.type = parseName(trajectory::kSegmentTypeNames,
+                                     py::str(segment["type"]).cast<std::string>(), key + ".type");
                spec.duration = segment["duration"].cast<double>();
                if (segment.contains("timing")) {
-                 spec.timing = trajectory::parseTimingLaw(
-                     py::str(segment["timing"]).cast<std::string>(), key + ".timing");
+                 spec.timing =
+                     parseName(trajectory::kTimingLawNames,
+                               py::str(segment["timing"]).cast<std::string>(), key + ".timing");
                }
                if (segment.contains("acceleration_fraction")) {
                  spec.acceleration_fraction = segment["acceleration_fraction"].cast<double>();
@@ -504,36 +489,30 @@ void bindControl(py::module_& m) {
                }
                specs.push_back(std::move(spec));
              }
-             return std::make_shared<JointMovesCommand>(
+             return std::make_shared<JointMoves>(
                  trajectory::JointTrajectory(start, specs, "JointMoves"));
            }),
            py::arg("start_theta"), py::arg("segments"));
-  py::class_<HoldCommand, JointCommand, std::shared_ptr<HoldCommand>>(m, "HoldCommand",
-                                                                      "Fixed hub angles [rad].")
+  py::class_<HoldCommand, Command, std::shared_ptr<HoldCommand>>(m, "HoldCommand",
+                                                                 "Fixed hub angles [rad].")
       .def(py::init<Eigen::VectorXd>(), py::arg("theta"));
-  py::class_<ShapedJointCommand, JointCommand, std::shared_ptr<ShapedJointCommand>>(
+  py::class_<ShapedCommand, Command, std::shared_ptr<ShapedCommand>>(
       m, "ShapedCommand", "A command convolved with shapers (flexarm.shape).")
       .def_property_readonly(
           "added_motion_time",
-          [](const ShapedJointCommand& shaped) {
+          [](const ShapedCommand& shaped) {
             return shaped.restTime() - shaped.unshaped().restTime();
           },
           "how much later than the unshaped command it comes to rest, s");
 
   m.def(
       "_shape",
-      [](const CommandPointer& command, const std::vector<shaping::ImpulseSequence>& shapers,
-         const std::string& scheme) -> std::shared_ptr<ShapedJointCommand> {
+      [](const CommandPointer& command, const std::vector<shaping::Shaper>& shapers,
+         const std::string& scheme) -> std::shared_ptr<ShapedCommand> {
         if (shapers.size() == 1 && scheme == "whole") {
           return shapeWhole(command, shapers.front());
         }
-        if (scheme != "overlapped" && scheme != "sequential") {
-          throw py::value_error("scheme: expected 'overlapped' or 'sequential', got '" + scheme +
-                                "'");
-        }
-        return shapeParts(
-            command, shapers,
-            scheme == "sequential" ? ShapingScheme::kSequential : ShapingScheme::kOverlapped);
+        return shapeParts(command, shapers, parseName(kShaperSchemeNames, scheme, "scheme"));
       },
       py::arg("command"), py::arg("shapers"), py::arg("scheme"));
 

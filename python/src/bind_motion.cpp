@@ -13,10 +13,10 @@
 
 #include "bindings.hpp"
 #include "flexarm/common/error.hpp"
-#include "flexarm/shaping/impulse_sequence.hpp"
+#include "flexarm/shaping/shaper.hpp"
 #include "flexarm/shaping/residual_vibration.hpp"
-#include "flexarm/shaping/shaped_command.hpp"
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/shape_samples.hpp"
+#include "flexarm/shaping/designs.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
 #include "flexarm/trajectory/path_inverse_kinematics.hpp"
 #include "flexarm/trajectory/spec.hpp"
@@ -27,7 +27,7 @@ namespace py = pybind11;
 namespace flexarm::python {
 namespace {
 
-using shaping::ImpulseSequence;
+using shaping::Shaper;
 using trajectory::Trajectory;
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
@@ -86,25 +86,25 @@ trajectory::SegmentSpec segmentFromDict(const py::dict& segment, const std::stri
     throw InputError(key + ".type: expected line, arc or bspline");
   }
   spec.type =
-      trajectory::parseSegmentType(py::str(segment["type"]).cast<std::string>(), key + ".type");
+      parseName(trajectory::kSegmentTypeNames, py::str(segment["type"]).cast<std::string>(), key + ".type");
   if (!segment.contains("duration")) {
     throw InputError(key + ".duration: expected a duration in s");
   }
   spec.duration = number(segment, "duration", key);
   if (segment.contains("timing")) {
     spec.timing =
-        trajectory::parseTimingLaw(py::str(segment["timing"]).cast<std::string>(), key + ".timing");
+        parseName(trajectory::kTimingLawNames, py::str(segment["timing"]).cast<std::string>(), key + ".timing");
   }
   if (segment.contains("acceleration_fraction")) {
     spec.acceleration_fraction = number(segment, "acceleration_fraction", key);
   }
   switch (spec.type) {
-    case trajectory::SegmentType::line:
+    case trajectory::SegmentType::kLine:
       if (!segment.contains("to"))
         throw InputError(key + ".to: expected the end point [x, y]");
       spec.to = point(segment["to"], key + ".to");
       break;
-    case trajectory::SegmentType::arc:
+    case trajectory::SegmentType::kArc:
       if (!segment.contains("center")) {
         throw InputError(key + ".center: expected the centre [x, y]");
       }
@@ -117,7 +117,7 @@ trajectory::SegmentSpec segmentFromDict(const py::dict& segment, const std::stri
         throw InputError(key + ".sweep_deg: expected the swept angle in degrees");
       }
       break;
-    case trajectory::SegmentType::bspline: {
+    case trajectory::SegmentType::kBspline: {
       if (segment.contains("degree"))
         spec.degree = segment["degree"].cast<int>();
       if (!segment.contains("control_points")) {
@@ -130,8 +130,8 @@ trajectory::SegmentSpec segmentFromDict(const py::dict& segment, const std::stri
       }
       break;
     }
-    case trajectory::SegmentType::joint:
-    case trajectory::SegmentType::spin_up:
+    case trajectory::SegmentType::kJoint:
+    case trajectory::SegmentType::kSpinUp:
       // Joint-space motions are commands of the hub angles, not tip paths.
       throw InputError(key +
                        ".type: expected line, arc or bspline (joint-space moves are "
@@ -144,7 +144,7 @@ Trajectory makeTrajectory(const Eigen::Vector2d& start, const py::list& segments
                           const std::string& elbow) {
   trajectory::TrajectorySpec spec;
   spec.start = start;
-  spec.elbow = trajectory::parseElbow(elbow, "trajectory.elbow");
+  spec.elbow = parseName(trajectory::kElbowNames, elbow, "trajectory.elbow");
   std::size_t k = 0;
   for (const auto& item : segments) {
     const std::string key = "trajectory.segments[" + std::to_string(k++) + "]";
@@ -223,9 +223,9 @@ py::dict evaluatePathInverseKinematics(const trajectory::PathInverseKinematics& 
   return result;
 }
 
-ImpulseSequence sequenceFrom(const std::vector<double>& amplitudes,
+Shaper sequenceFrom(const std::vector<double>& amplitudes,
                              const std::vector<double>& times) {
-  ImpulseSequence sequence{amplitudes, times};
+  Shaper sequence{amplitudes, times};
   shaping::validate(sequence);
   return sequence;
 }
@@ -234,29 +234,29 @@ ImpulseSequence sequenceFrom(const std::vector<double>& amplitudes,
 
 void bindMotion(py::module_& m) {
   // ---- Shaping -------------------------------------------------------------------------------
-  py::class_<ImpulseSequence>(m, "Shaper",
+  py::class_<Shaper>(m, "Shaper",
                               "An input shaper: impulses of `amplitudes` at `times` [s, from 0]. "
                               "Shaping a command r(t) gives sum_i A_i r(t - t_i).")
       .def(py::init(&sequenceFrom), py::arg("amplitudes"), py::arg("times"))
       .def_property_readonly("amplitudes",
-                             [](const ImpulseSequence& s) {
+                             [](const Shaper& s) {
                                return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
                                    s.amplitudes.data(), static_cast<Eigen::Index>(s.size())));
                              })
       .def_property_readonly("times",
-                             [](const ImpulseSequence& s) {
+                             [](const Shaper& s) {
                                return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
                                    s.times.data(), static_cast<Eigen::Index>(s.size())));
                              })
-      .def_property_readonly("length", &ImpulseSequence::length,
+      .def_property_readonly("length", &Shaper::length,
                              "time of the last impulse, s: how much longer a shaped command lasts")
-      .def_property_readonly("delay", &ImpulseSequence::centroid,
+      .def_property_readonly("delay", &Shaper::centroid,
                              "amplitude-weighted mean time, s: the delay added to a slow command")
-      .def_property_readonly("amplitude_sum", &ImpulseSequence::amplitudeSum)
-      .def("__len__", &ImpulseSequence::size)
-      .def("time_scaled", &ImpulseSequence::timeScaled, py::arg("factor"))
-      .def("normalised", &ImpulseSequence::normalised)
-      .def("__repr__", [](const ImpulseSequence& s) {
+      .def_property_readonly("amplitude_sum", &Shaper::amplitudeSum)
+      .def("__len__", &Shaper::size)
+      .def("time_scaled", &Shaper::timeScaled, py::arg("factor"))
+      .def("normalised", &Shaper::normalised)
+      .def("__repr__", [](const Shaper& s) {
         std::string text = "flexarm.Shaper(" + std::to_string(s.size()) + " impulses, length " +
                            std::to_string(s.length()) + " s)";
         return text;
@@ -295,7 +295,7 @@ void bindMotion(py::module_& m) {
         "The shaper whose impulses are every product of the two (suppresses both's modes).");
   m.def(
       "residual_vibration",
-      [](const ImpulseSequence& shaper, const DoubleArray& frequency_hz, double damping_ratio) {
+      [](const Shaper& shaper, const DoubleArray& frequency_hz, double damping_ratio) {
         return elementwise(frequency_hz, [&](double f) {
           return shaping::residualVibration(shaper, kTwoPi * f, damping_ratio);
         });
@@ -305,7 +305,7 @@ void bindMotion(py::module_& m) {
       "or an array) and damping_ratio, relative to an unshaped step; 0 means none is left.");
   m.def(
       "sensitivity_curve",
-      [](const ImpulseSequence& shaper, double design_frequency_hz, double damping_ratio,
+      [](const Shaper& shaper, double design_frequency_hz, double damping_ratio,
          double ratio_low, double ratio_high, std::size_t points) {
         if (points < 2)
           throw py::value_error("points: expected at least 2");
@@ -326,7 +326,7 @@ void bindMotion(py::module_& m) {
       "ratio_low to ratio_high, damping held at damping_ratio.");
   m.def(
       "insensitivity_band",
-      [](const ImpulseSequence& shaper, double design_frequency_hz, double damping_ratio,
+      [](const Shaper& shaper, double design_frequency_hz, double damping_ratio,
          double tolerance, double max_ratio) {
         const shaping::InsensitivityBand band = shaping::insensitivityBand(
             shaper, kTwoPi * design_frequency_hz, damping_ratio, tolerance, max_ratio);
@@ -338,7 +338,7 @@ void bindMotion(py::module_& m) {
       "shaper's insensitivity.");
   m.def(
       "shape_samples",
-      [](const std::vector<double>& samples, double dt, const ImpulseSequence& shaper,
+      [](const std::vector<double>& samples, double dt, const Shaper& shaper,
          bool extend) { return shaping::shapeSamples(samples, dt, shaper, extend); },
       py::arg("samples"), py::arg("dt"), py::arg("shaper"), py::arg("extend") = true,
       "Shapes a signal sampled every dt [s] (linear interpolation between samples); with extend "
@@ -369,20 +369,20 @@ void bindMotion(py::module_& m) {
           [](const Trajectory& t, std::size_t k) { return trajectory::pathLength(t.path(k)); },
           py::arg("index"), "arc length of segment `index`, m");
 
-  py::class_<trajectory::RigidArmKinematics>(
+  py::class_<trajectory::RigidArm>(
       m, "RigidArm", "Kinematics of the rigid planar arm with straight links of the given lengths.")
       .def(py::init<std::vector<double>>(), py::arg("link_lengths"))
-      .def_property_readonly("reach", &trajectory::RigidArmKinematics::reach)
-      .def_property_readonly("link_lengths", &trajectory::RigidArmKinematics::linkLengths)
+      .def_property_readonly("reach", &trajectory::RigidArm::reach)
+      .def_property_readonly("link_lengths", &trajectory::RigidArm::linkLengths)
       .def(
           "tip_position",
-          [](const trajectory::RigidArmKinematics& arm, const Eigen::VectorXd& theta) {
+          [](const trajectory::RigidArm& arm, const Eigen::VectorXd& theta) {
             return Eigen::Vector2d(arm.tipPosition(theta));
           },
           py::arg("theta"), "Forward kinematics p(theta), m.")
       .def(
           "joint_positions",
-          [](const trajectory::RigidArmKinematics& arm, const Eigen::VectorXd& theta) {
+          [](const trajectory::RigidArm& arm, const Eigen::VectorXd& theta) {
             Eigen::Matrix2Xd points(2, static_cast<Eigen::Index>(arm.linkCount() + 1));
             arm.jointPositions(theta, points);
             return Eigen::MatrixXd(points.transpose());
@@ -390,17 +390,17 @@ void bindMotion(py::module_& m) {
           py::arg("theta"), "Base, joints and tip: an array (N + 1, 2), m.")
       .def(
           "jacobian",
-          [](const trajectory::RigidArmKinematics& arm, const Eigen::VectorXd& theta) {
+          [](const trajectory::RigidArm& arm, const Eigen::VectorXd& theta) {
             return Eigen::MatrixXd(arm.jacobian(theta));
           },
           py::arg("theta"), "d p / d theta, 2 x N.")
       .def(
           "inverse",
-          [](const trajectory::RigidArmKinematics& arm, const Eigen::Vector2d& tip,
+          [](const trajectory::RigidArm& arm, const Eigen::Vector2d& tip,
              const std::string& elbow) {
             Eigen::VectorXd theta =
                 Eigen::VectorXd::Zero(static_cast<Eigen::Index>(arm.linkCount()));
-            if (!arm.initialConfiguration(tip, trajectory::parseElbow(elbow, "elbow"), theta)) {
+            if (!arm.initialConfiguration(tip, parseName(trajectory::kElbowNames, elbow, "elbow"), theta)) {
               throw py::value_error("tip (" + std::to_string(tip.x()) + ", " +
                                     std::to_string(tip.y()) + ") m is out of reach");
             }
@@ -416,7 +416,7 @@ void bindMotion(py::module_& m) {
       "rigid arm's inverse kinematics of the path, continuous in time).")
       .def(py::init([](const Trajectory& trajectory, const std::vector<double>& link_lengths) {
              return std::make_unique<trajectory::PathInverseKinematics>(
-                 trajectory, trajectory::RigidArmKinematics(link_lengths));
+                 trajectory, trajectory::RigidArm(link_lengths));
            }),
            py::arg("trajectory"), py::arg("link_lengths"),
            "Raises flexarm.InputError if the trajectory leaves the workspace or passes too close "

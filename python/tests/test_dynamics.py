@@ -120,8 +120,9 @@ def test_pd_held_arm_rings_at_its_first_closed_loop_mode(arm):
     frequency, damping = mode["frequency_hz"][0], mode["damping_ratio"][0]
     q0 = np.zeros(arm.coordinate_count)
     q0[arm.joint_indices] = hold + [0.01, 0.0]
-    result = flexarm.simulate(arm, q0=q0, duration=10.0, output_step=1e-3, kp=[200, 200],
-                              kd=[10, 10], hold=hold)
+    result = flexarm.simulate(arm, q0=q0, duration=10.0, output_step=1e-3, 
+                              controller=flexarm.PD([200, 200], [10, 10]),
+                              command=flexarm.HoldCommand(hold))
     assert result.complete
     t = result.t
     signal = result.q[:, 0] - hold[0]

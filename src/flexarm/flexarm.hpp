@@ -27,6 +27,6 @@
 #include "flexarm/model/model.hpp"
 #include "flexarm/pipeline/plan.hpp"
 #include "flexarm/pipeline/run.hpp"
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 #include "flexarm/simulate/simulator.hpp"
 #include "flexarm/trajectory/trajectory.hpp"

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "flexarm/shaping/residual_vibration.hpp"
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "flexarm/command/commands.hpp"
 #include "flexarm/command/mode_schedule.hpp"
 #include "flexarm/command/shaped_command.hpp"
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 #include "support/paper_task.hpp"
 
 namespace flexarm {
@@ -25,7 +25,7 @@ struct Sample {
   Eigen::VectorXd angles = Eigen::VectorXd::Zero(2), rates = Eigen::VectorXd::Zero(2),
                   accelerations = Eigen::VectorXd::Zero(2);
 };
-Sample at(const JointCommand& command, double t) {
+Sample at(const Command& command, double t) {
   Sample s;
   command.evaluate(t, s.angles, s.rates, s.accelerations);
   return s;
@@ -38,7 +38,7 @@ Eigen::VectorXd piece(const trajectory::PathInverseKinematics& unshaped, double 
 }
 
 TEST(ShapedCommand, AWholeShaperIsTheConvolutionOfTheCommand) {
-  const shaping::ImpulseSequence zvdd = shaping::designShaper("zvdd", 1.8, 0.02);
+  const shaping::Shaper zvdd = shaping::designShaper("zvdd", 1.8, 0.02);
   const auto shaped = shapeWhole(paperCommand(), zvdd);
   const trajectory::PathInverseKinematics unshaped = testing::paperPath();
   for (double t : {0.05, 0.4, 1.0, 1.7, 2.2, 2.9, 3.1, 3.5}) {
@@ -53,10 +53,10 @@ TEST(ShapedCommand, AWholeShaperIsTheConvolutionOfTheCommand) {
 TEST(ShapedCommand, PartsShapedOneAfterAnotherAreTheirDelayedConvolutions) {
   // The paper's procedure: the arc shaped for one mode, then the line, starting when the shaped
   // arc has ended: theta(0) + sum_j sum_i A_ji D_j(t - s_j - t_ji), s_2 = length of shaper 1.
-  const shaping::ImpulseSequence first = shaping::designShaper("zvdd", 3.6139, 0.025);
-  const shaping::ImpulseSequence second = shaping::designShaper("zvdd", 5.3319, 0.025);
-  const auto sequential = shapeParts(paperCommand(), {first, second}, ShapingScheme::kSequential);
-  const auto overlapped = shapeParts(paperCommand(), {first, second}, ShapingScheme::kOverlapped);
+  const shaping::Shaper first = shaping::designShaper("zvdd", 3.6139, 0.025);
+  const shaping::Shaper second = shaping::designShaper("zvdd", 5.3319, 0.025);
+  const auto sequential = shapeParts(paperCommand(), {first, second}, ShaperScheme::kSequential);
+  const auto overlapped = shapeParts(paperCommand(), {first, second}, ShaperScheme::kOverlapped);
   const trajectory::PathInverseKinematics unshaped = testing::paperPath();
   const Eigen::VectorXd start = unshaped.initialConfiguration();
   for (double t : {0.1, 1.3, 2.1, 2.35, 2.8, 3.3, 3.6}) {
@@ -81,13 +81,13 @@ TEST(ShapedCommand, PartsShapedOneAfterAnotherAreTheirDelayedConvolutions) {
 
 TEST(ShapedCommand, EndsExactlyWhereTheUnshapedOneEnds) {
   const trajectory::PathInverseKinematics unshaped = testing::paperPath();
-  const shaping::ImpulseSequence zvdd = shaping::designShaper("zvdd", 1.8, 0.02);
-  const shaping::ImpulseSequence ei = shaping::designShaper("ei", 2.1, 0.02);
+  const shaping::Shaper zvdd = shaping::designShaper("zvdd", 1.8, 0.02);
+  const shaping::Shaper ei = shaping::designShaper("ei", 2.1, 0.02);
   const auto whole = shapeWhole(paperCommand(), zvdd);
-  const auto overlapped = shapeParts(paperCommand(), {zvdd, ei}, ShapingScheme::kOverlapped);
-  const auto sequential = shapeParts(paperCommand(), {zvdd, ei}, ShapingScheme::kSequential);
+  const auto overlapped = shapeParts(paperCommand(), {zvdd, ei}, ShaperScheme::kOverlapped);
+  const auto sequential = shapeParts(paperCommand(), {zvdd, ei}, ShaperScheme::kSequential);
   const Eigen::VectorXd end = unshaped.finalConfiguration();
-  for (const ShapedJointCommand* command : {whole.get(), overlapped.get(), sequential.get()}) {
+  for (const ShapedCommand* command : {whole.get(), overlapped.get(), sequential.get()}) {
     const double settled = command->restTime();
     EXPECT_GT(settled, 3.0);
     for (double t : {settled + 1e-9, settled + 0.5, settled + 10.0}) {
@@ -104,7 +104,7 @@ TEST(ShapedCommand, EndsExactlyWhereTheUnshapedOneEnds) {
 
 // The rates and accelerations a command reports against central differences of its angles and
 // rates, at times away from its discontinuities.
-void expectConsistentDerivatives(const JointCommand& command, std::initializer_list<double> times) {
+void expectConsistentDerivatives(const Command& command, std::initializer_list<double> times) {
   for (double t : times) {
     const double h = 1e-5;
     const Sample s = at(command, t), plus = at(command, t + h), minus = at(command, t - h);
@@ -114,16 +114,16 @@ void expectConsistentDerivatives(const JointCommand& command, std::initializer_l
 }
 
 TEST(ShapedCommand, RatesAndAccelerationsAreDerivativesOfTheAngles) {
-  const shaping::ImpulseSequence zv = shaping::designShaper("zv", 2.0, 0.0);
-  const shaping::ImpulseSequence zvd = shaping::designShaper("zvd", 1.7, 0.02);
+  const shaping::Shaper zv = shaping::designShaper("zv", 2.0, 0.0);
+  const shaping::Shaper zvd = shaping::designShaper("zvd", 1.7, 0.02);
   expectConsistentDerivatives(*shapeWhole(paperCommand(), zv), {0.33, 0.81, 1.47, 2.61, 3.2});
-  expectConsistentDerivatives(*shapeParts(paperCommand(), {zv, zvd}, ShapingScheme::kOverlapped),
+  expectConsistentDerivatives(*shapeParts(paperCommand(), {zv, zvd}, ShaperScheme::kOverlapped),
                               {0.33, 0.81, 1.47, 2.61, 3.2});
-  expectConsistentDerivatives(*shapeParts(paperCommand(), {zv, zvd}, ShapingScheme::kSequential),
+  expectConsistentDerivatives(*shapeParts(paperCommand(), {zv, zvd}, ShaperScheme::kSequential),
                               {0.33, 0.81, 1.47, 2.61, 3.2, 3.5});
 }
 
-TEST(SampledJointCommand, InterpolatesItsSamplesWithContinuousRatesAndAccelerations) {
+TEST(JointCommand, InterpolatesItsSamplesWithContinuousRatesAndAccelerations) {
   std::vector<double> times;
   Eigen::MatrixXd angles(9, 2);
   for (int k = 0; k < 9; ++k) {
@@ -132,7 +132,7 @@ TEST(SampledJointCommand, InterpolatesItsSamplesWithContinuousRatesAndAccelerati
     angles(k, 0) = std::sin(1.3 * t);
     angles(k, 1) = 0.5 - 0.2 * t * t;
   }
-  const SampledJointCommand command(times, angles);
+  const JointCommand command(times, angles);
   for (int k = 0; k < 9; ++k) {
     EXPECT_NEAR(at(command, times[static_cast<std::size_t>(k)]).angles(0), angles(k, 0), 1e-15);
   }
@@ -150,11 +150,11 @@ TEST(SampledJointCommand, InterpolatesItsSamplesWithContinuousRatesAndAccelerati
 
 TEST(JointTrajectory, AMoveReachesItsTargetUnderItsTimingLaw) {
   trajectory::SegmentSpec move;
-  move.type = trajectory::SegmentType::joint;
+  move.type = trajectory::SegmentType::kJoint;
   move.joint_target = Eigen::Vector2d(1.0, -0.5);
   move.duration = 2.0;
-  move.timing = trajectory::TimingLaw::quintic;
-  const JointMovesCommand command(trajectory::JointTrajectory(Eigen::Vector2d(0.2, 0.3), {move}));
+  move.timing = trajectory::TimingLaw::kQuintic;
+  const JointMoves command(trajectory::JointTrajectory(Eigen::Vector2d(0.2, 0.3), {move}));
   // The quintic 10 tau^3 - 15 tau^4 + 6 tau^5 of the change, tau = t / T.
   const double tau = 0.3;
   const double sigma = 10 * std::pow(tau, 3) - 15 * std::pow(tau, 4) + 6 * std::pow(tau, 5);
@@ -169,10 +169,10 @@ TEST(JointTrajectory, ASpinUpFollowsKaneRyanBanerjeesProfile) {
   // theta'(t) = (W/T)(t - (T/2 pi) sin(2 pi t / T)) up to T, then W: theta(T) = W T / 2.
   const double rate = 4.0, ramp = 15.0;
   trajectory::SegmentSpec spin;
-  spin.type = trajectory::SegmentType::spin_up;
+  spin.type = trajectory::SegmentType::kSpinUp;
   spin.joint_rate = Eigen::VectorXd::Constant(1, rate);
   spin.duration = ramp;
-  const JointMovesCommand command(trajectory::JointTrajectory(Eigen::VectorXd::Zero(1), {spin}));
+  const JointMoves command(trajectory::JointTrajectory(Eigen::VectorXd::Zero(1), {spin}));
   const double t = 6.0;
   const double expected_rate =
       rate / ramp * (t - ramp / (2 * std::numbers::pi) * std::sin(2 * std::numbers::pi * t / ramp));

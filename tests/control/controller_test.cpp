@@ -11,7 +11,7 @@ namespace flexarm {
 namespace {
 
 // A reference moving as known polynomials, so that rates and accelerations are exact.
-class PolynomialReference final : public JointCommand {
+class PolynomialReference final : public Command {
  public:
   [[nodiscard]] int jointCount() const override { return 2; }
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles, Eigen::Ref<Eigen::VectorXd> rates,

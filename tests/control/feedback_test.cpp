@@ -24,10 +24,10 @@ namespace {
 
 const Eigen::Vector2d kP1(0.45102681179626236, -0.9020536235925247);  // tip at (0.9, 0), elbow up
 
-TEST(PdDeflectionController, IsPdMinusTheTipDeflectionAndItsRateTimesTheirGains) {
+TEST(PDDeflection, IsPdMinusTheTipDeflectionAndItsRateTimesTheirGains) {
   const Model model = Model::build(testing::paperArm(2));
   const HoldCommand command(kP1);
-  PdDeflectionController controller(model, Eigen::Vector2d(200, 150), Eigen::Vector2d(10, 7),
+  PDDeflection controller(model, Eigen::Vector2d(200, 150), Eigen::Vector2d(10, 7),
                                     Eigen::Vector2d(30, -20), Eigen::Vector2d(8, 5), command);
   Eigen::VectorXd q(6), v(6), torques(2);
   q << 0.4, 0.003, -0.001, -0.8, 0.002, 0.0004;
@@ -44,7 +44,7 @@ TEST(PdDeflectionController, IsPdMinusTheTipDeflectionAndItsRateTimesTheirGains)
   }
 }
 
-TEST(StateFeedbackController, IsMinusKTimesTheStateErrorWithTheCommandsHubAngles) {
+TEST(StateFeedback, IsMinusKTimesTheStateErrorWithTheCommandsHubAngles) {
   const Model model = Model::build(testing::paperArm(2));
   const HoldCommand command(kP1);
   Eigen::MatrixXd gain(2, 12);
@@ -55,7 +55,7 @@ TEST(StateFeedbackController, IsMinusKTimesTheStateErrorWithTheCommandsHubAngles
   }
   Eigen::VectorXd reference = Eigen::VectorXd::LinSpaced(12, -0.01, 0.02);
   const Eigen::Vector2d held(0.7, -0.2);
-  StateFeedbackController controller(model, gain, reference, held, &command);
+  StateFeedback controller(model, gain, reference, held, &command);
   Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(6, 0.1, 0.6);
   Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(6, -1.0, 1.0);
   Eigen::VectorXd torques(2);

@@ -2,6 +2,7 @@
 // every number reads back as exactly the double given (shortest round-trip formatting); a NaN is
 // an empty field.
 #include "flexarm/io/csv.hpp"
+#include "flexarm/common/format.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,16 +62,16 @@ TEST(Csv, EveryRowReachesTheStreamInOrderWithExactNumbers) {
 
 TEST(Csv, ANumberIsItsShortestRoundTripTextAndNanIsEmpty) {
   std::string text;
-  io::appendNumber(text, 0.1);
+  appendShortest(text, 0.1);
   EXPECT_EQ(text, "0.1");
   text.clear();
-  io::appendNumber(text, 1e-7);
+  appendShortest(text, 1e-7);
   EXPECT_EQ(text, "1e-07");
   text.clear();
-  io::appendNumber(text, -2.5);
+  appendShortest(text, -2.5);
   EXPECT_EQ(text, "-2.5");
   text.clear();
-  io::appendNumber(text, std::numeric_limits<double>::quiet_NaN());
+  appendShortest(text, std::numeric_limits<double>::quiet_NaN());
   EXPECT_EQ(text, "");
   const double values[] = {1.0, std::numeric_limits<double>::quiet_NaN(), 3.0};
   std::ostringstream out;

@@ -40,11 +40,11 @@ TEST(ClampedFreeEigenvalues, SatisfyTheFrequencyEquationAndApproachTheAsymptote)
   }
 }
 
-TEST(ClampedFreeMode, SatisfiesTheBoundaryConditions) {
+TEST(CantileverMode, SatisfiesTheBoundaryConditions) {
   const double length = 0.7;
   const std::vector<double> roots = clampedFreeEigenvalues(kMaxModesPerLink);
   for (std::size_t j = 0; j < roots.size(); ++j) {
-    const ClampedFreeMode mode(length, roots[j]);
+    const CantileverMode mode(length, roots[j]);
     const double beta = mode.beta();
     const ModeShapeValue root = mode.evaluate(0.0);
     const ModeShapeValue tip = mode.evaluate(length);
@@ -57,11 +57,11 @@ TEST(ClampedFreeMode, SatisfiesTheBoundaryConditions) {
   }
 }
 
-TEST(ClampedFreeMode, DerivativesAgreeWithFiniteDifferences) {
+TEST(CantileverMode, DerivativesAgreeWithFiniteDifferences) {
   const double length = 0.5;
   const std::vector<double> roots = clampedFreeEigenvalues(6);
   for (double lambda : roots) {
-    const ClampedFreeMode mode(length, lambda);
+    const CantileverMode mode(length, lambda);
     for (double x : {0.05, 0.17, 0.33, 0.49}) {
       const double h = 1e-5;
       const ModeShapeValue at = mode.evaluate(x);

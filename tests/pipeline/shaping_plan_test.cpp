@@ -11,7 +11,7 @@
 #include "flexarm/common/error.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/pipeline/plan.hpp"
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
 
 namespace flexarm {
@@ -43,15 +43,15 @@ TEST(ShapingPlan, TwoModesAreTheConvolutionOfTheOneModeShapers) {
                                  {"shaper.frequency", "[[1.8, 9.1], [2.1, 9.6]]"},
                                  {"shaper.damping", "0.02"}});
   const RunPlan plan(scenario);
-  const auto* shaped = dynamic_cast<const ShapedJointCommand*>(plan.command.get());
+  const auto* shaped = dynamic_cast<const ShapedCommand*>(plan.command.get());
   ASSERT_NE(shaped, nullptr);
   ASSERT_EQ(shaped->pieces().size(), 2U);
   const double frequencies[2][2] = {{1.8, 9.1}, {2.1, 9.6}};
   for (std::size_t part = 0; part < 2; ++part) {
-    const shaping::ImpulseSequence expected =
+    const shaping::Shaper expected =
         shaping::convolve(shaping::designShaper("zvd", frequencies[part][0], 0.02),
                           shaping::designShaper("zvd", frequencies[part][1], 0.02));
-    const shaping::ImpulseSequence& actual = shaped->pieces()[part].sequence;
+    const shaping::Shaper& actual = shaped->pieces()[part].sequence;
     ASSERT_EQ(actual.size(), expected.size());
     for (std::size_t i = 0; i < actual.size(); ++i) {
       EXPECT_EQ(actual.amplitudes[i], expected.amplitudes[i]);
@@ -77,7 +77,7 @@ TEST(ShapingPlan, PathSpaceShapingKeepsTheCommandOnThePath) {
   const RunPlan plan(scenario);
   EXPECT_EQ(plan.shaper.space, "path");
   EXPECT_EQ(plan.shaper.scheme, "sequential");
-  const trajectory::RigidArmKinematics arm({0.5, 0.5});
+  const trajectory::RigidArm arm({0.5, 0.5});
   Eigen::VectorXd angles(2), rates(2), accelerations(2);
   double largest = 0.0;
   double farthest_joint_space = 0.0;

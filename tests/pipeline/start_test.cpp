@@ -97,7 +97,7 @@ TEST(StartTheta, AThreeLinkPathStartsFromTheGivenHubAngles) {
   // theta = (30, -60, -60) deg puts the tip at its forward kinematics; the path starts there.
   const double degree = std::numbers::pi / 180.0;
   const Eigen::Vector3d theta(30 * degree, -60 * degree, -60 * degree);
-  const Eigen::Vector2d tip = trajectory::RigidArmKinematics({0.4, 0.3, 0.3}).tipPosition(theta);
+  const Eigen::Vector2d tip = trajectory::RigidArm({0.4, 0.3, 0.3}).tipPosition(theta);
   const Scenario alone = parseScenario(threeLinks("start_theta_deg: [30, -60, -60]"), "a.yaml");
   EXPECT_LT((alone.initial.theta - theta).norm(), 1e-12);
   const Result result = runScenario(alone);

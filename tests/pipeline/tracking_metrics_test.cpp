@@ -26,12 +26,12 @@ constexpr double kRadius = 0.15;
 
 trajectory::Trajectory paperPath() {
   SegmentSpec arc;
-  arc.type = SegmentType::arc;
+  arc.type = SegmentType::kArc;
   arc.center = kCenter;
   arc.sweep_deg = 180.0;
   arc.duration = 2.0;
   SegmentSpec line;
-  line.type = SegmentType::line;
+  line.type = SegmentType::kLine;
   line.to = Eigen::Vector2d(0.9, 0.0);
   line.duration = 1.0;
   TrajectorySpec spec;
@@ -111,7 +111,7 @@ TEST(TrackingMetrics, TheLargestDistanceOfAMovingTipIsFound) {
 
 TEST(TrackingMetrics, DistanceToABSplineIsTheBruteForceMinimum) {
   SegmentSpec curve;
-  curve.type = SegmentType::bspline;
+  curve.type = SegmentType::kBspline;
   curve.degree = 3;
   curve.control_points = {{0.5, 0.0}, {0.6, 0.25}, {0.8, 0.05}, {0.95, 0.3}, {0.7, 0.5}};
   curve.duration = 2.0;

@@ -1,7 +1,7 @@
 # Test sources of the shaping concern.
 flexarm_add_tests(shaping SOURCES
-  impulse_sequence_test.cpp
-  shapers_test.cpp
+  shaper_test.cpp
+  designs_test.cpp
   specified_insensitivity_test.cpp
-  shaped_command_test.cpp
+  shape_samples_test.cpp
   DEPENDS flexarm_shaping)

@@ -3,7 +3,7 @@
 #include <numbers>
 
 #include "flexarm/shaping/residual_vibration.hpp"
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 
 namespace flexarm::shaping {
 namespace {
@@ -14,7 +14,7 @@ double omegaOf(double frequency_hz) {
 
 // V at or below the tolerance everywhere in the band (checked far more finely than the design
 // samples it).
-void expectBandMet(const ImpulseSequence& sequence, double omega, double zeta, double low,
+void expectBandMet(const Shaper& sequence, double omega, double zeta, double low,
                    double high, double tolerance) {
   double worst = 0.0;
   for (const SensitivityPoint& point : sensitivityCurve(sequence, omega, zeta, low, high, 20001)) {
@@ -32,7 +32,7 @@ TEST(SpecifiedInsensitivity, MeetsItsBandAndToleranceWithPositiveImpulses) {
                {0.0, 0.9, 1.1, 0.02},
                {0.02, 0.6, 1.4, 0.05}};
   for (const auto& c : cases) {
-    const ImpulseSequence sequence =
+    const Shaper sequence =
         designSpecifiedInsensitivity(frequency_hz, c.zeta, c.low, c.high, c.tolerance);
     EXPECT_NEAR(sequence.amplitudeSum(), 1.0, 1e-12);
     EXPECT_TRUE(sequence.allPositive());
@@ -45,9 +45,9 @@ TEST(SpecifiedInsensitivity, IsNoLongerThanZvddForZvddsBand) {
   for (const double zeta : {0.0, 0.025}) {
     const double frequency_hz = 3.6139;
     const double omega = omegaOf(frequency_hz);
-    const ImpulseSequence zvdd = designShaper("zvdd", frequency_hz, zeta);
+    const Shaper zvdd = designShaper("zvdd", frequency_hz, zeta);
     const InsensitivityBand band = insensitivityBand(zvdd, omega, zeta, 0.05);
-    const ImpulseSequence si =
+    const Shaper si =
         designSpecifiedInsensitivity(frequency_hz, zeta, band.low_ratio, band.high_ratio, 0.05);
     expectBandMet(si, omega, zeta, band.low_ratio, band.high_ratio, 0.05);
     EXPECT_LE(si.length(), zvdd.length()) << "zeta " << zeta;
@@ -58,9 +58,9 @@ TEST(SpecifiedInsensitivity, IsNoLongerThanZvddForZvddsBand) {
 
 TEST(SpecifiedInsensitivity, IsNoLongerThanEiForEisBand) {
   const double frequency_hz = 1.0;
-  const ImpulseSequence ei = designShaper("ei", frequency_hz, 0.0);
+  const Shaper ei = designShaper("ei", frequency_hz, 0.0);
   const InsensitivityBand band = insensitivityBand(ei, omegaOf(frequency_hz), 0.0, 0.05);
-  const ImpulseSequence si =
+  const Shaper si =
       designSpecifiedInsensitivity(frequency_hz, 0.0, band.low_ratio, band.high_ratio, 0.05);
   // Optimal up to the design's time grid, 1/120 of the length.
   EXPECT_LE(si.length(), ei.length() * (1.0 + 1.0 / 120.0));

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <vector>
 
-#include "flexarm/control/joint_command.hpp"
+#include "flexarm/control/command.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/simulate/simulator.hpp"
 #include "support/test_arms.hpp"
@@ -113,7 +113,7 @@ TEST(NewtonJacobian, AtAnEquilibriumWithoutGravityItIsTheWholeJacobian) {
   // derivatives left out (of M(q) a, of the velocity products, of gravity) all vanish.
   const Model model = Model::build(testing::paperArm(2));
   HoldCommand target(Eigen::Vector2d(0.45, -0.9));
-  PdController controller(model, paperGains().kp, paperGains().kd, target);
+  PD controller(model, paperGains().kp, paperGains().kd, target);
   const int n = model.coordinateCount();
   Eigen::VectorXd state = Eigen::VectorXd::Zero(2 * n);
   state(model.jointIndices()[0]) = 0.45;
@@ -139,7 +139,7 @@ TEST(NewtonJacobian, HeldTorquesGiveNoFeedback) {
   // A sampled controller's torques are constant between samples: the Jacobian is the free arm's.
   const Model model = Model::build(testing::paperArm(2));
   HoldCommand target(Eigen::Vector2d(0.45, -0.9));
-  PdController controller(model, paperGains().kp, paperGains().kd, target);
+  PD controller(model, paperGains().kp, paperGains().kd, target);
   ZeroTorque free(model);
   Eigen::VectorXd state = Eigen::VectorXd::LinSpaced(2 * model.coordinateCount(), -0.3, 0.8);
   EXPECT_EQ(stiffJacobian(model, controller, state, true), stiffJacobian(model, free, state));
@@ -174,7 +174,7 @@ TEST(NewtonJacobian, AlongAStepResponseTheNewtonIterationsWithTheStiffKindContra
   // the hubs turn at up to a few rad/s), every 10 ms for 1 s.
   const Model model = Model::build(testing::paperArm(2));
   HoldCommand target(Eigen::Vector2d(0.5, -0.5));
-  PdController controller(model, paperGains().kp, paperGains().kd, target);
+  PD controller(model, paperGains().kp, paperGains().kd, target);
   const int n = model.coordinateCount();
   SimulationSettings settings;
   settings.duration = 1.0;

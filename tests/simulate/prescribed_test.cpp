@@ -18,23 +18,23 @@ namespace {
 using AllRows = testing::RecordedRows;
 
 // Both joints of the paper's arm swung by quintic moves and back (rest to rest).
-JointMovesCommand swing() {
+JointMoves swing() {
   trajectory::SegmentSpec out;
-  out.type = trajectory::SegmentType::joint;
+  out.type = trajectory::SegmentType::kJoint;
   out.joint_target = Eigen::Vector2d(1.2, -0.3);
   out.duration = 0.8;
-  out.timing = trajectory::TimingLaw::quintic;
+  out.timing = trajectory::TimingLaw::kQuintic;
   trajectory::SegmentSpec back = out;
   back.joint_target = Eigen::Vector2d(0.4, -0.9);
   back.duration = 0.6;
-  return JointMovesCommand(trajectory::JointTrajectory(Eigen::Vector2d(0.4, -0.9), {out, back}));
+  return JointMoves(trajectory::JointTrajectory(Eigen::Vector2d(0.4, -0.9), {out, back}));
 }
 
 TEST(PrescribedMotion, TheJointsFollowTheMotionAndTheTorquesDriveThemSo) {
   ArmParameters parameters = testing::paperArm(2, 0.05);
   parameters.links[0].hub_inertia = 0.004;
   const Model model = Model::build(parameters);
-  const JointMovesCommand motion = swing();
+  const JointMoves motion = swing();
   SimulationSettings settings;
   settings.duration = 2.0;
   settings.output_step = 0.01;
@@ -75,7 +75,7 @@ TEST(PrescribedMotion, TheTorquesWorkIsTheEnergyTheArmGains) {
   // No damping, no gravity: the work of the joint torques, int tau . theta' dt, is the change of
   // kinetic plus elastic energy.
   const Model model = Model::build(testing::paperArm(2));
-  const JointMovesCommand motion = swing();
+  const JointMoves motion = swing();
   SimulationSettings settings;
   settings.duration = 1.0;  // the arm mid-motion at the end: its energy is not back to zero
   settings.output_step = 1e-4;

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 #include "flexarm/studies/paper_values.hpp"
 #include "flexarm/studies/study.hpp"
 

@@ -10,17 +10,17 @@ inline trajectory::PathInverseKinematics paperPath() {
   trajectory::TrajectorySpec spec;
   spec.start = {0.9, 0.0};
   trajectory::SegmentSpec arc;
-  arc.type = trajectory::SegmentType::arc;
+  arc.type = trajectory::SegmentType::kArc;
   arc.center = {0.75, 0.0};
   arc.sweep_deg = 180.0;
   arc.duration = 2.0;
   trajectory::SegmentSpec line;
-  line.type = trajectory::SegmentType::line;
+  line.type = trajectory::SegmentType::kLine;
   line.to = {0.9, 0.0};
   line.duration = 1.0;
   spec.segments = {arc, line};
   return trajectory::PathInverseKinematics(trajectory::Trajectory(spec),
-                                           trajectory::RigidArmKinematics({0.5, 0.5}));
+                                           trajectory::RigidArm({0.5, 0.5}));
 }
 
 }  // namespace flexarm::testing

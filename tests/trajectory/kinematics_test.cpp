@@ -30,8 +30,8 @@ Eigen::VectorXd randomAngles(std::mt19937& random, int count) {
   return theta;
 }
 
-TEST(RigidArmKinematics, ForwardKinematicsOfKnownPoses) {
-  const RigidArmKinematics arm({0.5, 0.5});
+TEST(RigidArm, ForwardKinematicsOfKnownPoses) {
+  const RigidArm arm({0.5, 0.5});
   EXPECT_LT((arm.tipPosition(Eigen::Vector2d(0, 0)) - Eigen::Vector2d(1, 0)).norm(), 1e-16);
   EXPECT_LT(
       (arm.tipPosition(Eigen::Vector2d(kPi / 2, -kPi / 2)) - Eigen::Vector2d(0.5, 0.5)).norm(),
@@ -41,14 +41,14 @@ TEST(RigidArmKinematics, ForwardKinematicsOfKnownPoses) {
   EXPECT_LT((points.col(1) - Eigen::Vector2d(0, 0.5)).norm(), 1e-15);
   EXPECT_DOUBLE_EQ(arm.reach(), 1.0);
   EXPECT_DOUBLE_EQ(arm.innerReach(), 0.0);
-  EXPECT_DOUBLE_EQ(RigidArmKinematics({0.6, 0.25}).innerReach(), 0.35);
-  EXPECT_THROW(RigidArmKinematics({}), std::invalid_argument);
-  EXPECT_THROW(RigidArmKinematics({0.5, -0.1}), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(RigidArm({0.6, 0.25}).innerReach(), 0.35);
+  EXPECT_THROW(RigidArm({}), std::invalid_argument);
+  EXPECT_THROW(RigidArm({0.5, -0.1}), std::invalid_argument);
 }
 
-TEST(RigidArmKinematics, TwoLinkInverseRoundTripsOnBothBranches) {
+TEST(RigidArm, TwoLinkInverseRoundTripsOnBothBranches) {
   for (const auto& lengths : {std::vector<double>{0.5, 0.5}, std::vector<double>{0.7, 0.3}}) {
-    const RigidArmKinematics arm(lengths);
+    const RigidArm arm(lengths);
     int checked = 0;
     for (int i = 0; i < 60; ++i) {
       for (int j = 0; j < 72; ++j) {
@@ -57,14 +57,14 @@ TEST(RigidArmKinematics, TwoLinkInverseRoundTripsOnBothBranches) {
             arm.innerReach() + (arm.reach() - arm.innerReach()) * (i + 0.5) / 60.0;
         const double angle = -kPi + 2 * kPi * j / 72.0;
         const Eigen::Vector2d target = radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-        for (const Elbow elbow : {Elbow::up, Elbow::down}) {
+        for (const Elbow elbow : {Elbow::kUp, Elbow::kDown}) {
           Eigen::VectorXd theta(2);
           ASSERT_TRUE(arm.twoLinkInverse(target, elbow, theta));
           EXPECT_LT((arm.tipPosition(theta) - target).norm(), 1e-12);
           // Elbow up: θ2 < 0 and the elbow on the counter-clockwise side of base → tip.
           const Eigen::Vector2d elbow_point =
               lengths[0] * Eigen::Vector2d(std::cos(theta(0)), std::sin(theta(0)));
-          if (elbow == Elbow::up) {
+          if (elbow == Elbow::kUp) {
             EXPECT_LT(theta(1), 0.0);
             EXPECT_GT(cross(target, elbow_point), 0.0);
           } else {
@@ -81,17 +81,17 @@ TEST(RigidArmKinematics, TwoLinkInverseRoundTripsOnBothBranches) {
 
 // twoLinkPose's link vectors are those of its angles, its θ1 is the textbook
 // atan2(y, x) − atan2(L2 sin θ2, L1 + L2 cos θ2) up to a turn, and they add up to the tip.
-TEST(RigidArmKinematics, TwoLinkPoseGivesTheLinkVectorsOfItsAngles) {
+TEST(RigidArm, TwoLinkPoseGivesTheLinkVectorsOfItsAngles) {
   std::mt19937 random(41);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::uniform_real_distribution<double> radius(0.1, 0.9);
-  const RigidArmKinematics arm({0.6, 0.35});
+  const RigidArm arm({0.6, 0.35});
   for (int trial = 0; trial < 200; ++trial) {
     const double r = 0.25 + radius(random) * 0.7;  // within 0.25 … 0.95 m, reachable
     const double phi = angle(random);
     const Eigen::Vector2d tip = r * Eigen::Vector2d(std::cos(phi), std::sin(phi));
-    for (const Elbow elbow : {Elbow::up, Elbow::down}) {
-      RigidArmKinematics::TwoLinkPose pose;
+    for (const Elbow elbow : {Elbow::kUp, Elbow::kDown}) {
+      RigidArm::TwoLinkPose pose;
       ASSERT_TRUE(arm.twoLinkPose(tip, elbow, pose));
       const double textbook =
           std::atan2(tip.y(), tip.x()) -
@@ -110,23 +110,23 @@ TEST(RigidArmKinematics, TwoLinkPoseGivesTheLinkVectorsOfItsAngles) {
   }
 }
 
-TEST(RigidArmKinematics, TwoLinkInverseRefusesUnreachablePoints) {
-  const RigidArmKinematics arm({0.6, 0.3});
+TEST(RigidArm, TwoLinkInverseRefusesUnreachablePoints) {
+  const RigidArm arm({0.6, 0.3});
   Eigen::VectorXd theta = Eigen::Vector2d(0.1, 0.2);
-  EXPECT_FALSE(arm.twoLinkInverse({0.95, 0.0}, Elbow::up, theta));
-  EXPECT_FALSE(arm.twoLinkInverse({0.1, 0.1}, Elbow::up, theta));
+  EXPECT_FALSE(arm.twoLinkInverse({0.95, 0.0}, Elbow::kUp, theta));
+  EXPECT_FALSE(arm.twoLinkInverse({0.1, 0.1}, Elbow::kUp, theta));
   EXPECT_EQ(theta, Eigen::Vector2d(0.1, 0.2));
   // On the boundary: stretched straight.
-  ASSERT_TRUE(arm.twoLinkInverse({0.0, 0.9}, Elbow::up, theta));
+  ASSERT_TRUE(arm.twoLinkInverse({0.0, 0.9}, Elbow::kUp, theta));
   EXPECT_NEAR(theta(0), kPi / 2, 1e-7);
   EXPECT_NEAR(theta(1), 0.0, 1e-7);
 }
 
-TEST(RigidArmKinematics, JacobianMatchesFiniteDifferences) {
+TEST(RigidArm, JacobianMatchesFiniteDifferences) {
   std::mt19937 random(7);
   for (const auto& lengths : {std::vector<double>{0.5, 0.5}, std::vector<double>{0.4, 0.3, 0.2},
                               std::vector<double>{0.3, 0.1, 0.25, 0.2, 0.15}}) {
-    const RigidArmKinematics arm(lengths);
+    const RigidArm arm(lengths);
     const int n = static_cast<int>(lengths.size());
     for (int trial = 0; trial < 20; ++trial) {
       const Eigen::VectorXd theta = randomAngles(random, n);
@@ -147,11 +147,11 @@ TEST(RigidArmKinematics, JacobianMatchesFiniteDifferences) {
   }
 }
 
-TEST(RigidArmKinematics, JacobianRateProductMatchesFiniteDifferences) {
+TEST(RigidArm, JacobianRateProductMatchesFiniteDifferences) {
   std::mt19937 random(11);
   for (const auto& lengths : {std::vector<double>{0.5, 0.5}, std::vector<double>{0.4, 0.3, 0.2},
                               std::vector<double>{0.3, 0.1, 0.25, 0.2, 0.15}}) {
-    const RigidArmKinematics arm(lengths);
+    const RigidArm arm(lengths);
     const int n = static_cast<int>(lengths.size());
     for (int trial = 0; trial < 20; ++trial) {
       const Eigen::VectorXd theta = randomAngles(random, n);
@@ -166,14 +166,14 @@ TEST(RigidArmKinematics, JacobianRateProductMatchesFiniteDifferences) {
   }
 }
 
-TEST(RigidArmKinematics, SingularityMeasure) {
-  const RigidArmKinematics two({0.5, 0.5});
+TEST(RigidArm, SingularityMeasure) {
+  const RigidArm two({0.5, 0.5});
   for (const double bend : {-2.0, -0.3, 0.0, 0.4, 1.5707963, 3.0}) {
     EXPECT_NEAR(two.singularityMeasure(Eigen::Vector2d(0.3, bend)), std::abs(std::sin(bend)),
                 1e-15);
   }
   // Unequal links: the measure is √det(J Jᵀ) / (l1 l2), here from the Jacobian itself.
-  const RigidArmKinematics unequal({0.62, 0.31});
+  const RigidArm unequal({0.62, 0.31});
   std::mt19937 angles(11);
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::VectorXd theta = randomAngles(angles, 2);
@@ -182,7 +182,7 @@ TEST(RigidArmKinematics, SingularityMeasure) {
     EXPECT_NEAR(unequal.singularityMeasure(theta),
                 std::sqrt(std::max(0.0, gram_determinant)) / (0.62 * 0.31), 1e-12);
   }
-  const RigidArmKinematics three({0.4, 0.3, 0.2});
+  const RigidArm three({0.4, 0.3, 0.2});
   EXPECT_NEAR(three.singularityMeasure(Eigen::Vector3d(0.7, 0.0, 0.0)), 0.0, 1e-15);
   EXPECT_NEAR(three.singularityMeasure(Eigen::Vector3d(0.7, kPi, 0.0)), 0.0, 1e-7);
   std::mt19937 random(3);
@@ -193,12 +193,12 @@ TEST(RigidArmKinematics, SingularityMeasure) {
   }
 }
 
-TEST(RigidArmKinematics, RatesAndAccelerationsRealiseTheTipMotion) {
+TEST(RigidArm, RatesAndAccelerationsRealiseTheTipMotion) {
   std::mt19937 random(5);
   std::uniform_real_distribution<double> component(-1.0, 1.0);
   for (const auto& lengths : {std::vector<double>{0.5, 0.5}, std::vector<double>{0.4, 0.3, 0.2},
                               std::vector<double>{0.3, 0.1, 0.25, 0.2}}) {
-    const RigidArmKinematics arm(lengths);
+    const RigidArm arm(lengths);
     const int n = static_cast<int>(lengths.size());
     for (int trial = 0; trial < 30; ++trial) {
       const Eigen::VectorXd theta = randomAngles(random, n);
@@ -226,12 +226,12 @@ TEST(RigidArmKinematics, RatesAndAccelerationsRealiseTheTipMotion) {
   }
 }
 
-TEST(RigidArmKinematics, MinimumNormMotionIsTheDerivativeOfTheMinimumNormRates) {
+TEST(RigidArm, MinimumNormMotionIsTheDerivativeOfTheMinimumNormRates) {
   std::mt19937 random(17);
   std::uniform_real_distribution<double> component(-1.0, 1.0);
   for (const auto& lengths : {std::vector<double>{0.5, 0.5}, std::vector<double>{0.4, 0.3, 0.2},
                               std::vector<double>{0.3, 0.1, 0.25, 0.2, 0.15}}) {
-    const RigidArmKinematics arm(lengths);
+    const RigidArm arm(lengths);
     const int n = static_cast<int>(lengths.size());
     for (int trial = 0; trial < 30; ++trial) {
       const Eigen::VectorXd theta = randomAngles(random, n);
@@ -264,12 +264,12 @@ TEST(RigidArmKinematics, MinimumNormMotionIsTheDerivativeOfTheMinimumNormRates) 
 // Two links take a closed form of their own in minimumNormMotion (J⁻¹ from the two absolute
 // angles); it must give what the general pseudo-inverse route (jointRates, jointAccelerations:
 // J⁺ = Jᵀ (J Jᵀ)⁻¹) gives, on arms with unequal links and on both sides of the stretched pose.
-TEST(RigidArmKinematics, TwoLinkClosedFormMotionAgreesWithThePseudoInverse) {
+TEST(RigidArm, TwoLinkClosedFormMotionAgreesWithThePseudoInverse) {
   std::mt19937 random(29);
   std::uniform_real_distribution<double> component(-1.0, 1.0);
   for (const auto& lengths : {std::vector<double>{0.62, 0.31}, std::vector<double>{0.2, 0.45},
                               std::vector<double>{0.5, 0.5}}) {
-    const RigidArmKinematics arm(lengths);
+    const RigidArm arm(lengths);
     for (int trial = 0; trial < 40; ++trial) {
       const Eigen::VectorXd theta = randomAngles(random, 2);
       const double measure = arm.singularityMeasure(theta);
@@ -290,12 +290,12 @@ TEST(RigidArmKinematics, TwoLinkClosedFormMotionAgreesWithThePseudoInverse) {
   }
 }
 
-TEST(RigidArmKinematics, DampedLeastSquaresConvergesNearTheSeed) {
+TEST(RigidArm, DampedLeastSquaresConvergesNearTheSeed) {
   std::mt19937 random(13);
   std::normal_distribution<double> nudge(0.0, 0.05);
   for (const auto& lengths :
        {std::vector<double>{0.4, 0.3, 0.2}, std::vector<double>{0.3, 0.1, 0.25, 0.2, 0.15}}) {
-    const RigidArmKinematics arm(lengths);
+    const RigidArm arm(lengths);
     const int n = static_cast<int>(lengths.size());
     for (int trial = 0; trial < 50; ++trial) {
       const Eigen::VectorXd solution = randomAngles(random, n);
@@ -319,17 +319,17 @@ TEST(RigidArmKinematics, DampedLeastSquaresConvergesNearTheSeed) {
   }
 }
 
-TEST(RigidArmKinematics, InitialConfigurationOfAnyArm) {
+TEST(RigidArm, InitialConfigurationOfAnyArm) {
   const std::vector<Eigen::Vector2d> targets = {{0.9, 0.0}, {0.2, 0.5}, {-0.6, -0.3}, {0.0, 0.35}};
   for (const auto& lengths : {std::vector<double>{0.5, 0.5}, std::vector<double>{0.4, 0.3, 0.2},
                               std::vector<double>{0.3, 0.2, 0.25, 0.2}}) {
-    const RigidArmKinematics arm(lengths);
+    const RigidArm arm(lengths);
     const int n = static_cast<int>(lengths.size());
     for (const auto& target : targets) {
       if (target.norm() >= arm.reach()) {
         continue;
       }
-      for (const Elbow elbow : {Elbow::up, Elbow::down}) {
+      for (const Elbow elbow : {Elbow::kUp, Elbow::kDown}) {
         Eigen::VectorXd theta(n);
         ASSERT_TRUE(arm.initialConfiguration(target, elbow, theta));
         EXPECT_LT((arm.tipPosition(theta) - target).norm(), 1e-12);
@@ -338,16 +338,16 @@ TEST(RigidArmKinematics, InitialConfigurationOfAnyArm) {
         arm.jointPositions(theta, points);
         for (int k = 1; k < n; ++k) {
           const double side = cross(target, points.col(k));
-          EXPECT_GT(elbow == Elbow::up ? side : -side, 0.0) << "joint " << k;
+          EXPECT_GT(elbow == Elbow::kUp ? side : -side, 0.0) << "joint " << k;
         }
       }
     }
   }
-  const RigidArmKinematics single({0.5});
+  const RigidArm single({0.5});
   Eigen::VectorXd theta(1);
-  EXPECT_TRUE(single.initialConfiguration({0.0, 0.5}, Elbow::up, theta));
+  EXPECT_TRUE(single.initialConfiguration({0.0, 0.5}, Elbow::kUp, theta));
   EXPECT_NEAR(theta(0), kPi / 2, 1e-15);
-  EXPECT_FALSE(single.initialConfiguration({0.0, 0.4}, Elbow::up, theta));
+  EXPECT_FALSE(single.initialConfiguration({0.0, 0.4}, Elbow::kUp, theta));
 }
 
 }  // namespace

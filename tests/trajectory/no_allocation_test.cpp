@@ -32,20 +32,20 @@ namespace {
 
 TEST(Evaluation, DoesNotAllocate) {
   SegmentSpec arc;
-  arc.type = SegmentType::arc;
+  arc.type = SegmentType::kArc;
   arc.center = {0.75, 0.0};
   arc.sweep_deg = 180.0;
   arc.duration = 2.0;
   SegmentSpec bspline;
-  bspline.type = SegmentType::bspline;
+  bspline.type = SegmentType::kBspline;
   bspline.degree = 3;
   bspline.control_points = {{0.6, 0.0}, {0.5, -0.2}, {0.7, -0.3}, {0.8, -0.1}, {0.9, 0.0}};
   bspline.duration = 1.5;
-  bspline.timing = TimingLaw::quintic;
-  const TrajectorySpec spec{{0.9, 0.0}, Elbow::up, {arc, bspline}};
+  bspline.timing = TimingLaw::kQuintic;
+  const TrajectorySpec spec{{0.9, 0.0}, Elbow::kUp, {arc, bspline}};
   for (const auto& lengths :
        {std::vector<double>{0.5, 0.5}, std::vector<double>{0.4, 0.35, 0.25}}) {
-    const PathInverseKinematics reference{Trajectory(spec), RigidArmKinematics(lengths)};
+    const PathInverseKinematics reference{Trajectory(spec), RigidArm(lengths)};
     const auto n = static_cast<Eigen::Index>(lengths.size());
     Eigen::VectorXd theta(n);
     Eigen::VectorXd rate(n);

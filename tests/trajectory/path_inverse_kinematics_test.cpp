@@ -18,7 +18,7 @@ constexpr double kPi = std::numbers::pi;
 
 SegmentSpec arcSegment(Eigen::Vector2d center, double sweep_deg, double duration) {
   SegmentSpec segment;
-  segment.type = SegmentType::arc;
+  segment.type = SegmentType::kArc;
   segment.center = center;
   segment.sweep_deg = sweep_deg;
   segment.duration = duration;
@@ -27,13 +27,13 @@ SegmentSpec arcSegment(Eigen::Vector2d center, double sweep_deg, double duration
 
 SegmentSpec lineSegment(Eigen::Vector2d to, double duration) {
   SegmentSpec segment;
-  segment.type = SegmentType::line;
+  segment.type = SegmentType::kLine;
   segment.to = to;
   segment.duration = duration;
   return segment;
 }
 
-TrajectorySpec paperTrajectory(Elbow elbow = Elbow::up) {
+TrajectorySpec paperTrajectory(Elbow elbow = Elbow::kUp) {
   return {{0.9, 0.0}, elbow, {arcSegment({0.75, 0.0}, 180.0, 2.0), lineSegment({0.9, 0.0}, 1.0)}};
 }
 
@@ -52,7 +52,7 @@ Eigen::Vector2d reportedPoint(const std::string& message) {
 
 std::string checkMessage(const TrajectorySpec& spec, const std::vector<double>& lengths) {
   try {
-    checkReachable(Trajectory(spec), RigidArmKinematics(lengths));
+    checkReachable(Trajectory(spec), RigidArm(lengths));
   } catch (const InputError& error) {
     return error.what();
   }
@@ -62,7 +62,7 @@ std::string checkMessage(const TrajectorySpec& spec, const std::vector<double>& 
 
 void expectReferenceFollowsTrajectory(const PathInverseKinematics& reference, double fd_tolerance) {
   const Trajectory& trajectory = reference.trajectory();
-  const RigidArmKinematics& arm = reference.arm();
+  const RigidArm& arm = reference.arm();
   const double h = 1e-6;
   for (int j = 0; j < 733; ++j) {
     const double t = trajectory.duration() * (j + 0.17) / 733.0;
@@ -93,18 +93,18 @@ void expectReferenceFollowsTrajectory(const PathInverseKinematics& reference, do
 }
 
 TEST(PathInverseKinematics, PaperTrajectoryOnTwoLinks) {
-  for (const Elbow elbow : {Elbow::up, Elbow::down}) {
+  for (const Elbow elbow : {Elbow::kUp, Elbow::kDown}) {
     const PathInverseKinematics reference(Trajectory(paperTrajectory(elbow)),
-                                   RigidArmKinematics({0.5, 0.5}));
+                                   RigidArm({0.5, 0.5}));
     expectReferenceFollowsTrajectory(reference, 1e-8);
     // The arm starts at the inverse kinematics of (0.9, 0) on the branch asked for …
     const Eigen::VectorXd start = reference.initialConfiguration();
     const double bend = std::acos((0.81 - 0.5) / 0.5);
-    EXPECT_NEAR(start(1), elbow == Elbow::up ? -bend : bend, 1e-12);
+    EXPECT_NEAR(start(1), elbow == Elbow::kUp ? -bend : bend, 1e-12);
     // … stays on it …
     for (int j = 0; j <= 300; ++j) {
       const double theta2 = reference.at(3.0 * j / 300.0).theta(1);
-      EXPECT_TRUE(elbow == Elbow::up ? theta2 < 0 : theta2 > 0);
+      EXPECT_TRUE(elbow == Elbow::kUp ? theta2 < 0 : theta2 > 0);
     }
     // … and returns to the same configuration, at rest, at t = 3 s.
     const JointSample end = reference.at(3.0);
@@ -117,8 +117,8 @@ TEST(PathInverseKinematics, PaperTrajectoryOnTwoLinks) {
 
 TEST(PathInverseKinematics, ThetaOneIsContinuousAllRoundTheBase) {
   // A full circle about the base crosses atan2's branch cut on the −x axis.
-  const TrajectorySpec spec{{0.6, 0.0}, Elbow::up, {arcSegment({0.0, 0.0}, 360.0, 4.0)}};
-  const PathInverseKinematics reference{Trajectory(spec), RigidArmKinematics({0.5, 0.5})};
+  const TrajectorySpec spec{{0.6, 0.0}, Elbow::kUp, {arcSegment({0.0, 0.0}, 360.0, 4.0)}};
+  const PathInverseKinematics reference{Trajectory(spec), RigidArm({0.5, 0.5})};
   double previous = reference.at(0.0).theta(0);
   for (int j = 1; j <= 4000; ++j) {
     const double current = reference.at(4.0 * j / 4000.0 - 3.7e-4).theta(0);
@@ -130,14 +130,14 @@ TEST(PathInverseKinematics, ThetaOneIsContinuousAllRoundTheBase) {
 
 TEST(PathInverseKinematics, ThreeLinksFollowContinuously) {
   const TrajectorySpec spec{
-      {0.6, 0.1}, Elbow::up, {lineSegment({0.3, 0.5}, 1.0), arcSegment({0.2, 0.3}, -150.0, 1.5)}};
-  const PathInverseKinematics reference{Trajectory(spec), RigidArmKinematics({0.4, 0.3, 0.2})};
+      {0.6, 0.1}, Elbow::kUp, {lineSegment({0.3, 0.5}, 1.0), arcSegment({0.2, 0.3}, -150.0, 1.5)}};
+  const PathInverseKinematics reference{Trajectory(spec), RigidArm({0.4, 0.3, 0.2})};
   // The minimum-norm rates and their derivative match the derivatives of the followed
   // configuration to O(sample step), 1 ms here.
   expectReferenceFollowsTrajectory(reference, 1e-3);
   ReachCheckOptions fine;
   fine.sample_step = 1e-4;
-  const PathInverseKinematics finer{Trajectory(spec), RigidArmKinematics({0.4, 0.3, 0.2}), fine};
+  const PathInverseKinematics finer{Trajectory(spec), RigidArm({0.4, 0.3, 0.2}), fine};
   expectReferenceFollowsTrajectory(finer, 1e-4);
   Eigen::VectorXd previous = reference.at(0.0).theta;
   for (int j = 1; j <= 2500; ++j) {
@@ -148,13 +148,13 @@ TEST(PathInverseKinematics, ThreeLinksFollowContinuously) {
 }
 
 TEST(PathInverseKinematics, SingleLinkOnItsCircle) {
-  const TrajectorySpec spec{{0.0, -0.5}, Elbow::up, {arcSegment({0.0, 0.0}, 270.0, 2.0)}};
-  const PathInverseKinematics reference{Trajectory(spec), RigidArmKinematics({0.5})};
+  const TrajectorySpec spec{{0.0, -0.5}, Elbow::kUp, {arcSegment({0.0, 0.0}, 270.0, 2.0)}};
+  const PathInverseKinematics reference{Trajectory(spec), RigidArm({0.5})};
   const JointSample middle = reference.at(1.0);
   EXPECT_NEAR(middle.theta(0), -kPi / 2 + 3 * kPi / 4, 1e-12);
   // Bang-bang: peak tangential speed 2 L / T over the radius.
   EXPECT_NEAR(middle.theta_rate(0), 2 * (0.5 * 1.5 * kPi) / 2.0 / 0.5, 1e-12);
-  const TrajectorySpec off{{0.0, -0.5}, Elbow::up, {lineSegment({0.5, 0.0}, 1.0)}};
+  const TrajectorySpec off{{0.0, -0.5}, Elbow::kUp, {lineSegment({0.5, 0.0}, 1.0)}};
   const std::string message = checkMessage(off, {0.5});
   EXPECT_NE(message.find("out of reach"), std::string::npos) << message;
 }
@@ -163,7 +163,7 @@ TEST(PathInverseKinematics, ReportsThePointOutOfReachWithItsTime) {
   // Straight out from (0.9, 0) to (1.5, 0) in 0.2 s: |p| passes 1 m when the bang-bang law has
   // covered 0.1 m of 0.6 m, at τ = √(1/12).
   const TrajectorySpec spec{{0.9, 0.0},
-                            Elbow::up,
+                            Elbow::kUp,
                             {arcSegment({0.75, 0.0}, 180.0, 2.0), lineSegment({0.9, 0.0}, 1.0),
                              lineSegment({1.5, 0.0}, 0.2)}};
   const std::string message = checkMessage(spec, {0.5, 0.5});
@@ -179,7 +179,7 @@ TEST(PathInverseKinematics, ReportsThePointOutOfReachWithItsTime) {
 }
 
 TEST(PathInverseKinematics, ReportsThePointInsideTheInnerDisc) {
-  const TrajectorySpec spec{{0.6, 0.0}, Elbow::up, {lineSegment({0.1, 0.0}, 1.0)}};
+  const TrajectorySpec spec{{0.6, 0.0}, Elbow::kUp, {lineSegment({0.1, 0.0}, 1.0)}};
   const std::string message = checkMessage(spec, {0.6, 0.3});
   EXPECT_NE(message.find("trajectory.segments[0]: the tip at t = "), std::string::npos);
   EXPECT_NE(message.find("cannot come closer than 0.3 m"), std::string::npos) << message;
@@ -188,16 +188,16 @@ TEST(PathInverseKinematics, ReportsThePointInsideTheInnerDisc) {
 
 TEST(PathInverseKinematics, ReportsAPathThroughTheFoldedSingularity) {
   // Through the base with two equal links: the arm must fold back on itself (θ2 = ±π).
-  const TrajectorySpec spec{{0.3, 0.0}, Elbow::up, {lineSegment({-0.3, 0.0}, 1.0)}};
+  const TrajectorySpec spec{{0.3, 0.0}, Elbow::kUp, {lineSegment({-0.3, 0.0}, 1.0)}};
   const std::string message = checkMessage(spec, {0.5, 0.5});
   EXPECT_NE(message.find("singular configuration"), std::string::npos) << message;
   const double t = reportedTime(message);
   // The first 1 ms sample at which |sin θ2| < 0.01, just before the tip reaches the base.
   const Trajectory trajectory(spec);
-  const RigidArmKinematics arm({0.5, 0.5});
+  const RigidArm arm({0.5, 0.5});
   auto measureAt = [&](double time) {
     Eigen::VectorXd theta(2);
-    EXPECT_TRUE(arm.twoLinkInverse(trajectory.at(time).position, Elbow::up, theta));
+    EXPECT_TRUE(arm.twoLinkInverse(trajectory.at(time).position, Elbow::kUp, theta));
     return arm.singularityMeasure(theta);
   };
   EXPECT_LT(measureAt(t), 1e-2);
@@ -207,7 +207,7 @@ TEST(PathInverseKinematics, ReportsAPathThroughTheFoldedSingularity) {
 }
 
 TEST(PathInverseKinematics, ReportsAPathThatStretchesTheArm) {
-  const TrajectorySpec spec{{0.9, 0.0}, Elbow::up, {lineSegment({1.0, 0.0}, 1.0)}};
+  const TrajectorySpec spec{{0.9, 0.0}, Elbow::kUp, {lineSegment({1.0, 0.0}, 1.0)}};
   const std::string message = checkMessage(spec, {0.5, 0.5});
   EXPECT_NE(message.find("trajectory.segments[0]"), std::string::npos);
   EXPECT_NE(message.find("singular configuration"), std::string::npos) << message;
@@ -215,9 +215,9 @@ TEST(PathInverseKinematics, ReportsAPathThatStretchesTheArm) {
 }
 
 TEST(PathInverseKinematics, TheKeyPathPrefixReachesTheMessage) {
-  const TrajectorySpec spec{{0.9, 0.0}, Elbow::up, {lineSegment({1.5, 0.0}, 1.0)}};
+  const TrajectorySpec spec{{0.9, 0.0}, Elbow::kUp, {lineSegment({1.5, 0.0}, 1.0)}};
   try {
-    checkReachable(Trajectory(spec, "scene.yaml: trajectory"), RigidArmKinematics({0.5, 0.5}));
+    checkReachable(Trajectory(spec, "scene.yaml: trajectory"), RigidArm({0.5, 0.5}));
     FAIL() << "accepted";
   } catch (const InputError& error) {
     EXPECT_EQ(std::string(error.what()).rfind("scene.yaml: trajectory.segments[0]: the tip", 0), 0U)

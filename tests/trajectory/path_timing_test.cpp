@@ -67,11 +67,11 @@ struct LawCase {
   double fraction;
 };
 
-const std::vector<LawCase> kLaws = {{TimingLaw::bang_bang, 0.5},
-                                    {TimingLaw::trapezoidal, 1.0 / 3.0},
-                                    {TimingLaw::trapezoidal, 0.2},
-                                    {TimingLaw::trapezoidal, 0.5},
-                                    {TimingLaw::quintic, 0.0}};
+const std::vector<LawCase> kLaws = {{TimingLaw::kBangBang, 0.5},
+                                    {TimingLaw::kTrapezoidal, 1.0 / 3.0},
+                                    {TimingLaw::kTrapezoidal, 0.2},
+                                    {TimingLaw::kTrapezoidal, 0.5},
+                                    {TimingLaw::kQuintic, 0.0}};
 
 TEST(SegmentTiming, GoesRestToRestOverTheWholeLength) {
   const double length = 0.47;
@@ -135,7 +135,7 @@ TEST(SegmentTiming, SpeedAndAccelerationMatchFiniteDifferences) {
 TEST(SegmentTiming, BangBangIsConstantAccelerationThenTheOpposite) {
   const double length = 0.15 * kPi;
   const double duration = 2.0;
-  const SegmentTiming timing(TimingLaw::bang_bang, duration, length);
+  const SegmentTiming timing(TimingLaw::kBangBang, duration, length);
   const double acceleration = 4.0 * length / (duration * duration);
   for (int j = 1; j < 100; ++j) {
     const double t = duration * (j + 0.5) / 101.0;
@@ -155,7 +155,7 @@ TEST(SegmentTiming, BangBangIsConstantAccelerationThenTheOpposite) {
 TEST(SegmentTiming, TrapezoidalCruisesAtTheRightSpeed) {
   const double length = 0.9;
   const double duration = 3.0;
-  const SegmentTiming timing(TimingLaw::trapezoidal, duration, length);
+  const SegmentTiming timing(TimingLaw::kTrapezoidal, duration, length);
   // 1/3 accelerate, 1/3 cruise, 1/3 decelerate: L = v (T − T/3).
   const double cruise = length / (duration * 2.0 / 3.0);
   EXPECT_NEAR(timing.at(1.2).speed, cruise, 1e-15);
@@ -168,7 +168,7 @@ TEST(SegmentTiming, TrapezoidalCruisesAtTheRightSpeed) {
 }
 
 TEST(SegmentTiming, QuinticIsMinimumJerk) {
-  const SegmentTiming timing(TimingLaw::quintic, 2.0, 1.0);
+  const SegmentTiming timing(TimingLaw::kQuintic, 2.0, 1.0);
   for (const double tau : {0.1, 0.37, 0.5, 0.8}) {
     const double expected = 10 * std::pow(tau, 3) - 15 * std::pow(tau, 4) + 6 * std::pow(tau, 5);
     EXPECT_NEAR(timing.at(2.0 * tau).distance, expected, 1e-15);
@@ -192,10 +192,10 @@ TEST(SegmentTiming, TimeAtDistanceInvertsTheLaw) {
 }
 
 TEST(SegmentTiming, RejectsBadParameters) {
-  EXPECT_THROW(SegmentTiming(TimingLaw::bang_bang, 0.0, 1.0), std::invalid_argument);
-  EXPECT_THROW(SegmentTiming(TimingLaw::quintic, 1.0, 0.0), std::invalid_argument);
-  EXPECT_THROW(SegmentTiming(TimingLaw::trapezoidal, 1.0, 1.0, 0.6), std::invalid_argument);
-  EXPECT_THROW(SegmentTiming(TimingLaw::trapezoidal, 1.0, 1.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(SegmentTiming(TimingLaw::kBangBang, 0.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(SegmentTiming(TimingLaw::kQuintic, 1.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(SegmentTiming(TimingLaw::kTrapezoidal, 1.0, 1.0, 0.6), std::invalid_argument);
+  EXPECT_THROW(SegmentTiming(TimingLaw::kTrapezoidal, 1.0, 1.0, 0.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -14,16 +14,16 @@ TrajectorySpec validSpec() {
   TrajectorySpec spec;
   spec.start = {0.9, 0.0};
   SegmentSpec arc;
-  arc.type = SegmentType::arc;
+  arc.type = SegmentType::kArc;
   arc.center = {0.75, 0.0};
   arc.sweep_deg = 180.0;
   arc.duration = 2.0;
   SegmentSpec line;
-  line.type = SegmentType::line;
+  line.type = SegmentType::kLine;
   line.to = {0.9, 0.0};
   line.duration = 1.0;
   SegmentSpec bspline;
-  bspline.type = SegmentType::bspline;
+  bspline.type = SegmentType::kBspline;
   bspline.degree = 3;
   bspline.control_points = {{0.9, 0.0}, {0.8, 0.2}, {0.6, 0.2}, {0.5, 0.1}};
   bspline.duration = 2.0;
@@ -115,27 +115,27 @@ TEST(TrajectorySpecErrors, BSplineThatStops) {
 
 TEST(TrajectorySpecErrors, TrapezoidalFraction) {
   TrajectorySpec spec = validSpec();
-  spec.segments[1].timing = TimingLaw::trapezoidal;
+  spec.segments[1].timing = TimingLaw::kTrapezoidal;
   spec.segments[1].acceleration_fraction = 0.7;
   errorOf(spec, "scene.yaml: trajectory.segments[1].acceleration_fraction: expected a fraction");
 }
 
 TEST(TrajectorySpecErrors, UnknownNames) {
-  EXPECT_EQ(parseSegmentType("bspline", "k"), SegmentType::bspline);
-  EXPECT_EQ(parseTimingLaw("quintic", "k"), TimingLaw::quintic);
-  EXPECT_EQ(parseElbow("down", "k"), Elbow::down);
+  EXPECT_EQ(parseName(kSegmentTypeNames, "bspline", "k"), SegmentType::kBspline);
+  EXPECT_EQ(parseName(kTimingLawNames, "quintic", "k"), TimingLaw::kQuintic);
+  EXPECT_EQ(parseName(kElbowNames, "down", "k"), Elbow::kDown);
   try {
-    parseSegmentType("spiral", "scene.yaml: trajectory.segments[2].type");
+    (void)parseName(kSegmentTypeNames, "spiral", "scene.yaml: trajectory.segments[2].type");
     FAIL();
   } catch (const InputError& error) {
     EXPECT_STREQ(error.what(),
                  "scene.yaml: trajectory.segments[2].type: expected line, arc, bspline, joint or spin_up, got "
                  "'spiral'");
   }
-  EXPECT_THROW(parseTimingLaw("linear", "k"), InputError);
-  EXPECT_THROW(parseElbow("left", "k"), InputError);
-  EXPECT_EQ(toString(TimingLaw::bang_bang), "bang_bang");
-  EXPECT_EQ(toString(Elbow::up), "up");
+  EXPECT_THROW((void)parseName(kTimingLawNames, "linear", "k"), InputError);
+  EXPECT_THROW((void)parseName(kElbowNames, "left", "k"), InputError);
+  EXPECT_EQ(nameOf(kTimingLawNames, TimingLaw::kBangBang), "bang_bang");
+  EXPECT_EQ(nameOf(kElbowNames, Elbow::kUp), "up");
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ PythonForFigures findPythonForFigures() {
   } else {
     const fs::path here = executableDirectory();
     for (const fs::path& candidate :
-         {here.parent_path() / "lib" / "python3" / "dist-packages", here / "python"}) {
+         {here.parent_path() / FLEXARM_PYTHON_INSTALL_DIR, here / "python"}) {
       std::error_code error;
       if (fs::is_regular_file(candidate / "flexarm" / "__init__.py", error)) {
         found.package_root = candidate;

@@ -18,7 +18,7 @@
 #include "flexarm/common/error.hpp"
 #include "flexarm/io/atomic_file.hpp"
 #include "flexarm/shaping/residual_vibration.hpp"
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 
 namespace flexarm::cli {
 namespace {
@@ -146,7 +146,7 @@ void run(const ShaperOptions& options, const CLI::App& command) {
     checkSensitivityOptions(options);
   }
   // One mode: its design; several: the convolution of one design per mode.
-  shaping::ImpulseSequence sequence = shaping::designShaper(specs.front());
+  shaping::Shaper sequence = shaping::designShaper(specs.front());
   for (std::size_t k = 1; k < specs.size(); ++k) {
     sequence = shaping::convolve(sequence, shaping::designShaper(specs[k]));
   }

@@ -7,7 +7,7 @@
 
 namespace flexarm {
 
-SampledJointCommand::SampledJointCommand(std::vector<double> times, Eigen::MatrixXd angles,
+JointCommand::JointCommand(std::vector<double> times, Eigen::MatrixXd angles,
                                          const std::string& key)
     : times_(std::move(times)), angles_(std::move(angles)) {
   const auto samples = static_cast<Eigen::Index>(times_.size());
@@ -49,7 +49,7 @@ SampledJointCommand::SampledJointCommand(std::vector<double> times, Eigen::Matri
   }
 }
 
-void SampledJointCommand::evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
+void JointCommand::evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
                                    Eigen::Ref<Eigen::VectorXd> rates,
                                    Eigen::Ref<Eigen::VectorXd> accelerations) const {
   if (!(t > times_.front()) || t >= times_.back()) {
@@ -77,7 +77,7 @@ void SampledJointCommand::evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
   }
 }
 
-std::vector<double> SampledJointCommand::discontinuities() const {
+std::vector<double> JointCommand::discontinuities() const {
   return {times_.front(), times_.back()};
 }
 

@@ -1,12 +1,12 @@
 #pragma once
-// The commands a run follows, each a JointCommand: the hub angles of a tip path (the rigid arm's
+// The commands a run follows, each a Command: the hub angles of a tip path (the rigid arm's
 // inverse kinematics), a joint-space trajectory, and sampled arrays. Shaping them is in
 // command/shaped_command.hpp.
 
 #include <Eigen/Core>
 #include <vector>
 
-#include "flexarm/control/joint_command.hpp"
+#include "flexarm/control/command.hpp"
 #include "flexarm/trajectory/joint_trajectory.hpp"
 #include "flexarm/trajectory/path_inverse_kinematics.hpp"
 
@@ -14,7 +14,7 @@ namespace flexarm {
 
 /// The hub angles that make the rigid arm's tip follow a path: theta_ref(t) of
 /// trajectory::PathInverseKinematics.
-class PathCommand final : public JointCommand {
+class PathCommand final : public Command {
  public:
   explicit PathCommand(trajectory::PathInverseKinematics reference)
       : reference_(std::move(reference)) {}
@@ -44,9 +44,9 @@ class PathCommand final : public JointCommand {
 };
 
 /// A joint-space trajectory (moves to targets, spin-ups) as a command.
-class JointMovesCommand final : public JointCommand {
+class JointMoves final : public Command {
  public:
-  explicit JointMovesCommand(trajectory::JointTrajectory moves) : moves_(std::move(moves)) {}
+  explicit JointMoves(trajectory::JointTrajectory moves) : moves_(std::move(moves)) {}
   [[nodiscard]] int jointCount() const override { return moves_.jointCount(); }
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles, Eigen::Ref<Eigen::VectorXd> rates,
                 Eigen::Ref<Eigen::VectorXd> accelerations) const override {
@@ -66,11 +66,11 @@ class JointMovesCommand final : public JointCommand {
 /// Hub angles given as samples theta_k at times t_k (ascending), interpolated by a natural cubic
 /// spline per joint, so that the angles, rates and accelerations are continuous between the first
 /// and the last sample. Before the first sample and after the last the joints rest at its angles.
-class SampledJointCommand final : public JointCommand {
+class JointCommand final : public Command {
  public:
   /// `times` (K >= 2, strictly ascending, finite), `angles` K x N. Throws flexarm::InputError
   /// naming `key` otherwise.
-  SampledJointCommand(std::vector<double> times, Eigen::MatrixXd angles,
+  JointCommand(std::vector<double> times, Eigen::MatrixXd angles,
                       const std::string& key = "command");
   [[nodiscard]] int jointCount() const override { return static_cast<int>(angles_.cols()); }
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles, Eigen::Ref<Eigen::VectorXd> rates,

@@ -67,7 +67,7 @@ double ModeSchedule::meanFrequency(double begin, double end) const {
   return sum / samples;
 }
 
-std::vector<ModeSchedule> modesAlongCommand(const Model& model, const JointCommand& command,
+std::vector<ModeSchedule> modesAlongCommand(const Model& model, const Command& command,
                                             const JointImpedance& impedance, double step,
                                             const std::vector<int>& modes,
                                             const std::string& key) {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "flexarm/control/joint_command.hpp"
+#include "flexarm/control/command.hpp"
 #include "flexarm/modal/modal.hpp"
 #include "flexarm/model/model.hpp"
 
@@ -34,7 +34,7 @@ struct ModeSchedule {
 /// damping; returns the schedule of each oscillatory mode numbered in `modes` (1 the lowest).
 /// Throws flexarm::InputError (with `key` as prefix) if a configuration has fewer oscillatory
 /// modes.
-std::vector<ModeSchedule> modesAlongCommand(const Model& model, const JointCommand& command,
+std::vector<ModeSchedule> modesAlongCommand(const Model& model, const Command& command,
                                             const JointImpedance& impedance, double step,
                                             const std::vector<int>& modes, const std::string& key);
 

@@ -13,7 +13,7 @@ using JointScratch = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLinks, 1>;
 
 }  // namespace
 
-ShapedJointCommand::ShapedJointCommand(std::shared_ptr<const JointCommand> base,
+ShapedCommand::ShapedCommand(std::shared_ptr<const Command> base,
                                        std::vector<ShapingPiece> pieces)
     : base_(std::move(base)), pieces_(std::move(pieces)) {
   if (pieces_.empty()) {
@@ -24,7 +24,7 @@ ShapedJointCommand::ShapedJointCommand(std::shared_ptr<const JointCommand> base,
   }
 }
 
-void ShapedJointCommand::evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
+void ShapedCommand::evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
                                   Eigen::Ref<Eigen::VectorXd> rates,
                                   Eigen::Ref<Eigen::VectorXd> accelerations) const {
   const auto joints = static_cast<Eigen::Index>(angles.size());
@@ -61,7 +61,7 @@ void ShapedJointCommand::evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
   accelerations += sum_accelerations;
 }
 
-std::vector<double> ShapedJointCommand::discontinuities() const {
+std::vector<double> ShapedCommand::discontinuities() const {
   std::vector<double> times;
   const std::vector<double> base = base_->discontinuities();
   for (const ShapingPiece& piece : pieces_) {
@@ -80,7 +80,7 @@ std::vector<double> ShapedJointCommand::discontinuities() const {
   return times;
 }
 
-double ShapedJointCommand::restTime() const {
+double ShapedCommand::restTime() const {
   double rest = base_->restTime();
   for (const ShapingPiece& piece : pieces_) {
     rest = std::max(rest, piece.end + piece.shift + piece.sequence.length());
@@ -88,7 +88,7 @@ double ShapedJointCommand::restTime() const {
   return rest;
 }
 
-std::vector<double> ShapedJointCommand::partTimes() const {
+std::vector<double> ShapedCommand::partTimes() const {
   std::vector<double> times = {0.0};
   for (const ShapingPiece& piece : pieces_) {
     times.push_back(piece.end + piece.shift + piece.sequence.length());
@@ -97,16 +97,16 @@ std::vector<double> ShapedJointCommand::partTimes() const {
   return times;
 }
 
-std::unique_ptr<ShapedJointCommand> shapeWhole(std::shared_ptr<const JointCommand> base,
-                                               const shaping::ImpulseSequence& sequence) {
+std::unique_ptr<ShapedCommand> shapeWhole(std::shared_ptr<const Command> base,
+                                               const shaping::Shaper& sequence) {
   const double end = base->restTime();
-  return std::make_unique<ShapedJointCommand>(std::move(base),
+  return std::make_unique<ShapedCommand>(std::move(base),
                                               std::vector<ShapingPiece>{{0.0, end, sequence, 0.0}});
 }
 
-std::unique_ptr<ShapedJointCommand> shapeParts(
-    std::shared_ptr<const JointCommand> base,
-    const std::vector<shaping::ImpulseSequence>& sequences, ShapingScheme scheme) {
+std::unique_ptr<ShapedCommand> shapeParts(
+    std::shared_ptr<const Command> base,
+    const std::vector<shaping::Shaper>& sequences, ShaperScheme scheme) {
   const std::vector<double> parts = base->partTimes();
   if (sequences.size() + 1 != parts.size()) {
     throw InputError("shaper: expected one shaper per part of the command (" +
@@ -117,19 +117,19 @@ std::unique_ptr<ShapedJointCommand> shapeParts(
   double shift = 0.0;
   for (std::size_t k = 0; k < sequences.size(); ++k) {
     pieces.push_back({parts[k], parts[k + 1], sequences[k], shift});
-    if (scheme == ShapingScheme::kSequential) {
+    if (scheme == ShaperScheme::kSequential) {
       // The next part starts when this one, shaped, has ended.
       shift += sequences[k].length();
     }
   }
-  return std::make_unique<ShapedJointCommand>(std::move(base), std::move(pieces));
+  return std::make_unique<ShapedCommand>(std::move(base), std::move(pieces));
 }
 
 std::unique_ptr<PathCommand> shapePathTiming(
-    const PathCommand& base, const std::vector<shaping::ImpulseSequence>& sequences) {
+    const PathCommand& base, const std::vector<shaping::Shaper>& sequences) {
   const trajectory::PathInverseKinematics& unshaped = base.inverseKinematics();
   std::vector<trajectory::TimingShaper> shapers;
-  for (const shaping::ImpulseSequence& sequence : sequences) {
+  for (const shaping::Shaper& sequence : sequences) {
     shapers.push_back({sequence.times, sequence.amplitudes});
   }
   // The same arm and the same branch: a redundant arm's inverse kinematics continues from the

@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "flexarm/command/commands.hpp"
-#include "flexarm/control/joint_command.hpp"
-#include "flexarm/shaping/impulse_sequence.hpp"
+#include "flexarm/control/command.hpp"
+#include "flexarm/shaping/shaper.hpp"
 
 namespace flexarm {
 
@@ -32,16 +32,14 @@ namespace flexarm {
 struct ShapingPiece {
   double begin = 0.0;
   double end = 0.0;
-  shaping::ImpulseSequence sequence;
+  shaping::Shaper sequence;
   double shift = 0.0;  // s: the shaped piece starts this much later than the unshaped one
 };
 
-enum class ShapingScheme { kOverlapped, kSequential };
-
-class ShapedJointCommand final : public JointCommand {
+class ShapedCommand final : public Command {
  public:
   /// `base` shaped piece by piece (the pieces ascending, adjacent, covering the base's motion).
-  ShapedJointCommand(std::shared_ptr<const JointCommand> base, std::vector<ShapingPiece> pieces);
+  ShapedCommand(std::shared_ptr<const Command> base, std::vector<ShapingPiece> pieces);
   [[nodiscard]] int jointCount() const override { return base_->jointCount(); }
 
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles, Eigen::Ref<Eigen::VectorXd> rates,
@@ -54,29 +52,29 @@ class ShapedJointCommand final : public JointCommand {
   [[nodiscard]] std::vector<double> partTimes() const override;
   [[nodiscard]] const trajectory::Trajectory* tipPath() const override { return base_->tipPath(); }
 
-  [[nodiscard]] const JointCommand& unshaped() const { return *base_; }
+  [[nodiscard]] const Command& unshaped() const { return *base_; }
   [[nodiscard]] const std::vector<ShapingPiece>& pieces() const { return pieces_; }
 
  private:
-  std::shared_ptr<const JointCommand> base_;
+  std::shared_ptr<const Command> base_;
   std::vector<ShapingPiece> pieces_;
 };
 
 /// A shaped command with one sequence for the whole of `base`.
-std::unique_ptr<ShapedJointCommand> shapeWhole(std::shared_ptr<const JointCommand> base,
-                                               const shaping::ImpulseSequence& sequence);
+std::unique_ptr<ShapedCommand> shapeWhole(std::shared_ptr<const Command> base,
+                                               const shaping::Shaper& sequence);
 
 /// A shaped command with one sequence per part of `base` (its partTimes()), overlapped or
 /// sequential. `sequences` has one per part.
-std::unique_ptr<ShapedJointCommand> shapeParts(
-    std::shared_ptr<const JointCommand> base,
-    const std::vector<shaping::ImpulseSequence>& sequences, ShapingScheme scheme);
+std::unique_ptr<ShapedCommand> shapeParts(
+    std::shared_ptr<const Command> base,
+    const std::vector<shaping::Shaper>& sequences, ShaperScheme scheme);
 
 /// Path-space shaping: the tip path's command with each segment's timing law s_k(t) convolved with
 /// its sequence (one per segment), the segments in turn (trajectory::Trajectory::withShapedTiming),
 /// and its rigid inverse kinematics as the hub-angle command. The command's tip stays on the
 /// geometric path; the joints see the shaper through the nonlinear map from s to θ.
 std::unique_ptr<PathCommand> shapePathTiming(
-    const PathCommand& base, const std::vector<shaping::ImpulseSequence>& sequences);
+    const PathCommand& base, const std::vector<shaping::Shaper>& sequences);
 
 }  // namespace flexarm

@@ -1,2 +1,3 @@
-# What every concern may use: the error types, Gauss–Legendre quadrature, a parallel for.
-flexarm_add_concern(common SOURCES quadrature.cpp parallel_for.cpp DEPENDS Threads::Threads)
+# What every concern may use: the error types, enum names, number formatting, capped file reading,
+# Gauss–Legendre quadrature, a parallel for.
+flexarm_add_concern(common SOURCES quadrature.cpp parallel_for.cpp format.cpp read_file.cpp DEPENDS Threads::Threads)

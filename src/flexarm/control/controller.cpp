@@ -34,7 +34,7 @@ void tipDeflectionsAndRates(const Model& model, const Eigen::Ref<const Eigen::Ve
 
 }  // namespace
 
-Controller::Controller(const Model& model, const JointCommand* command) : model_(model) {
+Controller::Controller(const Model& model, const Command* command) : model_(model) {
   if (command != nullptr) {
     sampler_.emplace(*command, model.linkCount());
   }
@@ -79,15 +79,15 @@ void Controller::addRigidFeedforward() {
   rigid_workspace_ = std::make_unique<Workspace>(*rigid_model_);
 }
 
-PdController::PdController(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
-                           const JointCommand& command, Feedforward feedforward)
+PD::PD(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
+                           const Command& command, Feedforward feedforward)
     : Controller(model, &command), kp_(std::move(kp)), kd_(std::move(kd)) {
   if (feedforward == Feedforward::kRigidInverseDynamics) {
     addRigidFeedforward();
   }
 }
 
-void PdController::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+void PD::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                   const Eigen::Ref<const Eigen::VectorXd>& v,
                                   Eigen::Ref<Eigen::VectorXd> torques) {
   const CommandSampler& command = commandAt(t);
@@ -99,17 +99,17 @@ void PdController::computeTorques(double t, const Eigen::Ref<const Eigen::Vector
   }
 }
 
-PdDeflectionController::PdDeflectionController(const Model& model, Eigen::VectorXd kp,
+PDDeflection::PDDeflection(const Model& model, Eigen::VectorXd kp,
                                                Eigen::VectorXd kd, Eigen::VectorXd deflection_gain,
                                                Eigen::VectorXd deflection_rate_gain,
-                                               const JointCommand& command)
+                                               const Command& command)
     : Controller(model, &command),
       kp_(std::move(kp)),
       kd_(std::move(kd)),
       ku_(std::move(deflection_gain)),
       kv_(std::move(deflection_rate_gain)) {}
 
-void PdDeflectionController::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+void PDDeflection::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                             const Eigen::Ref<const Eigen::VectorXd>& v,
                                             Eigen::Ref<Eigen::VectorXd> torques) {
   const CommandSampler& command = commandAt(t);
@@ -124,17 +124,17 @@ void PdDeflectionController::computeTorques(double t, const Eigen::Ref<const Eig
   }
 }
 
-StateFeedbackController::StateFeedbackController(const Model& model, Eigen::MatrixXd gain,
+StateFeedback::StateFeedback(const Model& model, Eigen::MatrixXd gain,
                                                  Eigen::VectorXd reference,
                                                  Eigen::VectorXd reference_torques,
-                                                 const JointCommand* command)
+                                                 const Command* command)
     : Controller(model, command),
       gain_(std::move(gain)),
       reference_(std::move(reference)),
       reference_torques_(std::move(reference_torques)),
       error_(Eigen::VectorXd::Zero(2 * Eigen::Index{model.coordinateCount()})) {}
 
-void StateFeedbackController::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+void StateFeedback::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                              const Eigen::Ref<const Eigen::VectorXd>& v,
                                              Eigen::Ref<Eigen::VectorXd> torques) {
   const Eigen::Index n = model().coordinateCount();
@@ -187,15 +187,15 @@ JointFeedback linearFeedback(const Model& model, const ControllerSettings& setti
 }
 
 std::unique_ptr<Controller> makeController(const Model& model, const ControllerSettings& settings,
-                                           const JointCommand& command,
+                                           const Command& command,
                                            const Eigen::VectorXd& linearised_at) {
   std::unique_ptr<Controller> controller;
   switch (settings.law) {
     case ControlLaw::kPd:
-      controller = std::make_unique<PdController>(model, settings.kp, settings.kd, command);
+      controller = std::make_unique<PD>(model, settings.kp, settings.kd, command);
       break;
     case ControlLaw::kPdDeflection:
-      controller = std::make_unique<PdDeflectionController>(
+      controller = std::make_unique<PDDeflection>(
           model, settings.kp, settings.kd, settings.deflection_gain, settings.deflection_rate_gain,
           command);
       break;
@@ -214,7 +214,7 @@ std::unique_ptr<Controller> makeController(const Model& model, const ControllerS
       // With the rigid arm's inverse dynamics as feed-forward, that supplies the holding torques
       // (gravity's among them) along the whole command, not just at the linearisation point.
       const bool feedforward = settings.feedforward == Feedforward::kRigidInverseDynamics;
-      controller = std::make_unique<StateFeedbackController>(
+      controller = std::make_unique<StateFeedback>(
           model, design.gain, reference,
           feedforward ? Eigen::VectorXd::Zero(model.linkCount()) : design.holding_torques,
           &command);

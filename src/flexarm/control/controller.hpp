@@ -3,17 +3,17 @@
 // controller has the same actuator options, applied after its law: symmetric torque limits and a
 // sampling period (the simulator holds the torques between samples, a zero-order hold). The laws:
 //  - ZeroTorque: free joints;
-//  - PdController: PD on the hub angles (paper eq. 16);
-//  - PdDeflectionController: PD plus feedback of each link's tip deflection and its rate;
-//  - StateFeedbackController: tau = tau_ref - K (x - x_ref), x = [q, v] (an LQR gain, say);
-// each following a JointCommand, optionally with the rigid arm's inverse dynamics of the command
+//  - PD: PD on the hub angles (paper eq. 16);
+//  - PDDeflection: PD plus feedback of each link's tip deflection and its rate;
+//  - StateFeedback: tau = tau_ref - K (x - x_ref), x = [q, v] (an LQR gain, say);
+// each following a Command, optionally with the rigid arm's inverse dynamics of the command
 // as feed-forward.
 
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
 
-#include "flexarm/control/joint_command.hpp"
+#include "flexarm/control/command.hpp"
 #include "flexarm/control/settings.hpp"
 #include "flexarm/dynamics/workspace.hpp"
 #include "flexarm/modal/modal.hpp"
@@ -24,7 +24,7 @@ namespace flexarm {
 class Controller {
  public:
   /// A law that follows `command` (which must outlive it), or none (null).
-  explicit Controller(const Model& model, const JointCommand* command = nullptr);
+  explicit Controller(const Model& model, const Command* command = nullptr);
   virtual ~Controller() = default;
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
@@ -35,7 +35,7 @@ class Controller {
                     const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> torques);
 
   /// The command the law follows, if it follows one (its discontinuities restart the integrator).
-  [[nodiscard]] const JointCommand* command() const {
+  [[nodiscard]] const Command* command() const {
     return sampler_ ? &sampler_->command() : nullptr;
   }
   /// The commanded hub angles at t (zero without a command), for the outputs; uses the value the
@@ -97,10 +97,10 @@ class ZeroTorque final : public Controller {
 };
 
 /// Eq. 16: tau = Kp (theta_d - theta) + Kd (theta_d' - theta') on the hub angles and rates alone.
-class PdController final : public Controller {
+class PD final : public Controller {
  public:
-  PdController(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
-               const JointCommand& command, Feedforward feedforward = Feedforward::kNone);
+  PD(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
+               const Command& command, Feedforward feedforward = Feedforward::kNone);
   [[nodiscard]] bool readsDeflections() const override { return false; }
 
  protected:
@@ -118,11 +118,11 @@ class PdController final : public Controller {
 /// u_i(L_i) the tip deflection of link i (what strain gauges along the link measure, through its
 /// mode shapes) and u_i' its rate. Kv > 0 damps the link's modes; docs/control.md has the modal
 /// analysis of the paper's arm.
-class PdDeflectionController final : public Controller {
+class PDDeflection final : public Controller {
  public:
-  PdDeflectionController(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
+  PDDeflection(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
                          Eigen::VectorXd deflection_gain, Eigen::VectorXd deflection_rate_gain,
-                         const JointCommand& command);
+                         const Command& command);
 
  protected:
   void computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -135,10 +135,10 @@ class PdDeflectionController final : public Controller {
 
 /// Full-state feedback tau = tau_ref - K (x - x_ref), x = [q, v] (2n), K of N x 2n. With a
 /// command, x_ref's hub angles and rates follow it (its other entries stay those given).
-class StateFeedbackController final : public Controller {
+class StateFeedback final : public Controller {
  public:
-  StateFeedbackController(const Model& model, Eigen::MatrixXd gain, Eigen::VectorXd reference,
-                          Eigen::VectorXd reference_torques, const JointCommand* command = nullptr);
+  StateFeedback(const Model& model, Eigen::MatrixXd gain, Eigen::VectorXd reference,
+                          Eigen::VectorXd reference_torques, const Command* command = nullptr);
 
  protected:
   void computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -161,7 +161,7 @@ JointFeedback linearFeedback(const Model& model, const ControllerSettings& setti
 /// LQR gain is designed on the arm linearised at rest at `linearised_at` (hub angles; empty: the
 /// command's angles at t = 0).
 std::unique_ptr<Controller> makeController(const Model& model, const ControllerSettings& settings,
-                                           const JointCommand& command,
+                                           const Command& command,
                                            const Eigen::VectorXd& linearised_at = {});
 
 }  // namespace flexarm

@@ -4,16 +4,27 @@
 
 #include <Eigen/Core>
 
+#include "flexarm/common/names.hpp"
+
 namespace flexarm {
 
+/// What a law adds to its feedback: nothing, or the rigid arm's inverse dynamics of the command.
 enum class Feedforward { kNone, kRigidInverseDynamics };
+inline constexpr NameTable<Feedforward, 2> kFeedforwardNames{
+    {{Feedforward::kNone, "none"}, {Feedforward::kRigidInverseDynamics, "rigid_inverse_dynamics"}}};
 
 enum class ControlLaw {
-  kPd,             // PD on the hub angles (paper eq. 16)
-  kPdDeflection,   // PD plus feedback of each link's tip deflection and its rate
-  kLqr,            // full-state feedback with the LQR gain of the arm linearised at its start
-  kPrescribed,     // no law: the joints follow the command exactly (prescribed motion)
+  kPd,            // PD on the hub angles (paper eq. 16)
+  kPdDeflection,  // PD plus feedback of each link's tip deflection and its rate
+  kLqr,           // full-state feedback with the LQR gain of the arm linearised at its start
+  kPrescribed,    // no law: the joints follow the command exactly (prescribed motion)
 };
+/// `control.type`'s words.
+inline constexpr NameTable<ControlLaw, 4> kControlLawNames{
+    {{ControlLaw::kPd, "pd"},
+     {ControlLaw::kPdDeflection, "pd_deflection"},
+     {ControlLaw::kLqr, "lqr"},
+     {ControlLaw::kPrescribed, "prescribed"}}};
 
 /// Weights of the LQR cost  int (y^T W y + tau^T R tau) dt  with the outputs y = [theta_i,
 /// u_i(L_i), theta_i', u_i'(L_i)] per link (hub angle, tip deflection and their rates) and a

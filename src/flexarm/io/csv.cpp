@@ -1,22 +1,12 @@
 #include "flexarm/io/csv.hpp"
 
-#include <charconv>
-#include <cmath>
+#include "flexarm/common/format.hpp"
 
 namespace flexarm::io {
 namespace {
 // Lines formatted before the text goes to the stream (keeps the buffer small and the writes few).
 constexpr std::size_t kRowsPerWrite = 256;
 }  // namespace
-
-void appendNumber(std::string& text, double value) {
-  if (std::isnan(value)) {
-    return;
-  }
-  char buffer[32];  // the longest shortest form, "-2.2250738585072014e-308", has 24
-  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  text.append(buffer, result.ptr);
-}
 
 void writeCsv(std::ostream& out, const std::vector<std::string>& header, const double* values,
               std::size_t rows) {
@@ -32,7 +22,7 @@ void writeCsv(std::ostream& out, const std::vector<std::string>& header, const d
       if (k > 0) {
         text += ',';
       }
-      appendNumber(text, line[k]);
+      appendShortest(text, line[k]);
     }
     text += '\n';
     if ((row + 1) % kRowsPerWrite == 0) {

@@ -9,7 +9,7 @@
 #include "flexarm/control/settings.hpp"
 #include "flexarm/io/overrides.hpp"
 #include "flexarm/model/model.hpp"
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 #include "flexarm/simulate/settings.hpp"
 #include "flexarm/trajectory/joint_trajectory.hpp"
 #include "flexarm/trajectory/path_inverse_kinematics.hpp"
@@ -26,12 +26,6 @@ struct InitialConditions {
   /// PD, the hub angles' sag included) instead of the undeformed arm.
   bool equilibrium = false;
 };
-
-/// How shaped parts of a command follow each other (command/shaped_command.hpp).
-enum class ShaperScheme { kOverlapped, kSequential };
-/// What the shaper convolves: the hub-angle command, or each segment's timing law s(t) along the
-/// tip path (which keeps the command on the path).
-enum class ShaperSpace { kJoint, kPath };
 
 /// The `shaper:` block: command shaping of the hub-angle command.
 struct ShaperSettings {

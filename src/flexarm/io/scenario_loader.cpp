@@ -8,9 +8,10 @@
 #include <sstream>
 
 #include "flexarm/common/error.hpp"
+#include "flexarm/common/read_file.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/io/yaml_reader.hpp"
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 #include "flexarm/trajectory/path_inverse_kinematics.hpp"
 #include "flexarm/trajectory/trajectory.hpp"
 
@@ -18,15 +19,6 @@ namespace flexarm {
 namespace {
 
 using io::YamlReader;
-
-// Largest scenario text, checked before parsing: yaml-cpp holds some 60 bytes per byte of input,
-// and a scenario of the largest arm with a long B-spline is far below this.
-constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
-
-[[noreturn]] void refuseOversized(const std::string& source) {
-  throw InputError(source + ": the file is larger than 1 MiB (" +
-                   std::to_string(kMaxScenarioBytes) + " bytes), the most a scenario may have");
-}
 
 std::string indexed(const std::string& key, std::size_t i) {
   return key + "[" + std::to_string(i) + "]";
@@ -85,14 +77,7 @@ LinkParameters readLink(const YamlReader& reader, const YAML::Node& node, const 
     }
   }
   if (node["mode_shapes"]) {
-    const std::string shapes = reader.text(node["mode_shapes"], key + ".mode_shapes");
-    if (shapes == "clamped_free") {
-      link.mode_shapes = ModeShapes::kClampedFree;
-    } else if (shapes == "clamped_mass") {
-      link.mode_shapes = ModeShapes::kClampedMass;
-    } else {
-      reader.fail(key + ".mode_shapes", "clamped_free or clamped_mass", node["mode_shapes"]);
-    }
+    link.mode_shapes = reader.choice(node["mode_shapes"], key + ".mode_shapes", kModeShapesNames);
   }
   return link;
 }
@@ -269,18 +254,10 @@ ControllerSettings readControl(const YamlReader& reader, const YAML::Node& node,
                    {"type", "kp", "kd", "feedforward", "torque_limit", "sample_rate",
                     "deflection_gain", "deflection_rate_gain", "lqr_weights"});
   ControllerSettings control;
-  const std::string type = node["type"] ? reader.text(node["type"], "control.type") : "pd";
-  if (type == "pd") {
-    control.law = ControlLaw::kPd;
-  } else if (type == "pd_deflection") {
-    control.law = ControlLaw::kPdDeflection;
-  } else if (type == "lqr") {
-    control.law = ControlLaw::kLqr;
-  } else if (type == "prescribed") {
-    control.law = ControlLaw::kPrescribed;
-  } else {
-    reader.fail("control.type", "pd, pd_deflection, lqr or prescribed", node["type"]);
+  if (node["type"]) {
+    control.law = reader.choice(node["type"], "control.type", kControlLawNames);
   }
+  const std::string type(nameOf(kControlLawNames, control.law));
   // Keys that belong to another law are refused rather than ignored.
   const auto onlyFor = [&](const char* name, bool allowed, const char* laws) {
     if (node[name] && !allowed) {
@@ -325,14 +302,8 @@ ControllerSettings readControl(const YamlReader& reader, const YAML::Node& node,
     control.lqr = readLqrWeights(reader, node["lqr_weights"], links);
   }
   if (node["feedforward"]) {
-    const std::string kind = reader.text(node["feedforward"], "control.feedforward");
-    if (kind == "none") {
-      control.feedforward = Feedforward::kNone;
-    } else if (kind == "rigid_inverse_dynamics") {
-      control.feedforward = Feedforward::kRigidInverseDynamics;
-    } else {
-      reader.fail("control.feedforward", "none or rigid_inverse_dynamics", node["feedforward"]);
-    }
+    control.feedforward =
+        reader.choice(node["feedforward"], "control.feedforward", kFeedforwardNames);
   }
   if (node["torque_limit"]) {
     control.torque_limit =
@@ -381,14 +352,7 @@ SimulationSettings readSimulation(const YamlReader& reader, const YAML::Node& no
     settings.atol = reader.positive(node["atol"], "simulation.atol");
   }
   if (node["method"]) {
-    const std::string method = reader.text(node["method"], "simulation.method");
-    if (method == "bdf") {
-      settings.method = IntegrationMethod::kBdf;
-    } else if (method == "adams") {
-      settings.method = IntegrationMethod::kAdams;
-    } else {
-      reader.fail("simulation.method", "bdf or adams", node["method"]);
-    }
+    settings.method = reader.choice(node["method"], "simulation.method", kIntegrationMethodNames);
   }
   if (node["max_steps"]) {
     settings.max_steps =
@@ -409,13 +373,13 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
   reader.requireMap(node, key);
   const std::string type = reader.text(node["type"], key + ".type");
   const std::string where = reader.source() + ": " + key;
-  segment.type = trajectory::parseSegmentType(type, where + ".type");
+  segment.type = parseName(trajectory::kSegmentTypeNames, type, where + ".type");
   switch (segment.type) {
-    case trajectory::SegmentType::line:
+    case trajectory::SegmentType::kLine:
       reader.allowOnly(node, key, {"type", "to", "duration", "timing", "acceleration_fraction"});
       segment.to = readPoint(reader, node["to"], key + ".to");
       break;
-    case trajectory::SegmentType::arc: {
+    case trajectory::SegmentType::kArc: {
       reader.allowOnly(
           node, key,
           {"type", "center", "sweep_deg", "sweep", "duration", "timing", "acceleration_fraction"});
@@ -428,7 +392,7 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
                         : reader.number(node["sweep_deg"], key + ".sweep_deg");
       break;
     }
-    case trajectory::SegmentType::bspline: {
+    case trajectory::SegmentType::kBspline: {
       reader.allowOnly(
           node, key,
           {"type", "degree", "control_points", "duration", "timing", "acceleration_fraction"});
@@ -448,7 +412,7 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
       }
       break;
     }
-    case trajectory::SegmentType::joint: {
+    case trajectory::SegmentType::kJoint: {
       reader.allowOnly(node, key,
                        {"type", "to", "to_deg", "duration", "timing", "acceleration_fraction"});
       std::optional<Eigen::VectorXd> target = readAngles(reader, node, key, "to", joints);
@@ -459,7 +423,7 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
       segment.joint_target = *target;
       break;
     }
-    case trajectory::SegmentType::spin_up: {
+    case trajectory::SegmentType::kSpinUp: {
       reader.allowOnly(node, key, {"type", "rate", "rate_deg", "duration"});
       std::optional<Eigen::VectorXd> rate = readAngles(reader, node, key, "rate", joints);
       if (!rate) {
@@ -472,8 +436,8 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
   }
   segment.duration = reader.positive(node["duration"], key + ".duration");
   if (node["timing"]) {
-    segment.timing =
-        trajectory::parseTimingLaw(reader.text(node["timing"], key + ".timing"), where + ".timing");
+    segment.timing = parseName(trajectory::kTimingLawNames,
+                               reader.text(node["timing"], key + ".timing"), where + ".timing");
   }
   if (node["acceleration_fraction"]) {
     segment.acceleration_fraction =
@@ -496,8 +460,8 @@ trajectory::TrajectorySpec readTrajectory(const YamlReader& reader, const YAML::
     spec.start = readPoint(reader, node["start"], "trajectory.start");
   }
   if (node["elbow"]) {
-    spec.elbow = trajectory::parseElbow(reader.text(node["elbow"], "trajectory.elbow"),
-                                        reader.source() + ": trajectory.elbow");
+    spec.elbow = parseName(trajectory::kElbowNames, reader.text(node["elbow"], "trajectory.elbow"),
+                           reader.source() + ": trajectory.elbow");
   }
   const YAML::Node segments = node["segments"];
   if (!segments.IsDefined() || !segments.IsSequence() || segments.size() == 0) {
@@ -549,24 +513,10 @@ ShaperSettings readShaper(const YamlReader& reader, const YAML::Node& node) {
   }
   const std::size_t mode_count = shaper.modes.size();
   if (node["scheme"]) {
-    const std::string scheme = reader.text(node["scheme"], "shaper.scheme");
-    if (scheme == "overlapped") {
-      shaper.scheme = ShaperScheme::kOverlapped;
-    } else if (scheme == "sequential") {
-      shaper.scheme = ShaperScheme::kSequential;
-    } else {
-      reader.fail("shaper.scheme", "overlapped or sequential", node["scheme"]);
-    }
+    shaper.scheme = reader.choice(node["scheme"], "shaper.scheme", kShaperSchemeNames);
   }
   if (node["space"]) {
-    const std::string space = reader.text(node["space"], "shaper.space");
-    if (space == "joint") {
-      shaper.space = ShaperSpace::kJoint;
-    } else if (space == "path") {
-      shaper.space = ShaperSpace::kPath;
-    } else {
-      reader.fail("shaper.space", "joint or path", node["space"]);
-    }
+    shaper.space = reader.choice(node["space"], "shaper.space", kShaperSpaceNames);
   }
   if (shaper.space == ShaperSpace::kPath) {
     // Each segment's timing law is shaped on its own and the segments run in turn: overlapping
@@ -678,7 +628,7 @@ void checkShaper(const YamlReader& reader, const YAML::Node& node, const Scenari
                 node["space"]);
   }
   for (const trajectory::SegmentSpec& segment : scenario.trajectory->segments) {
-    if (segment.type == trajectory::SegmentType::spin_up) {
+    if (segment.type == trajectory::SegmentType::kSpinUp) {
       reader.fail("shaper",
                   "a command that comes to rest: a spin-up keeps turning, and a shaper's delayed "
                   "copies of it would not add up to it");
@@ -769,8 +719,8 @@ std::vector<std::string> meaningWarnings(const YAML::Node& root) {
 
 Scenario parseScenario(const std::string& text, const std::string& source,
                        const std::vector<ScenarioOverride>& overrides) {
-  if (text.size() > kMaxScenarioBytes) {
-    refuseOversized(source);
+  if (text.size() > kMaxInputFileBytes) {
+    refuseOversizedInput(source, "scenario");
   }
   YamlReader reader(source);
   YAML::Node root = io::parseYaml(text, source);
@@ -862,32 +812,17 @@ Scenario parseScenario(const std::string& text, const std::string& source,
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
-  std::error_code error;
-  std::ifstream file(path, std::ios::binary);
-  if (!file || std::filesystem::is_directory(path, error)) {
-    throw InputError(path + ": cannot open the scenario file");
-  }
-  // Read in pieces and stop past the limit: a huge file, or an endless one (/dev/zero, a pipe),
-  // is refused without being held in memory.
-  std::string text;
-  std::array<char, 65536> buffer{};
-  while (file.read(buffer.data(), buffer.size()) || file.gcount() > 0) {
-    text.append(buffer.data(), static_cast<std::size_t>(file.gcount()));
-    if (text.size() > kMaxScenarioBytes) {
-      refuseOversized(path);
-    }
-  }
-  return parseScenario(text, path, overrides);
+  return parseScenario(readFileCapped(path, "scenario file", "scenario"), path, overrides);
 }
 
 namespace {
 
-trajectory::RigidArmKinematics rigidArm(const Scenario& scenario) {
+trajectory::RigidArm rigidArm(const Scenario& scenario) {
   std::vector<double> lengths;
   for (const LinkParameters& link : scenario.arm.links) {
     lengths.push_back(link.length);
   }
-  return trajectory::RigidArmKinematics(lengths);
+  return trajectory::RigidArm(lengths);
 }
 
 std::string formatAngles(const Eigen::VectorXd& theta) {
@@ -907,7 +842,7 @@ trajectory::PathInverseKinematics trajectoryReference(const Scenario& scenario) 
   if (scenario.checked_reference) {
     return *scenario.checked_reference;
   }
-  const trajectory::RigidArmKinematics arm = rigidArm(scenario);
+  const trajectory::RigidArm arm = rigidArm(scenario);
   trajectory::TrajectorySpec spec = *scenario.trajectory;
   const std::string key = scenario.source + ": trajectory";
   trajectory::ReachCheckOptions options;
@@ -925,7 +860,7 @@ trajectory::PathInverseKinematics trajectoryReference(const Scenario& scenario) 
     }
     if (arm.linkCount() == 2) {
       // Two links: the branch of the closed form is the one the given angles are on.
-      spec.elbow = spec.start_theta(1) <= 0.0 ? trajectory::Elbow::up : trajectory::Elbow::down;
+      spec.elbow = spec.start_theta(1) <= 0.0 ? trajectory::Elbow::kUp : trajectory::Elbow::kDown;
     }
     options.initial_seed = spec.start_theta;
   }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "flexarm/common/error.hpp"
+#include "flexarm/common/read_file.hpp"
 
 namespace flexarm::io {
 
@@ -39,12 +40,7 @@ YAML::Node parseYaml(const std::string& text, const std::string& source) {
 }
 
 YAML::Node loadYamlFile(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  if (!in || !(text << in.rdbuf())) {
-    throw InputError(file.string() + ": cannot open the file");
-  }
-  return parseYaml(text.str(), file.string());
+  return parseYaml(readFileCapped(file, "file", "file"), file.string());
 }
 
 std::string flowText(const YAML::Node& node) {

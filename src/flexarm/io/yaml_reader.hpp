@@ -6,9 +6,11 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "flexarm/common/names.hpp"
 #include "flexarm/io/overrides.hpp"
 
 namespace flexarm::io {
@@ -33,6 +35,16 @@ class YamlReader {
   std::string text(const YAML::Node& node, const std::string& key) const;
   std::vector<double> numbers(const YAML::Node& node, const std::string& key,
                               std::size_t expected_size) const;
+  /// A word of `table` (the enum's names, common/names.hpp), or fail listing them.
+  template <class Enum, std::size_t Count>
+  Enum choice(const YAML::Node& node, const std::string& key,
+              const NameTable<Enum, Count>& table) const {
+    const std::string word = text(node, key);
+    if (const std::optional<Enum> value = valueNamed(table, word)) {
+      return *value;
+    }
+    fail(key, choicesOf(table), node);
+  }
 
   [[nodiscard]] const std::string& source() const { return source_; }
 

@@ -58,7 +58,4 @@ class CantileverMode {
   double half_one_plus_sigma_;   // (1 + sigma) / 2
 };
 
-/// The paper's assumed modes, by their older name.
-using ClampedFreeMode = CantileverMode;
-
 }  // namespace flexarm

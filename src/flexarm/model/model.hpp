@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/common/names.hpp"
 #include "flexarm/model/beam_modes.hpp"
 
 namespace flexarm {
@@ -36,6 +37,8 @@ enum class ModeShapes {
   kClampedFree,  // the paper's: a cantilever with a free tip
   kClampedMass,  // a cantilever carrying the load beyond its tip (its mass and rotary inertia)
 };
+inline constexpr NameTable<ModeShapes, 2> kModeShapesNames{
+    {{ModeShapes::kClampedFree, "clamped_free"}, {ModeShapes::kClampedMass, "clamped_mass"}}};
 
 /// What a user specifies of one link.
 struct LinkParameters {

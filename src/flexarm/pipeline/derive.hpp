@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "flexarm/control/controller.hpp"
-#include "flexarm/control/joint_command.hpp"
+#include "flexarm/control/command.hpp"
 #include "flexarm/dynamics/workspace.hpp"
 #include "flexarm/model/model.hpp"
 #include "flexarm/pipeline/result.hpp"
@@ -29,8 +29,8 @@ struct RunDescription {
   /// With a trajectory: the command the joints followed (theta_ref columns), its unshaped form,
   /// and the controller that sampled it (whose last sample the rows reuse; null when the joints
   /// were prescribed).
-  const JointCommand* command = nullptr;
-  const JointCommand* unshaped = nullptr;
+  const Command* command = nullptr;
+  const Command* unshaped = nullptr;
   Controller* controller = nullptr;
   /// The tip path it follows, if any: x_ref, y_ref, and the distance to the path. Without one
   /// (joint moves) the desired tip is the rigid arm's tip at the unshaped command's angles.
@@ -80,7 +80,7 @@ class RunRecorder final : public SampleSink {
   const bool keep_rows_;
   Workspace workspace_;
   Eigen::VectorXd deflections_, angles_, rates_, accelerations_;
-  std::optional<trajectory::RigidArmKinematics> rigid_arm_;  // joint moves: the desired tip
+  std::optional<trajectory::RigidArm> rigid_arm_;  // joint moves: the desired tip
   std::optional<TrackingMetrics> metrics_;
   long rows_ = 0;
   double last_time_ = 0.0;

@@ -31,18 +31,18 @@ Model designModel(const Scenario& scenario) {
 }
 
 // The unshaped command of the scenario: its trajectory's, or the initial hub angles held.
-std::shared_ptr<const JointCommand> unshapedCommand(const Scenario& scenario) {
+std::shared_ptr<const Command> unshapedCommand(const Scenario& scenario) {
   if (!scenario.trajectory) {
     return std::make_shared<HoldCommand>(scenario.initial.theta);
   }
   if (scenario.trajectory->jointSpace()) {
-    return std::make_shared<JointMovesCommand>(jointTrajectory(scenario));
+    return std::make_shared<JointMoves>(jointTrajectory(scenario));
   }
   return std::make_shared<PathCommand>(trajectoryReference(scenario));
 }
 
 // The closed-loop modes along the command that `auto` designs for, one schedule per mode shaped.
-std::vector<ModeSchedule> modeSchedules(const Scenario& scenario, const JointCommand& command,
+std::vector<ModeSchedule> modeSchedules(const Scenario& scenario, const Command& command,
                                         const std::string& key) {
   const ControllerSettings& control = *scenario.control;
   const Model model = designModel(scenario);
@@ -99,9 +99,9 @@ double partFrequency(const ShaperSettings& shaper, const std::vector<ModeSchedul
 }
 
 // The command shaped as the scenario's shaper says, and what was designed, into `figures`.
-std::shared_ptr<const JointCommand> shapeCommand(const Scenario& scenario,
-                                                 std::shared_ptr<const JointCommand> unshaped,
-                                                 ShaperFigures& figures) {
+std::shared_ptr<const Command> shapeCommand(const Scenario& scenario,
+                                            std::shared_ptr<const Command> unshaped,
+                                            ShaperFigures& figures) {
   const ShaperSettings& shaper = scenario.shaper;
   figures.type = shaper.type;
   if (!shaper.active()) {
@@ -109,9 +109,9 @@ std::shared_ptr<const JointCommand> shapeCommand(const Scenario& scenario,
   }
   figures.automatic = !shaper.frequenciesGiven();
   figures.modes = shaper.modes;
-  figures.scheme = shaper.scheme == ShaperScheme::kSequential ? "sequential" : "overlapped";
+  figures.scheme = nameOf(kShaperSchemeNames, shaper.scheme);
   const bool path_space = shaper.space == ShaperSpace::kPath;
-  figures.space = path_space ? "path" : "joint";
+  figures.space = nameOf(kShaperSpaceNames, shaper.space);
   const std::string key = scenario.source + ": shaper";
   try {
     // The modes along the command, when anything is automatic.
@@ -134,16 +134,16 @@ std::shared_ptr<const JointCommand> shapeCommand(const Scenario& scenario,
                        shaper.scheme == ShaperScheme::kOverlapped && !path_space;
     const std::vector<double> parts =
         whole ? std::vector<double>{0.0, unshaped->restTime()} : unshaped->partTimes();
-    std::vector<shaping::ImpulseSequence> sequences;
+    std::vector<shaping::Shaper> sequences;
     figures.lowest_hz = std::numeric_limits<double>::infinity();
     figures.highest_hz = 0.0;
     for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
-      shaping::ImpulseSequence sequence;
+      shaping::Shaper sequence;
       std::vector<double> frequencies;
       for (std::size_t m = 0; m < shaper.modes.size(); ++m) {
         const double frequency = partFrequency(shaper, schedules, k, m, parts[k], parts[k + 1]);
         frequencies.push_back(frequency);
-        const shaping::ImpulseSequence design =
+        const shaping::Shaper design =
             shaping::designShaper(shaperSpec(shaper, frequency, damping(m)));
         sequence = m == 0 ? design : shaping::convolve(sequence, design);
       }
@@ -164,7 +164,7 @@ std::shared_ptr<const JointCommand> shapeCommand(const Scenario& scenario,
       figures.frequency_hz = figures.part_frequencies_hz.front().front();
     }
     figures.damping_ratio = damping(0);
-    std::shared_ptr<const JointCommand> shaped;
+    std::shared_ptr<const Command> shaped;
     if (path_space) {
       const auto* path = dynamic_cast<const PathCommand*>(unshaped.get());
       if (path == nullptr) {
@@ -174,9 +174,7 @@ std::shared_ptr<const JointCommand> shapeCommand(const Scenario& scenario,
     } else if (whole) {
       shaped = shapeWhole(unshaped, sequences.front());
     } else {
-      shaped = shapeParts(unshaped, sequences,
-                          shaper.scheme == ShaperScheme::kSequential ? ShapingScheme::kSequential
-                                                                     : ShapingScheme::kOverlapped);
+      shaped = shapeParts(unshaped, sequences, shaper.scheme);
     }
     figures.impulses = sequences.front().size();
     figures.length_s = sequences.front().length();
@@ -268,7 +266,7 @@ namespace {
 
 // The largest turning rate a command asks of each link's base frame over a run of `duration`,
 // sampled at 200 instants (the end included, where a spin-up keeps its final rate).
-Eigen::VectorXd commandedLinkRates(const JointCommand& command, double duration) {
+Eigen::VectorXd commandedLinkRates(const Command& command, double duration) {
   const Eigen::Index links = command.jointCount();
   Eigen::VectorXd angles(links), rates(links), accelerations(links);
   Eigen::VectorXd largest = Eigen::VectorXd::Zero(links);
@@ -297,7 +295,7 @@ RunPlan::RunPlan(const Scenario& scenario)
   has_trajectory = scenario.trajectory.has_value();
   if (has_trajectory) {
     for (const trajectory::SegmentSpec& segment : scenario.trajectory->segments) {
-      segment_types.emplace_back(trajectory::toString(segment.type));
+      segment_types.emplace_back(nameOf(trajectory::kSegmentTypeNames, segment.type));
     }
   }
   unshaped = unshapedCommand(scenario);

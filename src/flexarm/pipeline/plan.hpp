@@ -43,9 +43,9 @@ class RunPlan {
   Eigen::VectorXd q0, v0;
   SimulationSettings settings;
   /// The unshaped command: the trajectory's (a tip path or joint moves), or the held angles.
-  std::shared_ptr<const JointCommand> unshaped;
+  std::shared_ptr<const Command> unshaped;
   /// The command the joints follow: `unshaped`, or it shaped.
-  std::shared_ptr<const JointCommand> command;
+  std::shared_ptr<const Command> command;
   /// The torque law (null when the joints are prescribed).
   std::unique_ptr<Controller> controller;
   bool prescribed = false;

@@ -152,7 +152,7 @@ std::string summaryJson(const Summary& summary) {
     out["shaper"] = shaperJson(summary.shaper);
   }
   out["rows"] = summary.rows;
-  out["integrator"] = {{"method", summary.method == IntegrationMethod::kBdf ? "bdf" : "adams"},
+  out["integrator"] = {{"method", nameOf(kIntegrationMethodNames, summary.method)},
                        {"rtol", summary.rtol},
                        {"atol", summary.atol},
                        {"steps", summary.steps},

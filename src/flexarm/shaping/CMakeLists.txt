@@ -1,7 +1,8 @@
 # Sources of the shaping concern: command (input) shaping, independent of the arm.
 flexarm_add_concern(shaping SOURCES
-  impulse_sequence.cpp
+  shaper.cpp
   residual_vibration.cpp
-  shapers.cpp
+  designs.cpp
   matrix_game.cpp
-  shaped_command.cpp)
+  shape_samples.cpp
+  DEPENDS flexarm_common)

@@ -8,7 +8,7 @@ namespace flexarm::shaping {
 namespace {
 
 // S(w) = sum_i A_i exp(zeta w (t_i - t_N)) e^{j w_d t_i}; V = |S| (eq. 13).
-std::complex<double> vibrationPhasor(const ImpulseSequence& sequence, double omega, double zeta) {
+std::complex<double> vibrationPhasor(const Shaper& sequence, double omega, double zeta) {
   const double last = sequence.length();
   const double damped = omega * std::sqrt(1.0 - zeta * zeta);
   std::complex<double> sum{0.0, 0.0};
@@ -22,11 +22,11 @@ std::complex<double> vibrationPhasor(const ImpulseSequence& sequence, double ome
 
 }  // namespace
 
-double residualVibration(const ImpulseSequence& sequence, double omega, double zeta) {
+double residualVibration(const Shaper& sequence, double omega, double zeta) {
   return std::abs(vibrationPhasor(sequence, omega, zeta));
 }
 
-double residualVibrationSquaredSlope(const ImpulseSequence& sequence, double omega, double zeta) {
+double residualVibrationSquaredSlope(const Shaper& sequence, double omega, double zeta) {
   const double last = sequence.length();
   const double root = std::sqrt(1.0 - zeta * zeta);
   std::complex<double> sum{0.0, 0.0};
@@ -41,7 +41,7 @@ double residualVibrationSquaredSlope(const ImpulseSequence& sequence, double ome
   return 2.0 * std::real(std::conj(sum) * slope);
 }
 
-std::vector<SensitivityPoint> sensitivityCurve(const ImpulseSequence& sequence, double design_omega,
+std::vector<SensitivityPoint> sensitivityCurve(const Shaper& sequence, double design_omega,
                                                double zeta, double ratio_low, double ratio_high,
                                                std::size_t points) {
   std::vector<SensitivityPoint> curve;
@@ -61,7 +61,7 @@ namespace {
 // Walks from ratio 1 in steps of `step` (negative: downwards) until V exceeds the tolerance or
 // `limit` is reached, then bisects the crossing to machine precision. The step is a small
 // fraction of the spacing of V's features, so no excursion above the tolerance is stepped over.
-double bandEdge(const ImpulseSequence& sequence, double design_omega, double zeta, double threshold,
+double bandEdge(const Shaper& sequence, double design_omega, double zeta, double threshold,
                 double step, double limit) {
   auto inside = [&](double ratio) {
     return residualVibration(sequence, ratio * design_omega, zeta) <= threshold;
@@ -90,7 +90,7 @@ double bandEdge(const ImpulseSequence& sequence, double design_omega, double zet
 
 }  // namespace
 
-InsensitivityBand insensitivityBand(const ImpulseSequence& sequence, double design_omega,
+InsensitivityBand insensitivityBand(const Shaper& sequence, double design_omega,
                                     double zeta, double tolerance, double max_ratio) {
   const double threshold = tolerance * (1.0 + 1e-9);
   InsensitivityBand band;

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "flexarm/shaping/impulse_sequence.hpp"
+#include "flexarm/shaping/shaper.hpp"
 
 namespace flexarm::shaping {
 
@@ -16,10 +16,10 @@ namespace flexarm::shaping {
 ///   Vc = sum_i A_i exp(zeta w t_i) cos(w_d t_i), Vs = sum_i A_i exp(zeta w t_i) sin(w_d t_i),
 /// with w_d = w sqrt(1 - zeta^2). Evaluated as |sum_i A_i exp(zeta w (t_i - t_N)) e^{j w_d t_i}|,
 /// which is the same number without overflow for long sequences or heavy damping.
-[[nodiscard]] double residualVibration(const ImpulseSequence& sequence, double omega, double zeta);
+[[nodiscard]] double residualVibration(const Shaper& sequence, double omega, double zeta);
 
 /// d(V^2)/dw at fixed zeta, analytically; V^2 is smooth where V itself is not (at its zeros).
-[[nodiscard]] double residualVibrationSquaredSlope(const ImpulseSequence& sequence, double omega,
+[[nodiscard]] double residualVibrationSquaredSlope(const Shaper& sequence, double omega,
                                                    double zeta);
 
 struct SensitivityPoint {
@@ -30,7 +30,7 @@ struct SensitivityPoint {
 /// The sensitivity curve: V at `points` frequency ratios evenly spaced over [ratio_low,
 /// ratio_high] (inclusive), relative to the design frequency `design_omega` (rad/s), with the
 /// damping held at `zeta`.
-[[nodiscard]] std::vector<SensitivityPoint> sensitivityCurve(const ImpulseSequence& sequence,
+[[nodiscard]] std::vector<SensitivityPoint> sensitivityCurve(const Shaper& sequence,
                                                              double design_omega, double zeta,
                                                              double ratio_low, double ratio_high,
                                                              std::size_t points);
@@ -47,7 +47,7 @@ struct InsensitivityBand {
 /// tolerance (as EI's do by design) counts as inside: the test is V <= tolerance (1 + 1e-9).
 /// The search stops at ratio 1e-6 below and `max_ratio` above (damped sequences can stay below a
 /// tolerance for every higher frequency, since eq. 13 decays with exp(-zeta w t_N)).
-[[nodiscard]] InsensitivityBand insensitivityBand(const ImpulseSequence& sequence,
+[[nodiscard]] InsensitivityBand insensitivityBand(const Shaper& sequence,
                                                   double design_omega, double zeta,
                                                   double tolerance, double max_ratio = 4.0);
 

@@ -1,9 +1,14 @@
 #pragma once
 // How a run is integrated (a scenario's `simulation:` block), as plain data.
 
+#include "flexarm/common/names.hpp"
+
 namespace flexarm {
 
+/// CVODE's linear multistep families: BDF (stiff; the default) or Adams–Moulton.
 enum class IntegrationMethod { kBdf, kAdams };
+inline constexpr NameTable<IntegrationMethod, 2> kIntegrationMethodNames{
+    {{IntegrationMethod::kBdf, "bdf"}, {IntegrationMethod::kAdams, "adams"}}};
 
 struct SimulationSettings {
   double duration = 1.0;      // s

@@ -151,7 +151,7 @@ class ClosedLoop final : public System {
   }
   [[nodiscard]] double samplePeriod() const override { return controller_.samplePeriod(); }
   [[nodiscard]] std::vector<double> discontinuities() const override {
-    const JointCommand* command = controller_.command();
+    const Command* command = controller_.command();
     return command != nullptr ? command->discontinuities() : std::vector<double>{};
   }
 
@@ -180,7 +180,7 @@ class ClosedLoop final : public System {
 // and the joint torques are the hub-angle rows of ID(q, v, [theta'', d'']).
 class PrescribedJoints final : public System {
  public:
-  PrescribedJoints(const Model& m, const JointCommand& motion)
+  PrescribedJoints(const Model& m, const Command& motion)
       : System(m, m.coordinateCount() - m.linkCount()),
         motion_(motion),
         workspace_(m),
@@ -290,7 +290,7 @@ class PrescribedJoints final : public System {
     }
   }
 
-  const JointCommand& motion_;
+  const Command& motion_;
   Workspace workspace_;
   std::vector<int> elastic_;  // indices of the modal coordinates in q
   Eigen::VectorXd angles_, rates_, joint_accelerations_, accelerations_;
@@ -660,7 +660,7 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
   return integrate(model, loop, q0, v0, settings, sink);
 }
 
-SimulationOutcome simulatePrescribed(const Model& model, const JointCommand& motion,
+SimulationOutcome simulatePrescribed(const Model& model, const Command& motion,
                                      const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
                                      const SimulationSettings& settings, SampleSink& sink) {
   PrescribedJoints system(model, motion);

@@ -49,7 +49,7 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
 /// the modal coordinates integrate from those of (q0, v0) under the inertial loads the motion
 /// imposes. The rows' torques are those that drive the joints so (the hub-angle rows of the
 /// inverse dynamics of the resulting motion). The same outcome and failure rules as simulate().
-SimulationOutcome simulatePrescribed(const Model& model, const JointCommand& motion,
+SimulationOutcome simulatePrescribed(const Model& model, const Command& motion,
                                      const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
                                      const SimulationSettings& settings, SampleSink& sink);
 

@@ -15,17 +15,7 @@ using nlohmann::ordered_json;
 
 ModalAnalysisKind readAnalysis(const io::YamlReader& reader, const YAML::Node& node,
                                const std::string& key) {
-  const std::string name = reader.text(node, key);
-  if (name == "held") {
-    return ModalAnalysisKind::kHeld;
-  }
-  if (name == "rotating") {
-    return ModalAnalysisKind::kRotating;
-  }
-  if (name == "link_cantilevers") {
-    return ModalAnalysisKind::kLinkCantilevers;
-  }
-  reader.fail(key, "held, rotating or link_cantilevers", node);
+  return reader.choice(node, key, kModalAnalysisKindNames);
 }
 
 // The lowest frequencies of a row's arm, rad/s, ascending.

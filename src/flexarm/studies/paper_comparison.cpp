@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 
 namespace flexarm {
 namespace {

@@ -416,7 +416,7 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder,
     for (const LinkParameters& link : scenario.arm.links) {
       lengths.push_back(link.length);
     }
-    const trajectory::RigidArmKinematics kinematics(lengths);
+    const trajectory::RigidArm kinematics(lengths);
     ordered_json frequency_row = {payload * 1e3};
     ordered_json damping_row = {payload * 1e3};
     const PaperFrequencies* table1 = with_paper ? paper.frequenciesFor(payload * 1e3) : nullptr;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/common/names.hpp"
 #include "flexarm/io/overrides.hpp"
 
 namespace flexarm {
@@ -36,6 +37,10 @@ enum class ModalAnalysisKind {
   kRotating,         // the first hub turning steadily at hub_rate, the others held (rotatingModes)
   kLinkCantilevers,  // each link's own cantilever frequencies (its assumed modes' eigenvalues)
 };
+inline constexpr NameTable<ModalAnalysisKind, 3> kModalAnalysisKindNames{
+    {{ModalAnalysisKind::kHeld, "held"},
+     {ModalAnalysisKind::kRotating, "rotating"},
+     {ModalAnalysisKind::kLinkCantilevers, "link_cantilevers"}}};
 
 struct ModalRow {
   std::string label;

@@ -15,7 +15,9 @@
 #include <sstream>
 
 #include "flexarm/common/error.hpp"
+#include "flexarm/common/format.hpp"
 #include "flexarm/common/parallel_for.hpp"
+#include "flexarm/common/read_file.hpp"
 #include "flexarm/io/atomic_file.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/io/yaml_reader.hpp"
@@ -27,36 +29,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxParameters = 64;
-constexpr std::size_t kMaxSpecBytes = std::size_t{1} << 20;
-constexpr std::size_t kMaxScenarioBytes = std::size_t{2} << 20;  // the loader refuses above 1 MiB
-
-std::string readFile(const fs::path& path, std::size_t limit, const std::string& what) {
-  std::error_code error;
-  std::ifstream file(path, std::ios::binary);
-  if (!file || fs::is_directory(path, error)) {
-    throw InputError(path.string() + ": cannot open the " + what);
-  }
-  std::string text;
-  std::array<char, 65536> buffer{};
-  while (file.read(buffer.data(), buffer.size()) || file.gcount() > 0) {
-    text.append(buffer.data(), static_cast<std::size_t>(file.gcount()));
-    if (text.size() > limit) {
-      throw InputError(path.string() + ": the " + what + " is larger than " +
-                       std::to_string(limit >> 20) + " MiB");
-    }
-  }
-  return text;
-}
-
-/// Shortest text that reads back as the same double.
-std::string formatNumber(double value) {
-  std::array<char, 64> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return error == std::errc() ? std::string(buffer.data(), end) : std::string("nan");
-}
 
 std::string formatValue(double value, bool integer) {
-  return integer ? std::to_string(std::llround(value)) : formatNumber(value);
+  return integer ? std::to_string(std::llround(value)) : formatShortest(value);
 }
 
 /// A parameter's value as the scenario reads it: a number, or the word or list it stands for.
@@ -177,22 +152,19 @@ Parameter readParameter(const io::YamlReader& reader, const YAML::Node& node,
       reader.fail(where + ".distribution", "only for mode monte_carlo (use values or range)");
     }
     refuse({"count"}, "only with range");
-    const std::string name = reader.text(distribution, where + ".distribution");
-    if (name == "uniform") {
+    parameter.distribution =
+        reader.choice(distribution, where + ".distribution", kDrawnDistributionNames);
+    if (parameter.distribution == Distribution::kUniform) {
       refuse({"mean", "std"}, "not used with distribution uniform (low, high)");
-      parameter.distribution = Distribution::kUniform;
       parameter.low = reader.number(node["low"], where + ".low");
       parameter.high = reader.number(node["high"], where + ".high");
       if (parameter.low > parameter.high) {
         reader.fail(where + ".high", "a number not below low", node["high"]);
       }
-    } else if (name == "normal") {
+    } else {
       refuse({"low", "high"}, "not used with distribution normal (mean, std)");
-      parameter.distribution = Distribution::kNormal;
       parameter.mean = reader.number(node["mean"], where + ".mean");
       parameter.std = reader.nonNegative(node["std"], where + ".std");
-    } else {
-      reader.fail(where + ".distribution", "uniform or normal", distribution);
     }
   }
   return parameter;
@@ -296,7 +268,7 @@ std::string row(const Spec& spec, const Layout& layout, std::uint64_t index,
   auto cell = [&line](bool present, double value) {
     line += ",";
     if (present && std::isfinite(value)) {
-      line += formatNumber(value);
+      line += formatShortest(value);
     }
   };
   const bool ran = summary != nullptr;
@@ -438,7 +410,7 @@ std::uint64_t Spec::runCount() const {
 }
 
 Spec loadSpec(const fs::path& file) {
-  return parseSpec(readFile(file, kMaxSpecBytes, "sweep spec"), file);
+  return parseSpec(readFileCapped(file, "sweep spec", "sweep spec"), file);
 }
 
 Spec parseSpec(const std::string& text, const fs::path& file) {
@@ -459,13 +431,8 @@ Spec parseSpec(const std::string& text, const fs::path& file) {
       (void)reader.text(root["description"], "description");
     }
     spec.set = io::readOverrides(reader, root["set"], "set");
-    const std::string mode = root["mode"] ? reader.text(root["mode"], "mode") : "grid";
-    if (mode == "grid") {
-      spec.mode = Mode::kGrid;
-    } else if (mode == "monte_carlo") {
-      spec.mode = Mode::kMonteCarlo;
-    } else {
-      reader.fail("mode", "grid or monte_carlo", root["mode"]);
+    if (root["mode"]) {
+      spec.mode = reader.choice(root["mode"], "mode", kModeNames);
     }
     const YAML::Node parameters = root["parameters"];
     if (!parameters.IsDefined() || !parameters.IsSequence() || parameters.size() == 0 ||
@@ -572,7 +539,7 @@ Prepared prepare(const Spec& spec) {
   Prepared prepared;
   prepared.spec = spec;
   try {
-    prepared.scenario_text = readFile(spec.scenario, kMaxScenarioBytes, "scenario file");
+    prepared.scenario_text = readFileCapped(spec.scenario, "scenario file", "scenario");
   } catch (const InputError& error) {
     throw InputError(spec.file.string() + ": scenario: " + error.what());
   }

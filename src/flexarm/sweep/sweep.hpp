@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "flexarm/common/names.hpp"
 #include "flexarm/io/overrides.hpp"
 
 namespace flexarm::sweep {
@@ -19,13 +20,19 @@ namespace flexarm::sweep {
 inline constexpr std::uint64_t kMaxRuns = 10'000'000;
 
 enum class Mode { kGrid, kMonteCarlo };
+inline constexpr NameTable<Mode, 2> kModeNames{
+    {{Mode::kGrid, "grid"}, {Mode::kMonteCarlo, "monte_carlo"}}};
+/// How a parameter's values are given: listed (or a range), or drawn (Monte Carlo only).
 enum class Distribution { kValues, kUniform, kNormal };
+/// The words of `distribution:` (the listed values have none).
+inline constexpr NameTable<Distribution, 2> kDrawnDistributionNames{
+    {{Distribution::kUniform, "uniform"}, {Distribution::kNormal, "normal"}}};
 
 struct Parameter {
   std::string key;       // scenario key path, e.g. "control.kp[0]"
   bool integer = false;  // a count (modes, degree): values are rounded to integers
   Distribution distribution = Distribution::kValues;
-  std::vector<double> values;    // grid: the values in order; Monte Carlo: picked uniformly
+  std::vector<double> values;  // grid: the values in order; Monte Carlo: picked uniformly
   /// Values that are words or lists (shaper.type: [zv, zvd], control.kp: [[100, 100], ...]): their
   /// YAML text, in order; `values` then holds their positions 0, 1, ... in this list.
   std::vector<std::string> words;

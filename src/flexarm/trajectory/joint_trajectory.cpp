@@ -50,7 +50,7 @@ JointTrajectory::JointTrajectory(Eigen::VectorXd start, const std::vector<Segmen
     segment.duration = spec.duration;
     segment.from = angles;
     segment.start_rate = rates;
-    if (spec.type == SegmentType::joint) {
+    if (spec.type == SegmentType::kJoint) {
       if (spec.joint_target.size() != joints || !allFinite(spec.joint_target)) {
         throw InputError(key + ".to: expected " + std::to_string(joints) +
                          " finite hub angles (one per joint)");
@@ -60,7 +60,7 @@ JointTrajectory::JointTrajectory(Eigen::VectorXd start, const std::vector<Segmen
                          ": a joint move starts at rest, but the spin-up before it ends "
                          "turning");
       }
-      if (spec.timing == TimingLaw::trapezoidal &&
+      if (spec.timing == TimingLaw::kTrapezoidal &&
           !(spec.acceleration_fraction > 0.0 && spec.acceleration_fraction <= 0.5)) {
         throw InputError(key +
                          ".acceleration_fraction: expected a fraction of the duration in (0, "
@@ -99,7 +99,7 @@ void JointTrajectory::evaluateSegment(const Segment& segment, double tau,
                                       Eigen::Ref<Eigen::VectorXd> theta,
                                       Eigen::Ref<Eigen::VectorXd> rate,
                                       Eigen::Ref<Eigen::VectorXd> acceleration) const {
-  if (segment.type == SegmentType::joint) {
+  if (segment.type == SegmentType::kJoint) {
     const ArcLengthSample s = segment.timing.at(tau);
     theta = segment.from + s.distance * segment.change;
     rate = s.speed * segment.change;

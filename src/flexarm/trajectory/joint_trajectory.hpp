@@ -38,14 +38,14 @@ class JointTrajectory {
 
  private:
   struct Segment {
-    SegmentType type = SegmentType::joint;
+    SegmentType type = SegmentType::kJoint;
     double begin = 0.0;
     double duration = 0.0;
     Eigen::VectorXd from;        // angles at its start
     Eigen::VectorXd change;      // joint: target - from
     Eigen::VectorXd start_rate;  // spin_up: the rates at its start
     Eigen::VectorXd end_rate;    // spin_up: the target rates (0 for a joint move)
-    SegmentTiming timing{TimingLaw::bang_bang, 1.0, 1.0};  // joint: of a unit length
+    SegmentTiming timing{TimingLaw::kBangBang, 1.0, 1.0};  // joint: of a unit length
   };
   // theta, theta', theta'' of segment k at local time tau (0 <= tau; beyond its end the rest or
   // steady turning that follows it).

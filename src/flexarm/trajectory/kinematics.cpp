@@ -31,7 +31,7 @@ constexpr double kSingleLinkTolerance = 1e-9;
 
 }  // namespace
 
-RigidArmKinematics::RigidArmKinematics(std::vector<double> link_lengths)
+RigidArm::RigidArm(std::vector<double> link_lengths)
     : lengths_(std::move(link_lengths)) {
   if (lengths_.empty()) {
     throw std::invalid_argument("the arm needs at least one link");
@@ -67,7 +67,7 @@ RigidArmKinematics::RigidArmKinematics(std::vector<double> link_lengths)
   singularity_normaliser_ = std::sqrt(bound_squared);
 }
 
-Eigen::Vector2d RigidArmKinematics::tipPosition(
+Eigen::Vector2d RigidArm::tipPosition(
     const Eigen::Ref<const Eigen::VectorXd>& theta) const {
   Eigen::Vector2d tip = Eigen::Vector2d::Zero();
   double angle = 0.0;
@@ -78,7 +78,7 @@ Eigen::Vector2d RigidArmKinematics::tipPosition(
   return tip;
 }
 
-void RigidArmKinematics::jointPositions(const Eigen::Ref<const Eigen::VectorXd>& theta,
+void RigidArm::jointPositions(const Eigen::Ref<const Eigen::VectorXd>& theta,
                                         Eigen::Ref<Eigen::Matrix2Xd> points) const {
   points.col(0).setZero();
   double angle = 0.0;
@@ -89,7 +89,7 @@ void RigidArmKinematics::jointPositions(const Eigen::Ref<const Eigen::VectorXd>&
   }
 }
 
-void RigidArmKinematics::jacobian(const Eigen::Ref<const Eigen::VectorXd>& theta,
+void RigidArm::jacobian(const Eigen::Ref<const Eigen::VectorXd>& theta,
                                   Eigen::Ref<Eigen::Matrix2Xd> jacobian) const {
   const Eigen::Vector2d tip = tipPosition(theta);
   Eigen::Vector2d joint = Eigen::Vector2d::Zero();
@@ -102,14 +102,14 @@ void RigidArmKinematics::jacobian(const Eigen::Ref<const Eigen::VectorXd>& theta
   }
 }
 
-Eigen::Matrix2Xd RigidArmKinematics::jacobian(
+Eigen::Matrix2Xd RigidArm::jacobian(
     const Eigen::Ref<const Eigen::VectorXd>& theta) const {
   Eigen::Matrix2Xd result(2, static_cast<Eigen::Index>(lengths_.size()));
   jacobian(theta, result);
   return result;
 }
 
-Eigen::Vector2d RigidArmKinematics::tipVelocity(
+Eigen::Vector2d RigidArm::tipVelocity(
     const Eigen::Ref<const Eigen::VectorXd>& theta,
     const Eigen::Ref<const Eigen::VectorXd>& theta_rate) const {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
@@ -123,7 +123,7 @@ Eigen::Vector2d RigidArmKinematics::tipVelocity(
   return velocity;
 }
 
-Eigen::Vector2d RigidArmKinematics::jacobianRateProduct(
+Eigen::Vector2d RigidArm::jacobianRateProduct(
     const Eigen::Ref<const Eigen::VectorXd>& theta,
     const Eigen::Ref<const Eigen::VectorXd>& theta_rate) const {
   // p̈ = Σ L_k (φ̈_k e⊥(φ_k) − φ̇_k² e(φ_k)); the first part is J θ̈, the rest J̇ θ̇.
@@ -138,7 +138,7 @@ Eigen::Vector2d RigidArmKinematics::jacobianRateProduct(
   return product;
 }
 
-Eigen::Matrix2d RigidArmKinematics::jacobianGram(const Eigen::Ref<const Eigen::VectorXd>& theta,
+Eigen::Matrix2d RigidArm::jacobianGram(const Eigen::Ref<const Eigen::VectorXd>& theta,
                                                  const Eigen::Vector2d& tip) const {
   Eigen::Matrix2d gram = Eigen::Matrix2d::Zero();
   Eigen::Vector2d joint = Eigen::Vector2d::Zero();
@@ -152,7 +152,7 @@ Eigen::Matrix2d RigidArmKinematics::jacobianGram(const Eigen::Ref<const Eigen::V
   return gram;
 }
 
-double RigidArmKinematics::singularityMeasure(
+double RigidArm::singularityMeasure(
     const Eigen::Ref<const Eigen::VectorXd>& theta) const {
   if (lengths_.size() == 1) {
     return 1.0;
@@ -187,7 +187,7 @@ double RigidArmKinematics::singularityMeasure(
   return std::sqrt(determinant) / singularity_normaliser_;
 }
 
-void RigidArmKinematics::applyPseudoInverse(const Eigen::Ref<const Eigen::VectorXd>& theta,
+void RigidArm::applyPseudoInverse(const Eigen::Ref<const Eigen::VectorXd>& theta,
                                             const Eigen::Vector2d& v,
                                             Eigen::Ref<Eigen::VectorXd> out) const {
   const Eigen::Vector2d tip = tipPosition(theta);
@@ -209,13 +209,13 @@ void RigidArmKinematics::applyPseudoInverse(const Eigen::Ref<const Eigen::Vector
   }
 }
 
-void RigidArmKinematics::jointRates(const Eigen::Ref<const Eigen::VectorXd>& theta,
+void RigidArm::jointRates(const Eigen::Ref<const Eigen::VectorXd>& theta,
                                     const Eigen::Vector2d& tip_velocity,
                                     Eigen::Ref<Eigen::VectorXd> theta_rate) const {
   applyPseudoInverse(theta, tip_velocity, theta_rate);
 }
 
-void RigidArmKinematics::jointAccelerations(const Eigen::Ref<const Eigen::VectorXd>& theta,
+void RigidArm::jointAccelerations(const Eigen::Ref<const Eigen::VectorXd>& theta,
                                             const Eigen::Ref<const Eigen::VectorXd>& theta_rate,
                                             const Eigen::Vector2d& tip_acceleration,
                                             Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
@@ -223,7 +223,7 @@ void RigidArmKinematics::jointAccelerations(const Eigen::Ref<const Eigen::Vector
                      theta_acceleration);
 }
 
-void RigidArmKinematics::minimumNormMotion(const Eigen::Ref<const Eigen::VectorXd>& theta,
+void RigidArm::minimumNormMotion(const Eigen::Ref<const Eigen::VectorXd>& theta,
                                            const Eigen::Vector2d& tip_velocity,
                                            const Eigen::Vector2d& tip_acceleration,
                                            Eigen::Ref<Eigen::VectorXd> theta_rate,
@@ -274,7 +274,7 @@ void RigidArmKinematics::minimumNormMotion(const Eigen::Ref<const Eigen::VectorX
   });
 }
 
-bool RigidArmKinematics::twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
+bool RigidArm::twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
                                         Eigen::Ref<Eigen::VectorXd> theta) const {
   TwoLinkPose pose;
   if (!twoLinkPose(tip, elbow, pose)) {
@@ -285,7 +285,7 @@ bool RigidArmKinematics::twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
   return true;
 }
 
-bool RigidArmKinematics::twoLinkPose(const Eigen::Vector2d& tip, Elbow elbow,
+bool RigidArm::twoLinkPose(const Eigen::Vector2d& tip, Elbow elbow,
                                      TwoLinkPose& pose) const {
   const double l1 = lengths_.at(0);
   const double l2 = lengths_.at(1);
@@ -298,7 +298,7 @@ bool RigidArmKinematics::twoLinkPose(const Eigen::Vector2d& tip, Elbow elbow,
   cosine = std::clamp(cosine, -1.0, 1.0);
   // (1 − c)(1 + c) keeps the digits of 1 − c² when c is near ±1.
   const double sine_magnitude = std::sqrt((1.0 - cosine) * (1.0 + cosine));
-  const double sine = elbow == Elbow::up ? -sine_magnitude : sine_magnitude;
+  const double sine = elbow == Elbow::kUp ? -sine_magnitude : sine_magnitude;
   // tip = K (cos θ1, sin θ1) with K = [[k, −m], [m, k]], k = L1 + L2 cos θ2, m = L2 sin θ2: a
   // rotation scaled by |tip|, so the first link's direction is Kᵀ tip / (k² + m²), and θ1 =
   // atan2(y, x) − atan2(m, k) is the angle of Kᵀ tip.
@@ -316,7 +316,7 @@ bool RigidArmKinematics::twoLinkPose(const Eigen::Vector2d& tip, Elbow elbow,
   return true;
 }
 
-void RigidArmKinematics::twoLinkMotion(const Eigen::Vector2d& first_link,
+void RigidArm::twoLinkMotion(const Eigen::Vector2d& first_link,
                                        const Eigen::Vector2d& second_link,
                                        const Eigen::Vector2d& tip_velocity,
                                        const Eigen::Vector2d& tip_acceleration,
@@ -336,7 +336,7 @@ void RigidArmKinematics::twoLinkMotion(const Eigen::Vector2d& first_link,
   inverseTimes(tip_acceleration + rate_1 * rate_1 * a + rate_12 * rate_12 * b, theta_acceleration);
 }
 
-DlsResult RigidArmKinematics::solveFromSeed(const Eigen::Vector2d& tip,
+DlsResult RigidArm::solveFromSeed(const Eigen::Vector2d& tip,
                                             Eigen::Ref<Eigen::VectorXd> theta,
                                             const DlsOptions& options) const {
   const double tolerance = options.tolerance * reach_;
@@ -382,7 +382,7 @@ DlsResult RigidArmKinematics::solveFromSeed(const Eigen::Vector2d& tip,
   }
 }
 
-bool RigidArmKinematics::initialConfiguration(const Eigen::Vector2d& tip, Elbow elbow,
+bool RigidArm::initialConfiguration(const Eigen::Vector2d& tip, Elbow elbow,
                                               Eigen::Ref<Eigen::VectorXd> theta) const {
   const std::size_t count = lengths_.size();
   const double distance = tip.norm();
@@ -428,7 +428,7 @@ bool RigidArmKinematics::initialConfiguration(const Eigen::Vector2d& tip, Elbow 
       previous = candidate;
     }
   }
-  const double signed_bend = elbow == Elbow::up ? -bend : bend;
+  const double signed_bend = elbow == Elbow::kUp ? -bend : bend;
   const Eigen::Vector2d bent = bentTip(signed_bend);
   theta(0) = std::atan2(tip.y(), tip.x()) - std::atan2(bent.y(), bent.x());
   for (std::size_t k = 1; k < count; ++k) {

@@ -39,11 +39,11 @@ struct DlsResult {
   double residual;  ///< |p(θ) − target|, m
 };
 
-class RigidArmKinematics {
+class RigidArm {
  public:
   /// `link_lengths`: base to tip, m, at least one, each positive and finite; otherwise throws
   /// std::invalid_argument.
-  explicit RigidArmKinematics(std::vector<double> link_lengths);
+  explicit RigidArm(std::vector<double> link_lengths);
 
   std::size_t linkCount() const { return lengths_.size(); }
   const std::vector<double>& linkLengths() const { return lengths_; }
@@ -103,7 +103,7 @@ class RigidArmKinematics {
                          Eigen::Ref<Eigen::VectorXd> theta_acceleration) const;
 
   /// Closed-form inverse kinematics of a two-link arm (precondition linkCount() == 2): θ2 =
-  /// atan2(∓√(1 − c²), c) with c = (|p|² − L1² − L2²) / (2 L1 L2), the minus sign for Elbow::up,
+  /// atan2(∓√(1 − c²), c) with c = (|p|² − L1² − L2²) / (2 L1 L2), the minus sign for Elbow::kUp,
   /// and θ1 = atan2(y, x) − atan2(L2 sin θ2, L1 + L2 cos θ2), evaluated as one atan2, in (−π, π].
   /// Returns false, leaving `theta` unchanged, if the point is out of reach (|c| > 1 beyond
   /// round-off); a point on the boundary gets the stretched or folded arm.
@@ -137,7 +137,7 @@ class RigidArmKinematics {
 
   /// A configuration with the tip at `tip` on the requested branch, for any number of links.
   /// One link: θ1 = atan2(y, x) (the tip must lie on the circle of radius L1). Two links:
-  /// twoLinkInverse. N > 2: the arm bent uniformly, θ2 = … = θN = ∓β (minus for Elbow::up,
+  /// twoLinkInverse. N > 2: the arm bent uniformly, θ2 = … = θN = ∓β (minus for Elbow::kUp,
   /// which puts the joints on the counter-clockwise side of the line from the base to the tip,
   /// as for two links), with the smallest β ∈ [0, π] that reaches |tip|, polished by
   /// solveFromSeed. Returns false if no configuration was found (out of reach).

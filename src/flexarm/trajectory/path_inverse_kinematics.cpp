@@ -40,7 +40,7 @@ std::vector<double> sampleTimesOf(const Trajectory& trajectory, double step) {
 
 }  // namespace
 
-PathInverseKinematics::PathInverseKinematics(Trajectory trajectory, RigidArmKinematics arm,
+PathInverseKinematics::PathInverseKinematics(Trajectory trajectory, RigidArm arm,
                                const ReachCheckOptions& options)
     : trajectory_(std::move(trajectory)), arm_(std::move(arm)) {
   if (!(options.sample_step > 0.0)) {
@@ -126,14 +126,14 @@ PathInverseKinematics::PathInverseKinematics(Trajectory trajectory, RigidArmKine
 
 bool PathInverseKinematics::configurationAt(const Eigen::Vector2d& tip, std::size_t sample_index,
                                      Eigen::Ref<Eigen::VectorXd> theta,
-                                     RigidArmKinematics::TwoLinkPose* pose) const {
+                                     RigidArm::TwoLinkPose* pose) const {
   const auto column = static_cast<Eigen::Index>(sample_index);
   switch (arm_.linkCount()) {
     case 1:
       theta(0) = unwrapNear(std::atan2(tip.y(), tip.x()), sample_configurations_(0, column));
       return false;
     case 2: {
-      RigidArmKinematics::TwoLinkPose closed_form;
+      RigidArm::TwoLinkPose closed_form;
       if (arm_.twoLinkPose(tip, trajectory_.elbow(), closed_form)) {
         theta(0) = unwrapNear(closed_form.theta1, sample_configurations_(0, column));
         theta(1) = closed_form.theta2;
@@ -162,11 +162,11 @@ void PathInverseKinematics::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta
   const std::size_t sample_index =
       after == sample_times_.begin() ? 0
                                      : static_cast<std::size_t>(after - sample_times_.begin()) - 1;
-  RigidArmKinematics::TwoLinkPose pose;
+  RigidArm::TwoLinkPose pose;
   if (configurationAt(tip.position, sample_index, theta, &pose)) {
     // The two-link closed form gave the link vectors with the angles: no trigonometry for the
     // rates.
-    RigidArmKinematics::twoLinkMotion(pose.first_link, pose.second_link, tip.velocity,
+    RigidArm::twoLinkMotion(pose.first_link, pose.second_link, tip.velocity,
                                       tip.acceleration, theta_rate, theta_acceleration);
     return;
   }
@@ -180,7 +180,7 @@ JointSample PathInverseKinematics::at(double t) const {
   return sample;
 }
 
-void checkReachable(const Trajectory& trajectory, const RigidArmKinematics& arm,
+void checkReachable(const Trajectory& trajectory, const RigidArm& arm,
                     const ReachCheckOptions& options) {
   const PathInverseKinematics reference(trajectory, arm, options);
 }

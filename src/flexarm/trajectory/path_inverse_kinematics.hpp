@@ -16,12 +16,12 @@ namespace flexarm::trajectory {
 struct ReachCheckOptions {
   /// The trajectory is sampled at most this far apart (s), and at every segment's start and end.
   double sample_step = 1e-3;
-  /// A sample whose RigidArmKinematics::singularityMeasure (|sin θ2| for two links) falls below
+  /// A sample whose RigidArm::singularityMeasure (|sin θ2| for two links) falls below
   /// this is reported as a singular configuration.
   double singularity_threshold = 1e-2;
   /// More than two links only: the configuration to start the continuous inverse kinematics from
   /// (it is polished onto the start point by damped least squares). Empty: the uniformly bent
-  /// arm on the trajectory's elbow branch (RigidArmKinematics::initialConfiguration).
+  /// arm on the trajectory's elbow branch (RigidArm::initialConfiguration).
   Eigen::VectorXd initial_seed;
 };
 
@@ -40,7 +40,7 @@ struct JointSample {
 /// from the previous sample's (starting from ReachCheckOptions::initial_seed or the uniformly
 /// bent arm), and θ_ref(t) between samples from the sample before t. The rates are θ̇ = J⁺ ṗ with
 /// J⁺ = J⁻¹ for two links and the minimum-norm pseudo-inverse Jᵀ (J Jᵀ)⁻¹ otherwise, and θ̈ is
-/// their time derivative (RigidArmKinematics::minimumNormMotion). For two links θ̇ and θ̈ are the
+/// their time derivative (RigidArm::minimumNormMotion). For two links θ̇ and θ̈ are the
 /// exact derivatives of θ_ref; for more links the followed configuration drifts from the
 /// minimum-norm flow within the nullspace by O(sample_step), and so do θ̇ and θ̈ from the
 /// derivatives of θ_ref.
@@ -50,7 +50,7 @@ class PathInverseKinematics {
   /// flexarm::InputError at the first sample that is out of reach, too close to a singular
   /// configuration or not reachable continuously, e.g. "FILE: trajectory.segments[1]: the tip at
   /// t = 1.234 s, (0.95, 0.1) m, is out of reach (the arm reaches 1 m)".
-  PathInverseKinematics(Trajectory trajectory, RigidArmKinematics arm,
+  PathInverseKinematics(Trajectory trajectory, RigidArm arm,
                  const ReachCheckOptions& options = {});
 
   /// θ_ref, θ̇_ref and θ̈_ref at time t (s) into vectors of jointCount() entries. Before 0 and
@@ -62,7 +62,7 @@ class PathInverseKinematics {
 
   std::size_t jointCount() const { return arm_.linkCount(); }
   const Trajectory& trajectory() const { return trajectory_; }
-  const RigidArmKinematics& arm() const { return arm_; }
+  const RigidArm& arm() const { return arm_; }
   /// θ_ref(0): the configuration the arm starts from, at rest.
   Eigen::VectorXd initialConfiguration() const { return sample_configurations_.col(0); }
   /// θ_ref at the end of the trajectory, held afterwards.
@@ -79,7 +79,7 @@ class PathInverseKinematics {
 
  private:
   Trajectory trajectory_;
-  RigidArmKinematics arm_;
+  RigidArm arm_;
   std::vector<double> sample_times_;
   Eigen::MatrixXd sample_configurations_;
   double smallest_measure_ = 1.0;
@@ -89,12 +89,12 @@ class PathInverseKinematics {
   // `pose`, when given, receives the two-link closed form's link vectors; returns whether it did.
   bool configurationAt(const Eigen::Vector2d& tip, std::size_t sample_index,
                        Eigen::Ref<Eigen::VectorXd> theta,
-                       RigidArmKinematics::TwoLinkPose* pose = nullptr) const;
+                       RigidArm::TwoLinkPose* pose = nullptr) const;
 };
 
 /// Throws flexarm::InputError if the arm cannot follow `trajectory` (see PathInverseKinematics); returns
 /// quietly otherwise.
-void checkReachable(const Trajectory& trajectory, const RigidArmKinematics& arm,
+void checkReachable(const Trajectory& trajectory, const RigidArm& arm,
                     const ReachCheckOptions& options = {});
 
 }  // namespace flexarm::trajectory

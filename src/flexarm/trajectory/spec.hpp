@@ -9,25 +9,36 @@
 
 #include <Eigen/Core>
 
+#include "flexarm/common/names.hpp"
+
 namespace flexarm::trajectory {
 
 /// The kind of one segment: a tip path (line, arc, bspline), or a joint-space move (joint: the hub
 /// angles to targets under a timing law; spin_up: the hub rates to targets, the rate rising as
 /// the spin-up manoeuvre of Kane, Ryan and Banerjee 1987). A trajectory is made of one family.
-enum class SegmentType { line, arc, bspline, joint, spin_up };
+enum class SegmentType { kLine, kArc, kBspline, kJoint, kSpinUp };
+inline constexpr NameTable<SegmentType, 5> kSegmentTypeNames{{{SegmentType::kLine, "line"},
+                                                              {SegmentType::kArc, "arc"},
+                                                              {SegmentType::kBspline, "bspline"},
+                                                              {SegmentType::kJoint, "joint"},
+                                                              {SegmentType::kSpinUp, "spin_up"}}};
 
 /// Whether a segment type moves the joints directly rather than the tip along a path.
 [[nodiscard]] constexpr bool isJointSegment(SegmentType type) {
-  return type == SegmentType::joint || type == SegmentType::spin_up;
+  return type == SegmentType::kJoint || type == SegmentType::kSpinUp;
 }
 
 /// How the arc length along a segment advances with time, rest to rest (docs/trajectory.md).
-enum class TimingLaw { bang_bang, trapezoidal, quintic };
+enum class TimingLaw { kBangBang, kTrapezoidal, kQuintic };
+inline constexpr NameTable<TimingLaw, 3> kTimingLawNames{{{TimingLaw::kBangBang, "bang_bang"},
+                                                          {TimingLaw::kTrapezoidal, "trapezoidal"},
+                                                          {TimingLaw::kQuintic, "quintic"}}};
 
 /// Which of the two mirror-image branches of the rigid inverse kinematics to follow. `up`: the
 /// elbow lies on the counter-clockwise side of the line from the base to the tip (θ2 < 0 for two
 /// links); `down`: the clockwise side (θ2 > 0).
-enum class Elbow { up, down };
+enum class Elbow { kUp, kDown };
+inline constexpr NameTable<Elbow, 2> kElbowNames{{{Elbow::kUp, "up"}, {Elbow::kDown, "down"}}};
 
 /// The default share of a trapezoidal segment's duration spent accelerating (and, equally,
 /// decelerating): 1/3 accelerate, 1/3 cruise, 1/3 decelerate.
@@ -36,7 +47,7 @@ inline constexpr double kDefaultTrapezoidalAccelerationFraction = 1.0 / 3.0;
 /// One segment; it starts where the previous one ends (or at TrajectorySpec::start). Only the
 /// fields of its `type` are read.
 struct SegmentSpec {
-  SegmentType type = SegmentType::line;
+  SegmentType type = SegmentType::kLine;
 
   /// line: the end point, m.
   Eigen::Vector2d to = Eigen::Vector2d::Zero();
@@ -58,7 +69,7 @@ struct SegmentSpec {
 
   /// Time to travel the segment, s, > 0.
   double duration = 0.0;
-  TimingLaw timing = TimingLaw::bang_bang;
+  TimingLaw timing = TimingLaw::kBangBang;
   /// trapezoidal only: the fraction of `duration` spent accelerating, in (0, 0.5]; the same
   /// fraction decelerates. 0.5 is bang-bang.
   double acceleration_fraction = kDefaultTrapezoidalAccelerationFraction;
@@ -67,7 +78,7 @@ struct SegmentSpec {
 /// The `trajectory:` block of a scenario.
 struct TrajectorySpec {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< m
-  Elbow elbow = Elbow::up;
+  Elbow elbow = Elbow::kUp;
   std::vector<SegmentSpec> segments;  ///< at least one
   /// The hub angles to start from, rad (empty: from `start` and `elbow`); for a tip path the
   /// configuration its inverse kinematics continues from (checked against `start`).
@@ -78,17 +89,5 @@ struct TrajectorySpec {
     return !segments.empty() && isJointSegment(segments.front().type);
   }
 };
-
-// Parsers for the loader: each returns the enumerator a scenario spells `text`, or throws
-// flexarm::InputError "KEY_PATH: expected one of ..., got 'text'".
-
-SegmentType parseSegmentType(std::string_view text, const std::string& key_path);
-TimingLaw parseTimingLaw(std::string_view text, const std::string& key_path);
-Elbow parseElbow(std::string_view text, const std::string& key_path);
-
-/// The scenario spelling of each enumerator ("line", "bang_bang", "up", ...).
-std::string_view toString(SegmentType type);
-std::string_view toString(TimingLaw law);
-std::string_view toString(Elbow elbow);
 
 }  // namespace flexarm::trajectory

@@ -52,17 +52,17 @@ SegmentTiming::SegmentTiming(TimingLaw law, double duration, double length,
     throw std::invalid_argument("the segment's length must be positive");
   }
   switch (law) {
-    case TimingLaw::bang_bang:
+    case TimingLaw::kBangBang:
       acceleration_fraction_ = 0.5;
       break;
-    case TimingLaw::trapezoidal:
+    case TimingLaw::kTrapezoidal:
       if (!(acceleration_fraction > 0.0 && acceleration_fraction <= 0.5)) {
         throw std::invalid_argument(
             "the trapezoidal acceleration fraction must be in (0, 0.5] of the duration");
       }
       acceleration_fraction_ = acceleration_fraction;
       break;
-    case TimingLaw::quintic:
+    case TimingLaw::kQuintic:
       acceleration_fraction_ = 0.0;
       break;
   }
@@ -77,7 +77,7 @@ ArcLengthSample SegmentTiming::at(double local_time) const {
   }
   const double tau = local_time / duration_;
   const NormalisedSample normalised =
-      law_ == TimingLaw::quintic ? quintic(tau) : trapezoid(tau, acceleration_fraction_);
+      law_ == TimingLaw::kQuintic ? quintic(tau) : trapezoid(tau, acceleration_fraction_);
   return {length_ * normalised.value, length_ * normalised.slope / duration_,
           length_ * normalised.curvature / (duration_ * duration_)};
 }
@@ -112,15 +112,15 @@ double SegmentTiming::timeAtDistance(double distance) const {
 
 std::vector<double> SegmentTiming::accelerationDiscontinuities() const {
   switch (law_) {
-    case TimingLaw::bang_bang:
+    case TimingLaw::kBangBang:
       return {0.0, 0.5 * duration_, duration_};
-    case TimingLaw::trapezoidal:
+    case TimingLaw::kTrapezoidal:
       if (acceleration_fraction_ == 0.5) {
         return {0.0, 0.5 * duration_, duration_};
       }
       return {0.0, acceleration_fraction_ * duration_, (1.0 - acceleration_fraction_) * duration_,
               duration_};
-    case TimingLaw::quintic:
+    case TimingLaw::kQuintic:
       break;
   }
   return {};
@@ -131,7 +131,7 @@ double SegmentTiming::peakSpeed() const {
 }
 
 double SegmentTiming::peakAcceleration() const {
-  if (law_ == TimingLaw::quintic) {
+  if (law_ == TimingLaw::kQuintic) {
     // σ'' = 60τ(1 − 3τ + 2τ²) peaks at τ = (3 − √3)/6 with the value 10/√3.
     return length_ * 10.0 / std::sqrt(3.0) / (duration_ * duration_);
   }

@@ -24,7 +24,7 @@ bool isFinite(const Eigen::Vector2d& point) {
 // under `key` (the segment's key path) that is at fault.
 Path buildPath(const SegmentSpec& spec, const Eigen::Vector2d& start, const std::string& key) {
   switch (spec.type) {
-    case SegmentType::line:
+    case SegmentType::kLine:
       if (!isFinite(spec.to)) {
         throw InputError(key + ".to: expected a finite point [x, y] in m");
       }
@@ -34,7 +34,7 @@ Path buildPath(const SegmentSpec& spec, const Eigen::Vector2d& start, const std:
         throw InputError(key + ".to: " + error.what() + " (the segment starts at " +
                          formatPoint(start) + " m)");
       }
-    case SegmentType::arc:
+    case SegmentType::kArc:
       if (!isFinite(spec.center)) {
         throw InputError(key + ".center: expected a finite point [x, y] in m");
       }
@@ -50,7 +50,7 @@ Path buildPath(const SegmentSpec& spec, const Eigen::Vector2d& start, const std:
         throw InputError(key + ".center: " + error.what() + " (the segment starts at " +
                          formatPoint(start) + " m)");
       }
-    case SegmentType::bspline: {
+    case SegmentType::kBspline: {
       if (spec.degree < 1 || spec.degree > kMaxBSplineDegree) {
         throw InputError(key + ".degree: expected an integer from 1 to " +
                          std::to_string(kMaxBSplineDegree) + ", got " +
@@ -83,8 +83,8 @@ Path buildPath(const SegmentSpec& spec, const Eigen::Vector2d& start, const std:
         throw InputError(key + ".control_points: " + error.what());
       }
     }
-    case SegmentType::joint:
-    case SegmentType::spin_up:
+    case SegmentType::kJoint:
+    case SegmentType::kSpinUp:
       break;
   }
   throw InputError(key +
@@ -97,7 +97,7 @@ SegmentTiming buildTiming(const SegmentSpec& spec, double length, const std::str
     throw InputError(key + ".duration: expected a positive duration in s, got " +
                      formatNumber(spec.duration));
   }
-  if (spec.timing == TimingLaw::trapezoidal &&
+  if (spec.timing == TimingLaw::kTrapezoidal &&
       !(spec.acceleration_fraction > 0.0 && spec.acceleration_fraction <= 0.5)) {
     throw InputError(key +
                      ".acceleration_fraction: expected a fraction of the duration in (0, "

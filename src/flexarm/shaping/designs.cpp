@@ -1,4 +1,4 @@
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 
 #include <Eigen/Dense>
 
@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "flexarm/common/error.hpp"
+#include "flexarm/common/format.hpp"
 #include "flexarm/shaping/matrix_game.hpp"
 #include "flexarm/shaping/residual_vibration.hpp"
 
@@ -22,32 +23,25 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
-
 void checkFrequency(double frequency_hz) {
   // The bounds keep 2 pi f and the times 1 / (2 pi f) finite normal numbers.
   if (!(frequency_hz >= kMinFrequencyHz && frequency_hz <= kMaxFrequencyHz)) {
     throw InputError("shaper frequency: expected a frequency > 0 Hz (from 1e-300 to 1e+300), got " +
-                     formatNumber(frequency_hz));
+                     formatSignificant(frequency_hz, 10));
   }
 }
 
 void checkDamping(double damping_ratio) {
   if (!(damping_ratio >= 0.0 && damping_ratio < 1.0)) {
     throw InputError("shaper damping: expected a damping ratio in [0, 1), got " +
-                     formatNumber(damping_ratio));
+                     formatSignificant(damping_ratio, 10));
   }
 }
 
 void checkTolerance(double tolerance) {
   if (!(tolerance > 0.0 && tolerance < 1.0)) {
     throw InputError("shaper tolerance: expected a vibration tolerance in (0, 1), got " +
-                     formatNumber(tolerance));
+                     formatSignificant(tolerance, 10));
   }
 }
 
@@ -57,7 +51,7 @@ double angularFrequency(double frequency_hz) {
 
 // ---- ZV-D^k and MZV: closed forms, normalised (w = 1 rad/s) ----------------------------------
 
-ImpulseSequence normalisedZvdk(unsigned derivative_order, double zeta) {
+Shaper normalisedZvdk(unsigned derivative_order, double zeta) {
   // Half a damped period apart; the damping factor M per half period makes every impulse's
   // vibration phasor the same length once decayed, so (1 + M e^{j pi s})^{k+1} has a (k+1)-fold
   // zero at the mode: V and its first k derivatives vanish (Singer & Seering 1990; eq. 15 k = 2).
@@ -65,7 +59,7 @@ ImpulseSequence normalisedZvdk(unsigned derivative_order, double zeta) {
   const double decay = std::exp(-zeta * kPi / root);
   const double half_period = kPi / root;
   const unsigned count = derivative_order + 2;
-  ImpulseSequence sequence;
+  Shaper sequence;
   double binomial = 1.0;
   double power = 1.0;
   for (unsigned i = 0; i < count; ++i) {
@@ -77,7 +71,7 @@ ImpulseSequence normalisedZvdk(unsigned derivative_order, double zeta) {
   return sequence.normalised();
 }
 
-ImpulseSequence normalisedMzv(double zeta) {
+Shaper normalisedMzv(double zeta) {
   // Vector diagram (Singhose, Seering & Singer 1994): phasors at 0, 135 and 270 degrees of the
   // damped period cancel with lengths (1/sqrt 2, 1, 1/sqrt 2) relative to the middle one.
   const double root = std::sqrt(1.0 - zeta * zeta);
@@ -85,7 +79,7 @@ ImpulseSequence normalisedMzv(double zeta) {
   const double decay = std::exp(-zeta * spacing);
   const double outer = 1.0 - 1.0 / std::numbers::sqrt2;
   const double middle = std::numbers::sqrt2 - 1.0;
-  ImpulseSequence sequence{{outer, middle * decay, outer * decay * decay},
+  Shaper sequence{{outer, middle * decay, outer * decay * decay},
                            {0.0, spacing, 2.0 * spacing}};
   return sequence.normalised();
 }
@@ -94,7 +88,7 @@ ImpulseSequence normalisedMzv(double zeta) {
 
 // Undamped closed forms (Singhose, Seering & Singer 1994 for EI; Singhose, Porter, Tuttle & Singer
 // 1997 for the two- and three-hump EI), impulses half a period (pi at w = 1) apart.
-ImpulseSequence undampedExtraInsensitive(unsigned humps, double tolerance) {
+Shaper undampedExtraInsensitive(unsigned humps, double tolerance) {
   const double v = tolerance;
   std::vector<double> amplitudes;
   if (humps == 1) {
@@ -108,7 +102,7 @@ ImpulseSequence undampedExtraInsensitive(unsigned humps, double tolerance) {
     const double second = (1.0 - v) / 4.0;
     amplitudes = {first, second, 1.0 - 2.0 * (first + second), second, first};
   }
-  ImpulseSequence sequence;
+  Shaper sequence;
   sequence.amplitudes = amplitudes;
   for (std::size_t i = 0; i < amplitudes.size(); ++i) {
     sequence.times.push_back(kPi * static_cast<double>(i));
@@ -127,8 +121,8 @@ class ExtraInsensitiveEquations {
 
   [[nodiscard]] Eigen::Index size() const { return 4 * humps_ + 4; }
 
-  [[nodiscard]] ImpulseSequence sequence(const Eigen::VectorXd& x) const {
-    ImpulseSequence result;
+  [[nodiscard]] Shaper sequence(const Eigen::VectorXd& x) const {
+    Shaper result;
     result.amplitudes.assign(x.data(), x.data() + impulses_);
     result.times.push_back(0.0);
     for (unsigned i = 1; i < impulses_; ++i) {
@@ -143,7 +137,7 @@ class ExtraInsensitiveEquations {
     return x(2 * impulses_ - 1 + humps_ + j);
   }
 
-  [[nodiscard]] Eigen::VectorXd pack(const ImpulseSequence& sequence,
+  [[nodiscard]] Eigen::VectorXd pack(const Shaper& sequence,
                                      const std::vector<double>& hump_frequencies,
                                      const std::vector<double>& zero_frequencies) const {
     Eigen::VectorXd x(size());
@@ -163,7 +157,7 @@ class ExtraInsensitiveEquations {
   }
 
   void residual(const Eigen::VectorXd& x, double zeta, Eigen::VectorXd& f) const {
-    const ImpulseSequence s = sequence(x);
+    const Shaper s = sequence(x);
     Eigen::Index row = 0;
     f(row++) = s.amplitudeSum() - 1.0;
     for (unsigned j = 0; j < humps_; ++j) {
@@ -235,7 +229,7 @@ class ExtraInsensitiveEquations {
   // A solution is a design only if it is ordered and positive: times ascending, features
   // interleaved z_1 < h_1 < z_2 < ... < z_{m+1}, amplitudes > 0.
   [[nodiscard]] bool admissible(const Eigen::VectorXd& x) const {
-    const ImpulseSequence s = sequence(x);
+    const Shaper s = sequence(x);
     if (!s.allPositive()) {
       return false;
     }
@@ -258,8 +252,8 @@ class ExtraInsensitiveEquations {
   double tolerance_;
 };
 
-ImpulseSequence normalisedExtraInsensitive(unsigned humps, double zeta, double tolerance) {
-  const ImpulseSequence undamped = undampedExtraInsensitive(humps, tolerance);
+Shaper normalisedExtraInsensitive(unsigned humps, double zeta, double tolerance) {
+  const Shaper undamped = undampedExtraInsensitive(humps, tolerance);
   // The features of the undamped design, located on its sensitivity curve (period 2 in w).
   std::vector<double> zeros;
   std::vector<double> maxima;
@@ -284,7 +278,7 @@ ImpulseSequence normalisedExtraInsensitive(unsigned humps, double zeta, double t
   }
   if (zeros.size() != humps + 1 || hump_frequencies.size() != humps) {
     throw InputError("shaper tolerance: no " + std::to_string(humps) +
-                     "-hump EI design exists for tolerance " + formatNumber(tolerance));
+                     "-hump EI design exists for tolerance " + formatSignificant(tolerance, 10));
   }
   const ExtraInsensitiveEquations equations(humps, tolerance);
   Eigen::VectorXd x = equations.pack(undamped, hump_frequencies, zeros);
@@ -308,7 +302,7 @@ ImpulseSequence normalisedExtraInsensitive(unsigned humps, double zeta, double t
   if (!ok || !equations.admissible(x)) {
     const std::string name = humps == 1 ? "ei" : "ei" + std::to_string(humps);
     throw InputError("shaper damping: no " + name + " design found for damping ratio " +
-                     formatNumber(zeta) + " at tolerance " + formatNumber(tolerance) +
+                     formatSignificant(zeta, 10) + " at tolerance " + formatSignificant(tolerance, 10) +
                      " (the EI family stops existing at heavy damping)");
   }
   return equations.sequence(x);
@@ -334,7 +328,7 @@ class SpecifiedInsensitivityDesign {
     }
   }
 
-  bool feasible(double length, ImpulseSequence& result) const {
+  bool feasible(double length, Shaper& result) const {
     constexpr int kGridSteps = 120;
     constexpr int kCheckPoints = 1201;
     constexpr int kCutRounds = 40;
@@ -362,7 +356,7 @@ class SpecifiedInsensitivityDesign {
       if (game.value > design_tolerance) {
         return false;  // even the relaxed programme cannot meet the band at this length
       }
-      ImpulseSequence candidate;
+      Shaper candidate;
       const double largest = *std::max_element(game.weights.begin(), game.weights.end());
       for (int k = 0; k <= kGridSteps; ++k) {
         const double a = game.weights[static_cast<std::size_t>(k)];
@@ -424,10 +418,10 @@ class SpecifiedInsensitivityDesign {
   std::vector<Row> base_rows_;
 };
 
-ImpulseSequence normalisedSpecifiedInsensitivity(double zeta, double band_low, double band_high,
+Shaper normalisedSpecifiedInsensitivity(double zeta, double band_low, double band_high,
                                                  double tolerance) {
   const SpecifiedInsensitivityDesign design(zeta, band_low, band_high, tolerance);
-  ImpulseSequence best;
+  Shaper best;
   double infeasible = 0.0;  // a single impulse (length 0) leaves V = 1 > tolerance
   const double longest = 64.0 * kPi;
   // From pi / band_high, but not from below 2^-16 of the longest: a band up to a ratio of 1e300
@@ -438,12 +432,12 @@ ImpulseSequence normalisedSpecifiedInsensitivity(double zeta, double band_low, d
     feasible *= 2.0;
     if (feasible > longest) {
       throw InputError("shaper band: no positive sequence up to 32 periods keeps V <= " +
-                       formatNumber(tolerance) + " over the frequency ratios " +
-                       formatNumber(band_low) + " .. " + formatNumber(band_high));
+                       formatSignificant(tolerance, 10) + " over the frequency ratios " +
+                       formatSignificant(band_low, 10) + " .. " + formatSignificant(band_high, 10));
     }
   }
   // Bisection on the length: feasibility is monotone in it up to the time grid's resolution.
-  ImpulseSequence candidate;
+  Shaper candidate;
   while (feasible - infeasible > 2e-4 * feasible) {
     const double middle = 0.5 * (feasible + infeasible);
     if (design.feasible(middle, candidate)) {
@@ -491,20 +485,20 @@ std::string knownTypesText() {
 
 }  // namespace
 
-ImpulseSequence designZvdk(unsigned derivative_order, double frequency_hz, double damping_ratio) {
+Shaper designZvdk(unsigned derivative_order, double frequency_hz, double damping_ratio) {
   checkFrequency(frequency_hz);
   checkDamping(damping_ratio);
   return normalisedZvdk(derivative_order, damping_ratio)
       .timeScaled(1.0 / angularFrequency(frequency_hz));
 }
 
-ImpulseSequence designMzv(double frequency_hz, double damping_ratio) {
+Shaper designMzv(double frequency_hz, double damping_ratio) {
   checkFrequency(frequency_hz);
   checkDamping(damping_ratio);
   return normalisedMzv(damping_ratio).timeScaled(1.0 / angularFrequency(frequency_hz));
 }
 
-ImpulseSequence designExtraInsensitive(unsigned humps, double frequency_hz, double damping_ratio,
+Shaper designExtraInsensitive(unsigned humps, double frequency_hz, double damping_ratio,
                                        double tolerance) {
   ShaperSpec spec;
   spec.type = humps == 1 ? "ei" : "ei" + std::to_string(humps);
@@ -514,7 +508,7 @@ ImpulseSequence designExtraInsensitive(unsigned humps, double frequency_hz, doub
   return designShaper(spec);
 }
 
-ImpulseSequence designSpecifiedInsensitivity(double frequency_hz, double damping_ratio,
+Shaper designSpecifiedInsensitivity(double frequency_hz, double damping_ratio,
                                              double band_low, double band_high, double tolerance) {
   ShaperSpec spec;
   spec.type = "si";
@@ -526,7 +520,7 @@ ImpulseSequence designSpecifiedInsensitivity(double frequency_hz, double damping
   return designShaper(spec);
 }
 
-ImpulseSequence normalisedDesign(const ShaperSpec& spec) {
+Shaper normalisedDesign(const ShaperSpec& spec) {
   checkDamping(spec.damping_ratio);
   const std::string_view type = spec.type;
   if (const int order = zvdkOrder(type); order >= 0) {
@@ -544,18 +538,18 @@ ImpulseSequence normalisedDesign(const ShaperSpec& spec) {
   if (type == "si" &&
       !(spec.band_low > 0.0 && spec.band_high > spec.band_low && std::isfinite(spec.band_high))) {
     throw InputError("shaper band: expected frequency ratios 0 < low < high, got " +
-                     formatNumber(spec.band_low) + " .. " + formatNumber(spec.band_high));
+                     formatSignificant(spec.band_low, 10) + " .. " + formatSignificant(spec.band_high, 10));
   }
   // The numerical designs are memoised: a time-varying shaper redesigns at every instant, mostly
   // for a damping ratio it has seen already. One cache per thread keeps this free of locks.
   using Key = std::tuple<std::string, double, double, double, double>;
-  thread_local std::map<Key, ImpulseSequence> cache;
+  thread_local std::map<Key, Shaper> cache;
   const Key key{spec.type, spec.damping_ratio, spec.tolerance, type == "si" ? spec.band_low : 0.0,
                 type == "si" ? spec.band_high : 0.0};
   if (const auto found = cache.find(key); found != cache.end()) {
     return found->second;
   }
-  ImpulseSequence design =
+  Shaper design =
       extra_insensitive
           ? normalisedExtraInsensitive(type == "ei" ? 1 : static_cast<unsigned>(type[2] - '0'),
                                        spec.damping_ratio, spec.tolerance)
@@ -568,12 +562,12 @@ ImpulseSequence normalisedDesign(const ShaperSpec& spec) {
   return design;
 }
 
-ImpulseSequence designShaper(const ShaperSpec& spec) {
+Shaper designShaper(const ShaperSpec& spec) {
   checkFrequency(spec.frequency_hz);
   return normalisedDesign(spec).timeScaled(1.0 / angularFrequency(spec.frequency_hz));
 }
 
-ImpulseSequence designShaper(std::string_view type, double frequency_hz, double damping_ratio,
+Shaper designShaper(std::string_view type, double frequency_hz, double damping_ratio,
                              double tolerance) {
   ShaperSpec spec;
   spec.type = std::string(type);
@@ -600,12 +594,12 @@ bool isKnownShaperType(std::string_view type) {
          type == "si";
 }
 
-ImpulseSequence designMultiMode(std::string_view type, std::span<const double> frequencies_hz,
+Shaper designMultiMode(std::string_view type, std::span<const double> frequencies_hz,
                                 std::span<const double> damping_ratios, double tolerance) {
   if (frequencies_hz.empty() || frequencies_hz.size() != damping_ratios.size()) {
     throw InputError("shaper modes: expected one damping ratio per frequency, at least one mode");
   }
-  ImpulseSequence result = designShaper(type, frequencies_hz[0], damping_ratios[0], tolerance);
+  Shaper result = designShaper(type, frequencies_hz[0], damping_ratios[0], tolerance);
   for (std::size_t i = 1; i < frequencies_hz.size(); ++i) {
     result = convolve(result, designShaper(type, frequencies_hz[i], damping_ratios[i], tolerance));
   }

@@ -1,4 +1,4 @@
-#include "flexarm/shaping/shapers.hpp"
+#include "flexarm/shaping/designs.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ TEST(Shapers, AmplitudesSumToOneAndArePositiveForEveryPositiveType) {
   for (const std::string type : {"zv", "zvd", "zvdd", "zvddd", "zvd4", "mzv", "ei", "ei2", "ei3"}) {
     for (const double zeta : {0.0, 0.025, 0.1}) {
       SCOPED_TRACE(type + " zeta " + std::to_string(zeta));
-      const ImpulseSequence sequence = designShaper(type, 2.5, zeta);
+      const Shaper sequence = designShaper(type, 2.5, zeta);
       EXPECT_NEAR(sequence.amplitudeSum(), 1.0, 1e-12);
       EXPECT_TRUE(sequence.allPositive());
       EXPECT_EQ(sequence.times.front(), 0.0);
@@ -35,7 +35,7 @@ TEST(Shapers, AmplitudesSumToOneAndArePositiveForEveryPositiveType) {
 TEST(Shapers, ZvdkFamilyLeavesNoVibrationAtTheDesignPoint) {
   for (unsigned order = 0; order <= 5; ++order) {
     for (const double zeta : {0.0, 0.025, 0.2, 0.7}) {
-      const ImpulseSequence sequence = designZvdk(order, 3.6139, zeta);
+      const Shaper sequence = designZvdk(order, 3.6139, zeta);
       EXPECT_EQ(sequence.size(), order + 2);
       EXPECT_LT(residualVibration(sequence, omegaOf(3.6139), zeta), 1e-12)
           << "order " << order << " zeta " << zeta;
@@ -50,7 +50,7 @@ struct OneSidedDifferences {
   double first;   // (V(w + h) - V(w)) / h, scaled by w
   double second;  // (V(w + 2h) - 2 V(w + h) + V(w)) / h^2, scaled by w^2
 };
-OneSidedDifferences differencesAtDesign(const ImpulseSequence& sequence, double omega, double zeta,
+OneSidedDifferences differencesAtDesign(const Shaper& sequence, double omega, double zeta,
                                         double relative_step) {
   const double h = relative_step * omega;
   const double v0 = residualVibration(sequence, omega, zeta);
@@ -89,7 +89,7 @@ TEST(Shapers, ZvdHasZeroSlopeAndZvddZeroCurvatureAtTheMode) {
 TEST(Shapers, ZvddEqualsTheClosedFormOfPaperEquation15) {
   const double frequency_hz = 3.6139;
   const double zeta = 0.025;
-  const ImpulseSequence sequence = designShaper("zvdd", frequency_hz, zeta);
+  const Shaper sequence = designShaper("zvdd", frequency_hz, zeta);
   const double damped = omegaOf(frequency_hz) * std::sqrt(1.0 - zeta * zeta);
   const double m = std::exp(-zeta * kPi / std::sqrt(1.0 - zeta * zeta));
   const double denominator = 1.0 + 3.0 * m + 3.0 * m * m + m * m * m;
@@ -116,7 +116,7 @@ TEST(Shapers, FivePercentInsensitivityWidthsOfTheUndampedDesigns) {
                    {"ei", 0.399},  {"ei2", 0.726}, {"ei3", 0.965}};
   const double frequency_hz = 1.7;
   for (const auto& [type, width] : published) {
-    const ImpulseSequence sequence = designShaper(type, frequency_hz, 0.0);
+    const Shaper sequence = designShaper(type, frequency_hz, 0.0);
     const InsensitivityBand band = insensitivityBand(sequence, omegaOf(frequency_hz), 0.0, 0.05);
     EXPECT_NEAR(band.width(), width, 0.01 * width) << type;
     // Undamped designs are symmetric about the mode.
@@ -136,7 +136,7 @@ TEST(Shapers, ZvdkWidthsMatchTheirClosedForm) {
 }
 
 TEST(Shapers, UndampedEiHasItsPublishedClosedForm) {
-  const ImpulseSequence ei = designShaper("ei", 1.0, 0.0, 0.05);
+  const Shaper ei = designShaper("ei", 1.0, 0.0, 0.05);
   ASSERT_EQ(ei.size(), 3U);
   EXPECT_NEAR(ei.amplitudes[0], 1.05 / 4.0, 1e-12);
   EXPECT_NEAR(ei.amplitudes[1], 0.95 / 2.0, 1e-12);
@@ -151,15 +151,15 @@ TEST(Shapers, DampedExtraInsensitiveDesignsMeetTheirConditions) {
   const double omega = omegaOf(frequency_hz);
   for (const double zeta : {0.025, 0.1}) {
     for (const double tolerance : {0.05, 0.02}) {
-      const ImpulseSequence ei = designShaper("ei", frequency_hz, zeta, tolerance);
+      const Shaper ei = designShaper("ei", frequency_hz, zeta, tolerance);
       EXPECT_NEAR(residualVibration(ei, omega, zeta), tolerance, 1e-12);
       EXPECT_NEAR(residualVibrationSquaredSlope(ei, omega, zeta) * omega, 0.0, 1e-10);
-      const ImpulseSequence ei3 = designShaper("ei3", frequency_hz, zeta, tolerance);
+      const Shaper ei3 = designShaper("ei3", frequency_hz, zeta, tolerance);
       EXPECT_NEAR(residualVibration(ei3, omega, zeta), tolerance, 1e-12);
-      const ImpulseSequence ei2 = designShaper("ei2", frequency_hz, zeta, tolerance);
+      const Shaper ei2 = designShaper("ei2", frequency_hz, zeta, tolerance);
       EXPECT_LT(residualVibration(ei2, omega, zeta), 1e-12);
       // Nowhere in the insensitive band does V exceed the tolerance.
-      for (const ImpulseSequence* sequence : {&ei, &ei2, &ei3}) {
+      for (const Shaper* sequence : {&ei, &ei2, &ei3}) {
         const InsensitivityBand band = insensitivityBand(*sequence, omega, zeta, tolerance);
         EXPECT_GT(band.width(), 0.1);
         for (const SensitivityPoint& point :

@@ -12,20 +12,20 @@
 #include <utility>
 #include <vector>
 
-#include "flexarm/shaping/impulse_sequence.hpp"
+#include "flexarm/shaping/shaper.hpp"
 
 namespace flexarm::shaping {
 
 /// ZV-D^k (Singer & Seering 1990): k = 0 is ZV, 1 ZVD, 2 ZVDD (paper eq. 15), 3 ZVDDD. k + 2
 /// impulses half a damped period apart with binomial amplitudes C(k+1, i) M^i, M =
 /// exp(-zeta pi / sqrt(1 - zeta^2)): V and its first k derivatives in w vanish at the mode.
-[[nodiscard]] ImpulseSequence designZvdk(unsigned derivative_order, double frequency_hz,
+[[nodiscard]] Shaper designZvdk(unsigned derivative_order, double frequency_hz,
                                          double damping_ratio);
 
 /// MZV (Singhose, Seering & Singer 1994, vector diagrams): three impulses 3/8 of a damped period
 /// apart, amplitudes (1 - 1/sqrt 2, sqrt 2 - 1, 1 - 1/sqrt 2) weighted by exp(-zeta w t_i):
 /// zero vibration at the mode, shorter than ZVD and more robust than ZV.
-[[nodiscard]] ImpulseSequence designMzv(double frequency_hz, double damping_ratio);
+[[nodiscard]] Shaper designMzv(double frequency_hz, double damping_ratio);
 
 /// m-hump extra-insensitive shaper (EI for m = 1, Singhose, Seering & Singer 1994 / Singhose,
 /// Porter, Tuttle & Singer 1997 for m = 2, 3): m + 2 impulses whose residual vibration has m
@@ -35,7 +35,7 @@ namespace flexarm::shaping {
 /// InputError if the design does not exist or is not found (the EI family stops existing at
 /// heavy damping: at a 5 % tolerance beyond zeta ~ 0.69 for EI,
 /// 0.44 for two-hump and 0.27 for three-hump EI).
-[[nodiscard]] ImpulseSequence designExtraInsensitive(unsigned humps, double frequency_hz,
+[[nodiscard]] Shaper designExtraInsensitive(unsigned humps, double frequency_hz,
                                                      double damping_ratio, double tolerance);
 
 /// Specified insensitivity (after Singhose, Derezinski & Singer 1996): the shortest sequence of
@@ -43,7 +43,7 @@ namespace flexarm::shaping {
 /// ratio w / w_m in [band_low, band_high], the damping held at `damping_ratio`. Found by
 /// bisection on the length; each length is a linear programme on a uniform grid of candidate
 /// impulse times, so the length is optimal to a grid step (1/120 of the length).
-[[nodiscard]] ImpulseSequence designSpecifiedInsensitivity(double frequency_hz,
+[[nodiscard]] Shaper designSpecifiedInsensitivity(double frequency_hz,
                                                            double damping_ratio, double band_low,
                                                            double band_high, double tolerance);
 
@@ -64,8 +64,8 @@ struct ShaperSpec {
 /// Designs a shaper by name: zv, zvd, zvdd, zvddd, zvd<k> (k >= 1 derivative orders: zvd2 is
 /// zvdd), mzv, ei, ei2, ei3, si. Throws flexarm::InputError with a one-line message on an unknown
 /// type or a value out of range.
-[[nodiscard]] ImpulseSequence designShaper(const ShaperSpec& spec);
-[[nodiscard]] ImpulseSequence designShaper(std::string_view type, double frequency_hz,
+[[nodiscard]] Shaper designShaper(const ShaperSpec& spec);
+[[nodiscard]] Shaper designShaper(std::string_view type, double frequency_hz,
                                            double damping_ratio, double tolerance = 0.05);
 
 /// The type names designShaper accepts ("zvd<k>" stands for zvd1, zvd2, ...).
@@ -77,7 +77,7 @@ struct ShaperSpec {
 [[nodiscard]] std::string canonicalShaperType(std::string_view type);
 
 /// A shaper for several modes: the convolution of one design of `type` per (frequency, damping).
-[[nodiscard]] ImpulseSequence designMultiMode(std::string_view type,
+[[nodiscard]] Shaper designMultiMode(std::string_view type,
                                               std::span<const double> frequencies_hz,
                                               std::span<const double> damping_ratios,
                                               double tolerance = 0.05);
@@ -85,6 +85,6 @@ struct ShaperSpec {
 /// The design in normalised units (w = 1 rad/s) for a damping ratio: designShaper(spec) equals
 /// normalisedDesign(spec).timeScaled(1 / (2 pi f)). Used by the time-varying shaper, which
 /// redesigns for every frequency and so caches this.
-[[nodiscard]] ImpulseSequence normalisedDesign(const ShaperSpec& spec);
+[[nodiscard]] Shaper normalisedDesign(const ShaperSpec& spec);
 
 }  // namespace flexarm::shaping

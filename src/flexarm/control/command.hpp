@@ -12,9 +12,9 @@ namespace trajectory {
 class Trajectory;
 }
 
-class JointCommand {
+class Command {
  public:
-  virtual ~JointCommand() = default;
+  virtual ~Command() = default;
   /// N: the number of hub angles it commands.
   [[nodiscard]] virtual int jointCount() const = 0;
   /// Commanded hub angles, rates and accelerations (each of size N) at time t. Does not allocate;
@@ -35,7 +35,7 @@ class JointCommand {
 };
 
 /// Holds fixed angles (rates and accelerations zero).
-class HoldCommand final : public JointCommand {
+class HoldCommand final : public Command {
  public:
   explicit HoldCommand(Eigen::VectorXd angles) : angles_(std::move(angles)) {}
   [[nodiscard]] int jointCount() const override { return static_cast<int>(angles_.size()); }
@@ -55,7 +55,7 @@ class HoldCommand final : public JointCommand {
 /// time the controller has just used. Owned by whoever samples (a controller), not shared.
 class CommandSampler {
  public:
-  CommandSampler(const JointCommand& command, int joints)
+  CommandSampler(const Command& command, int joints)
       : command_(command),
         angles_(Eigen::VectorXd::Zero(joints)),
         rates_(Eigen::VectorXd::Zero(joints)),
@@ -68,13 +68,13 @@ class CommandSampler {
       valid_ = true;
     }
   }
-  [[nodiscard]] const JointCommand& command() const { return command_; }
+  [[nodiscard]] const Command& command() const { return command_; }
   [[nodiscard]] const Eigen::VectorXd& angles() const { return angles_; }
   [[nodiscard]] const Eigen::VectorXd& rates() const { return rates_; }
   [[nodiscard]] const Eigen::VectorXd& accelerations() const { return accelerations_; }
 
  private:
-  const JointCommand& command_;
+  const Command& command_;
   Eigen::VectorXd angles_, rates_, accelerations_;
   double time_ = 0.0;
   bool valid_ = false;

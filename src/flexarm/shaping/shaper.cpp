@@ -1,4 +1,4 @@
-#include "flexarm/shaping/impulse_sequence.hpp"
+#include "flexarm/shaping/shaper.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,15 +8,15 @@
 
 namespace flexarm::shaping {
 
-double ImpulseSequence::length() const {
+double Shaper::length() const {
   return times.empty() ? 0.0 : times.back();
 }
 
-double ImpulseSequence::amplitudeSum() const {
+double Shaper::amplitudeSum() const {
   return std::accumulate(amplitudes.begin(), amplitudes.end(), 0.0);
 }
 
-double ImpulseSequence::centroid() const {
+double Shaper::centroid() const {
   const double sum = amplitudeSum();
   if (sum == 0.0) {
     return 0.0;
@@ -28,31 +28,31 @@ double ImpulseSequence::centroid() const {
   return weighted / sum;
 }
 
-bool ImpulseSequence::allPositive() const {
+bool Shaper::allPositive() const {
   return std::all_of(amplitudes.begin(), amplitudes.end(), [](double a) { return a > 0.0; });
 }
 
-ImpulseSequence ImpulseSequence::normalised() const {
+Shaper Shaper::normalised() const {
   const double sum = amplitudeSum();
   if (sum == 0.0 || !std::isfinite(sum)) {
     throw std::invalid_argument("impulse sequence: amplitudes sum to zero, cannot normalise");
   }
-  ImpulseSequence result = *this;
+  Shaper result = *this;
   for (double& amplitude : result.amplitudes) {
     amplitude /= sum;
   }
   return result;
 }
 
-ImpulseSequence ImpulseSequence::timeScaled(double factor) const {
-  ImpulseSequence result = *this;
+Shaper Shaper::timeScaled(double factor) const {
+  Shaper result = *this;
   for (double& time : result.times) {
     time *= factor;
   }
   return result;
 }
 
-void validate(const ImpulseSequence& sequence) {
+void validate(const Shaper& sequence) {
   if (sequence.amplitudes.empty() || sequence.amplitudes.size() != sequence.times.size()) {
     throw std::invalid_argument(
         "impulse sequence: expected as many times as amplitudes, at least one");
@@ -70,7 +70,7 @@ void validate(const ImpulseSequence& sequence) {
   }
 }
 
-ImpulseSequence convolve(const ImpulseSequence& first, const ImpulseSequence& second) {
+Shaper convolve(const Shaper& first, const Shaper& second) {
   std::vector<std::pair<double, double>> impulses;  // (time, amplitude)
   impulses.reserve(first.size() * second.size());
   for (std::size_t i = 0; i < first.size(); ++i) {
@@ -82,7 +82,7 @@ ImpulseSequence convolve(const ImpulseSequence& first, const ImpulseSequence& se
   std::sort(impulses.begin(), impulses.end());
   // Times that agree to rounding (e.g. two shapers for the same mode) are one impulse.
   const double merge_gap = 1e-12 * std::max(1e-300, first.length() + second.length());
-  ImpulseSequence result;
+  Shaper result;
   for (const auto& [time, amplitude] : impulses) {
     if (!result.times.empty() && time - result.times.back() <= merge_gap) {
       result.amplitudes.back() += amplitude;

@@ -59,7 +59,7 @@ function(flexarm_add_concern name)
 endfunction()
 
 # Concerns in dependency order; each folder must exist.
-set(FLEXARM_CONCERNS common model dynamics modal shaping trajectory control command simulate io
+set(FLEXARM_CONCERNS common model dynamics outputs modal shaping trajectory control command simulate io
                      pipeline studies sweep)
 foreach(concern ${FLEXARM_CONCERNS})
   add_subdirectory(src/flexarm/${concern})

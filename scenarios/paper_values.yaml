@@ -3,8 +3,9 @@
 # `flexarm reproduce`. They are evidence to compare with and explain, never targets: nothing in a
 # model, a scenario or a default reads this file.
 #
-# runs: "study/run" -> {the column of that study's table: the paper's value, in the column's
-# units}; a text value is a figure the paper gives only in words.
+# runs: "study/run" -> {a figure of that study's table, by its results.csv name: the paper's value as
+# printed, in the report's display units (mm for lengths, s for times)}; a text value is a figure
+# the paper gives only in words.
 # frequencies: Table 1, the first natural frequency at the frequency study's points, per payload.
 
 frequencies:
@@ -22,28 +23,28 @@ runs:
   # Semicircle and line under PD Kp = 200, Kd = 10: peak tip deflections [mm] and the maximum
   # tracking error "between desired and obtained trajectory" [mm], curved / linear part.
   semicircle/flexible:
-    {deflection_1: 6.334, deflection_2: 1.135, error_path_1: 6.887, error_path_2: 8.242}
+    {max_abs_tip_deflection_1: 6.334, max_abs_tip_deflection_2: 1.135, max_error_to_path_1: 6.887, max_error_to_path_2: 8.242}
   semicircle/flexible_zvdd:
-    {deflection_1: 4.468, deflection_2: 0.8729, error_path_1: 5.214, error_path_2: 3.041,
+    {max_abs_tip_deflection_1: 4.468, max_abs_tip_deflection_2: 0.8729, max_error_to_path_1: 5.214, max_error_to_path_2: 3.041,
      added_motion_time: 0.6966}
   payloads/flexible_0g:
-    {deflection_1: 6.334, deflection_2: 1.135, error_path_1: 6.887, error_path_2: 8.242}
+    {max_abs_tip_deflection_1: 6.334, max_abs_tip_deflection_2: 1.135, max_error_to_path_1: 6.887, max_error_to_path_2: 8.242}
   payloads/flexible_zvdd_0g:
-    {deflection_1: 4.468, deflection_2: 0.8729, error_path_1: 5.214, error_path_2: 3.041,
+    {max_abs_tip_deflection_1: 4.468, max_abs_tip_deflection_2: 0.8729, max_error_to_path_1: 5.214, max_error_to_path_2: 3.041,
      added_motion_time: 0.6966}
-  payloads/flexible_25g: {deflection_1: 6.443, deflection_2: 2.193}
-  payloads/flexible_zvdd_25g: {deflection_1: 5.011, deflection_2: 0.8729}
+  payloads/flexible_25g: {max_abs_tip_deflection_1: 6.443, max_abs_tip_deflection_2: 2.193}
+  payloads/flexible_zvdd_25g: {max_abs_tip_deflection_1: 5.011, max_abs_tip_deflection_2: 0.8729}
   payloads/flexible_100g:
-    {deflection_1: 9.849, deflection_2: 5.51, error_path_1: 12, error_path_2: 7.099}
+    {max_abs_tip_deflection_1: 9.849, max_abs_tip_deflection_2: 5.51, max_error_to_path_1: 12, max_error_to_path_2: 7.099}
   payloads/flexible_zvdd_100g:
-    {deflection_1: 7.37, deflection_2: 2.802, error_path_1: 7.41, error_path_2: 3.188}
+    {max_abs_tip_deflection_1: 7.37, max_abs_tip_deflection_2: 2.802, max_error_to_path_1: 7.41, max_error_to_path_2: 3.188}
   paper_shaper/unshaped:
-    {deflection_1: 6.334, deflection_2: 1.135, error_path_1: 6.887, error_path_2: 8.242}
+    {max_abs_tip_deflection_1: 6.334, max_abs_tip_deflection_2: 1.135, max_error_to_path_1: 6.887, max_error_to_path_2: 8.242}
   paper_shaper/papers_zvdd:
-    {deflection_1: 4.468, deflection_2: 0.8729, error_path_1: 5.214, error_path_2: 3.041,
+    {max_abs_tip_deflection_1: 4.468, max_abs_tip_deflection_2: 0.8729, max_error_to_path_1: 5.214, max_error_to_path_2: 3.041,
      added_motion_time: 0.6966}
   # B-splines under Kp = 5000, Kd = 100: the tracking error, in words.
-  bsplines/bs1_flexible: {error_path_1: "70–80, more than 100 at places"}
-  bsplines/bs1_flexible_shaped_ff: {error_path_1: "at most 16, a few mm over most of the path"}
-  bsplines/bs2_flexible: {error_path_1: "50–70"}
-  bsplines/bs2_flexible_shaped_ff: {error_path_1: "at most about 20"}
+  bsplines/bs1_flexible: {max_error_to_path_1: "70–80, more than 100 at places"}
+  bsplines/bs1_flexible_shaped_ff: {max_error_to_path_1: "at most 16, a few mm over most of the path"}
+  bsplines/bs2_flexible: {max_error_to_path_1: "50–70"}
+  bsplines/bs2_flexible_shaped_ff: {max_error_to_path_1: "at most about 20"}

@@ -17,7 +17,7 @@ endfunction()
 add_library(flexarm_literal_denoc STATIC support/literal_denoc.cpp)
 target_link_libraries(flexarm_literal_denoc PUBLIC flexarm_model PRIVATE flexarm_warnings)
 
-foreach(concern common model dynamics modal shaping trajectory control command simulate io pipeline
+foreach(concern common model dynamics outputs modal shaping trajectory control command simulate io pipeline
                 sweep studies cli)
   add_subdirectory(${concern})
 endforeach()

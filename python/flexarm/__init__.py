@@ -50,6 +50,7 @@ from ._flexarm import (  # noqa: F401  (re-exported)
     convolve,
     design_multi_mode,
     design_shaper,
+    outputs,
     elastic_forces,
     energies,
     forward_dynamics,
@@ -74,6 +75,7 @@ from ._sweep import sweep  # noqa: F401  (python3 -m flexarm.sweep is its comman
 from ._flexarm import (  # noqa: F401  (controllers and commands)
     PD,
     Command,
+    DigitalController,
     HoldCommand,
     JointCommand,
     JointMoves,
@@ -105,7 +107,7 @@ from .metrics import (  # noqa: F401  (figures of merit of any Result)
 )
 
 __all__ = [
-    "PD", "PDDeflection", "StateFeedback", "Command", "HoldCommand", "JointCommand", "JointMoves",
+    "PD", "PDDeflection", "StateFeedback", "DigitalController", "Command", "HoldCommand", "JointCommand", "JointMoves",
     "PathCommand", "ShapedCommand", "linearize", "lqr", "lqr_weights", "shape",
     "error_to_path", "peak_tip_deflection", "peak_torque", "residual_motion", "settling_time",
     "tracking_error",
@@ -113,7 +115,8 @@ __all__ = [
     "RigidArm", "Scenario", "Shaper", "Trajectory", "clamped_frequencies", "closed_loop_modes",
     "convolve", "coordinates_from_timeseries", "data_dir", "design_multi_mode", "design_shaper",
     "elastic_forces", "energies", "energy_history", "forward_dynamics", "gravity_forces",
-    "insensitivity_band", "inverse_dynamics", "load_scenario", "mass_matrix", "parse_scenario",
+    "insensitivity_band", "inverse_dynamics", "load_scenario", "mass_matrix", "outputs",
+    "parse_scenario",
     "read_timeseries", "residual_vibration", "rotating_modes", "run", "sensitivity_curve", "shape_samples",
     "shaper_types", "simulate", "sweep", "SweepPlan", "tip_deflections", "tip_jacobian", "tip_position",
     "velocity_products",

@@ -105,18 +105,32 @@ class LinkParameters:
     """Rotary inertia of the tip mass about the tip, kg m^2."""
     mode_shapes: str
     """Assumed-mode family: 'clamped_free' (the paper's) or 'clamped_mass'."""
+    thickness: float
+    """Depth of the section across the bending plane, m (0: unknown; strains need it)."""
+    stations: List[float]
+    """Points along the link, m from its root, where moments and strains are output."""
 
     def __init__(self, length: float, mass_per_length: float, flexural_rigidity: float = 0.0,
                  *, modes: int = 2, hub_inertia: float = 0.0,
                  modal_damping: float = 0.0, tip_mass: float = 0.0, tip_inertia: float = 0.0,
-                 mode_shapes: str = "clamped_free") -> None:
+                 mode_shapes: str = "clamped_free", thickness: float = 0.0,
+                 stations: _Floats = ...) -> None:
         """A link from its length, mass per length, EI, mode count, hub inertia, damping and tip load."""
     @staticmethod
     def from_section(length: float, density: float, youngs_modulus: float, width: float,
                      thickness: float, *, modes: int = 2, hub_inertia: float = 0.0,
                      modal_damping: float = 0.0, tip_mass: float = 0.0, tip_inertia: float = 0.0,
-                     mode_shapes: str = "clamped_free") -> LinkParameters:
+                     mode_shapes: str = "clamped_free",
+                     stations: _Floats = ...) -> LinkParameters:
         """A rectangular strip bent across its thickness (rho w t per length, EI = E w t^3/12)."""
+    def __copy__(self) -> LinkParameters:
+        """A copy."""
+    def __deepcopy__(self, memo: Dict[int, Any]) -> LinkParameters:
+        """A copy."""
+    def __getstate__(self) -> Tuple[Any, ...]:
+        """The fields, for pickle."""
+    def __setstate__(self, arg0: Tuple[Any, ...]) -> None:
+        """From pickle's fields."""
 
 
 class Model:
@@ -278,6 +292,8 @@ class Shaper:
         """The same shaper scaled so that its amplitudes sum to 1."""
 
 
+def outputs() -> List[Dict[str, Any]]:
+    """Every declared output: name (with placeholders), unit, description, in."""
 def design_shaper(type: str, frequency_hz: float, damping_ratio: float = 0.0, *,
                   tolerance: float = 0.05, band_low: float = 0.8,
                   band_high: float = 1.2) -> Shaper:
@@ -389,6 +405,23 @@ class PathInverseKinematics:
 
 # ---- Controllers -----------------------------------------------------------------------------
 
+class DigitalController:
+    """A digital controller reading named measurements: step(t, y) -> tau once per sample."""
+
+    def __init__(self, rate: float, step: Callable[[float, Dict[str, float]], ArrayLike],
+                 measurements: Sequence[str],
+                 noise: Optional[Union[float, Dict[str, float]]] = None,
+                 quantization: Optional[Union[float, Dict[str, float]]] = None,
+                 seed: int = 0, *, torque_limit: Optional[ArrayLike] = None) -> None:
+        """Sample rate [Hz], the law, the outputs it reads, their noise and quantisation."""
+    @property
+    def rate(self) -> float:
+        """Sample rate, Hz."""
+    @property
+    def measurements(self) -> List[str]:
+        """The outputs step reads, in order."""
+
+
 class PD:
     """PD control of the hub angles, optionally with rigid inverse-dynamics feed-forward."""
 
@@ -496,29 +529,11 @@ class NativeResult:
     """A run's rows and summary as held by the C++ library (flexarm.Result wraps it)."""
 
     @property
-    def t(self) -> _Array:
-        """Output times, s."""
+    def header(self) -> List[str]:
+        """timeseries.csv's columns, in order."""
     @property
-    def q(self) -> Optional[_Array]:
-        """Generalised coordinates per row."""
-    @property
-    def v(self) -> Optional[_Array]:
-        """Generalised velocities per row."""
-    @property
-    def torques(self) -> Optional[_Array]:
-        """Joint torques per row, N m."""
-    @property
-    def tip(self) -> Optional[_Array]:
-        """Tip position per row, m."""
-    @property
-    def tip_deflection(self) -> Optional[_Array]:
-        """Tip deflection of every link per row, m."""
-    @property
-    def theta_ref(self) -> Optional[_Array]:
-        """Commanded hub angles per row, or None without a command."""
-    @property
-    def tip_ref(self) -> Optional[_Array]:
-        """Desired tip per row, or None without a path."""
+    def values(self) -> _Array:
+        """The rows (rows, columns), a read-only view of the result's own storage."""
     @property
     def coordinate_names(self) -> List[str]:
         """Names of the columns of q."""
@@ -531,8 +546,6 @@ class NativeResult:
     @property
     def summary_json(self) -> str:
         """The run's summary.json text."""
-    def table(self) -> Tuple[List[str], _Array]:
-        """(header, values) of timeseries.csv."""
     def save(self, folder: str) -> None:
         """Write timeseries.csv and summary.json into folder."""
 

@@ -24,46 +24,74 @@ class Result:
     - ``theta_ref`` (rows, N) and ``tip_ref`` (rows, 2): the hub-angle command after shaping and
       the desired tip path, with a trajectory (None otherwise).
 
+    ``values`` (rows, columns) holds every column of ``timeseries.csv`` (``columns`` names them;
+    ``flexarm.outputs()`` describes each) as a read-only view of the run's own storage, and
+    ``result["root_strain_1"]`` is one column by name; the arrays above are views of it.
     ``summary`` is the dict of ``summary.json``; ``save(DIR)`` writes ``timeseries.csv`` and
-    ``summary.json`` exactly as ``flexarm run`` does; ``plot()`` draws a quick look;
-    ``result["theta_1"]`` is a column of ``timeseries.csv`` by name (``columns`` lists them).
+    ``summary.json`` exactly as ``flexarm run`` does; ``plot()`` draws a quick look.
     """
 
     def __init__(self, native: Any):
         self._native = native
 
-    # The arrays are copied out of the C++ result once, on first use.
+    # The rows stay in the C++ result: `values` is a read-only view of its storage, and every
+    # array below is a view of some of its columns (q and v, whose columns are not adjacent in
+    # timeseries.csv, are gathered once, on first use).
+    @cached_property
+    def columns(self) -> List[str]:
+        """The columns of timeseries.csv, in order."""
+        return list(self._native.header)
+
+    @cached_property
+    def values(self) -> np.ndarray:
+        """The rows (rows, columns) as timeseries.csv has them (read-only)."""
+        return self._native.values
+
+    @cached_property
+    def _positions(self) -> Dict[str, int]:
+        return {name: k for k, name in enumerate(self.columns)}
+
+    def _block(self, names: List[str]) -> Optional[np.ndarray]:
+        """The columns named, adjacent in the table, as a view; None when the run has none."""
+        if not names or names[0] not in self._positions:
+            return None
+        first = self._positions[names[0]]
+        return self.values[:, first:first + len(names)]
+
+    def _per_link(self, prefix: str) -> List[str]:
+        return [f"{prefix}{i + 1}" for i in range(len(self._native.joint_indices))]
+
     @cached_property
     def t(self) -> np.ndarray:
-        return self._native.t
+        return self.values[:, self._positions["t"]]
 
     @cached_property
     def q(self) -> np.ndarray:
-        return self._native.q
+        return self.values[:, [self._positions[name] for name in self.coordinate_names]]
 
     @cached_property
     def v(self) -> np.ndarray:
-        return self._native.v
+        return self.values[:, [self._positions["d" + name] for name in self.coordinate_names]]
 
     @cached_property
     def torques(self) -> np.ndarray:
-        return self._native.torques
+        return self._block(self._per_link("torque_"))
 
     @cached_property
     def tip(self) -> np.ndarray:
-        return self._native.tip
+        return self._block(["x", "y"])
 
     @cached_property
     def tip_deflection(self) -> np.ndarray:
-        return self._native.tip_deflection
+        return self._block(self._per_link("tip_deflection_"))
 
     @cached_property
     def theta_ref(self) -> Optional[np.ndarray]:
-        return self._native.theta_ref
+        return self._block(self._per_link("theta_ref_"))
 
     @cached_property
     def tip_ref(self) -> Optional[np.ndarray]:
-        return self._native.tip_ref
+        return self._block(["x_ref", "y_ref"])
 
     @cached_property
     def summary(self) -> Dict[str, Any]:
@@ -78,24 +106,13 @@ class Result:
         """Whether the simulation reached its end (summary["complete"])."""
         return bool(self.summary["complete"])
 
-    @cached_property
-    def _table(self):
-        header, values = self._native.table()
-        return list(header), values
-
-    @property
-    def columns(self) -> List[str]:
-        """The columns of timeseries.csv, in order."""
-        return self._table[0]
-
     def __getitem__(self, name: str) -> np.ndarray:
-        """A column of timeseries.csv by name ("theta_1", "x", "d_2_1", ...)."""
-        header, values = self._table
+        """A column of timeseries.csv by name ("theta_1", "x", "d_2_1", "root_moment_1", ...)."""
         try:
-            return values[:, header.index(name)]
-        except ValueError:
+            return self.values[:, self._positions[name]]
+        except KeyError:
             raise KeyError(f"{name!r}: not a column of this run (columns: "
-                           f"{', '.join(header)})") from None
+                           f"{', '.join(self.columns)})") from None
 
     def __len__(self) -> int:
         return len(self.t)

@@ -204,7 +204,8 @@ void bindArm(py::module_& m) {
                              "link rigid.")
       .def(py::init([](double length, double mass_per_length, double flexural_rigidity, int modes,
                        double hub_inertia, double modal_damping, double tip_mass,
-                       double tip_inertia, const std::string& mode_shapes) {
+                       double tip_inertia, const std::string& mode_shapes, double thickness,
+                       std::vector<double> stations) {
              LinkParameters link;
              link.length = length;
              link.mass_per_length = mass_per_length;
@@ -215,22 +216,29 @@ void bindArm(py::module_& m) {
              link.tip_mass = tip_mass;
              link.tip_inertia = tip_inertia;
              link.mode_shapes = parseModeShapes(mode_shapes);
+             link.thickness = thickness;
+             link.stations = std::move(stations);
              return link;
            }),
            py::arg("length"), py::arg("mass_per_length"), py::arg("flexural_rigidity") = 0.0,
            py::kw_only(), py::arg("modes") = 2, py::arg("hub_inertia") = 0.0,
            py::arg("modal_damping") = 0.0, py::arg("tip_mass") = 0.0, py::arg("tip_inertia") = 0.0,
-           py::arg("mode_shapes") = "clamped_free",
+           py::arg("mode_shapes") = "clamped_free", py::arg("thickness") = 0.0,
+           py::arg("stations") = std::vector<double>(),
            "length [m], mass_per_length [kg/m], flexural_rigidity EI [N m^2], modes (assumed "
            "modes), hub_inertia [kg m^2], modal_damping (ratio of every mode), tip_mass [kg] and "
            "tip_inertia [kg m^2] fixed to the tip (a motor's stator), mode_shapes 'clamped_free' "
-           "or 'clamped_mass' (the cantilever carrying everything outboard).")
+           "or 'clamped_mass' (the cantilever carrying everything outboard), thickness [m] of the "
+           "section across the bending plane (for the surface strain; 0 unknown), stations [m "
+           "from the root] where the bending moment (and strain) are output.")
       .def_static(
           "from_section",
           [](double length, double density, double youngs_modulus, double width, double thickness,
              int modes, double hub_inertia, double modal_damping, double tip_mass,
-             double tip_inertia, const std::string& mode_shapes) {
+             double tip_inertia, const std::string& mode_shapes, std::vector<double> stations) {
             LinkParameters link;
+            link.thickness = thickness;
+            link.stations = std::move(stations);
             link.tip_mass = tip_mass;
             link.tip_inertia = tip_inertia;
             link.mode_shapes = parseModeShapes(mode_shapes);
@@ -246,8 +254,9 @@ void bindArm(py::module_& m) {
           py::arg("length"), py::arg("density"), py::arg("youngs_modulus"), py::arg("width"),
           py::arg("thickness"), py::kw_only(), py::arg("modes") = 2, py::arg("hub_inertia") = 0.0,
           py::arg("modal_damping") = 0.0, py::arg("tip_mass") = 0.0, py::arg("tip_inertia") = 0.0,
-          py::arg("mode_shapes") = "clamped_free",
-          "A rectangular strip bending across its thickness: rhoA = rho w t, EI = E w t^3 / 12.")
+          py::arg("mode_shapes") = "clamped_free", py::arg("stations") = std::vector<double>(),
+          "A rectangular strip bending across its thickness: rhoA = rho w t, EI = E w t^3 / 12, "
+          "and the thickness kept for the surface strain.")
       .def_readwrite("length", &LinkParameters::length)
       .def_readwrite("mass_per_length", &LinkParameters::mass_per_length)
       .def_readwrite("flexural_rigidity", &LinkParameters::flexural_rigidity)
@@ -256,6 +265,38 @@ void bindArm(py::module_& m) {
       .def_readwrite("modal_damping", &LinkParameters::modal_damping)
       .def_readwrite("tip_mass", &LinkParameters::tip_mass)
       .def_readwrite("tip_inertia", &LinkParameters::tip_inertia)
+      .def_readwrite("thickness", &LinkParameters::thickness)
+      .def_readwrite("stations", &LinkParameters::stations)
+      .def("__copy__", [](const LinkParameters& link) { return LinkParameters(link); })
+      .def(
+          "__deepcopy__",
+          [](const LinkParameters& link, const py::dict&) { return LinkParameters(link); },
+          py::arg("memo"))
+      .def(py::pickle(
+          [](const LinkParameters& link) {
+            return py::make_tuple(link.length, link.mass_per_length, link.flexural_rigidity,
+                                  link.modes, link.hub_inertia, link.modal_damping, link.tip_mass,
+                                  link.tip_inertia, modeShapesName(link.mode_shapes),
+                                  link.thickness, link.stations);
+          },
+          [](const py::tuple& state) {
+            if (state.size() != 11) {
+              throw py::value_error("LinkParameters: a pickled state of 11 fields expected");
+            }
+            LinkParameters link;
+            link.length = state[0].cast<double>();
+            link.mass_per_length = state[1].cast<double>();
+            link.flexural_rigidity = state[2].cast<double>();
+            link.modes = state[3].cast<int>();
+            link.hub_inertia = state[4].cast<double>();
+            link.modal_damping = state[5].cast<double>();
+            link.tip_mass = state[6].cast<double>();
+            link.tip_inertia = state[7].cast<double>();
+            link.mode_shapes = parseModeShapes(state[8].cast<std::string>());
+            link.thickness = state[9].cast<double>();
+            link.stations = state[10].cast<std::vector<double>>();
+            return link;
+          }))
       .def_property(
           "mode_shapes",
           [](const LinkParameters& link) { return modeShapesName(link.mode_shapes); },
@@ -271,7 +312,8 @@ void bindArm(py::module_& m) {
                ", modal_damping=" + std::to_string(link.modal_damping) +
                ", tip_mass=" + std::to_string(link.tip_mass) +
                ", tip_inertia=" + std::to_string(link.tip_inertia) + ", mode_shapes='" +
-               modeShapesName(link.mode_shapes) + "')";
+               modeShapesName(link.mode_shapes) + "', thickness=" + std::to_string(link.thickness) +
+               ")";
       });
 
   py::class_<ArmModel>(m, "Model",

@@ -19,6 +19,7 @@
 #include "flexarm/command/shaped_command.hpp"
 #include "flexarm/common/error.hpp"
 #include "flexarm/control/controller.hpp"
+#include "flexarm/control/digital_controller.hpp"
 #include "flexarm/control/lqr.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/modal/modal.hpp"
@@ -91,6 +92,62 @@ class CallableController final : public Controller {
  private:
   py::function law_;
 };
+
+/// flexarm.DigitalController: a Python step(t, y) -> tau on the named measurements.
+struct DigitalSpec {
+  double rate = 0.0;
+  py::function step;
+  std::vector<std::string> measurements;
+  MeasurementErrors errors;
+  std::optional<Eigen::VectorXd> torque_limit;
+};
+
+class PythonDigitalController final : public DigitalController {
+ public:
+  PythonDigitalController(const Model& model, const DigitalSpec& spec, const Command* command)
+      : DigitalController(model, spec.rate, spec.measurements, spec.errors, command),
+        step_(spec.step) {}
+
+ protected:
+  void step(double t, const Eigen::VectorXd& y, Eigen::Ref<Eigen::VectorXd> torques) override {
+    const py::gil_scoped_acquire gil;
+    py::dict values;
+    for (Eigen::Index k = 0; k < y.size(); ++k) {
+      values[py::str(measurements()[static_cast<std::size_t>(k)])] = y(k);
+    }
+    const auto tau = step_(t, values).cast<Eigen::VectorXd>();
+    if (tau.size() != torques.size()) {
+      throw py::value_error("DigitalController: expected " + std::to_string(torques.size()) +
+                            " joint torques from step, got " + std::to_string(tau.size()));
+    }
+    torques = tau;
+  }
+
+ private:
+  py::function step_;
+};
+
+// Per-measurement errors from None, one number for all, or a dict by measurement name.
+std::vector<double> perMeasurement(const py::object& given, const std::vector<std::string>& names,
+                                   const char* what) {
+  if (given.is_none()) {
+    return {};
+  }
+  if (py::isinstance<py::dict>(given)) {
+    const auto values = given.cast<py::dict>();
+    std::vector<double> out(names.size(), 0.0);
+    for (const auto& [key, value] : values) {
+      const auto name = key.cast<std::string>();
+      const auto found = std::find(names.begin(), names.end(), name);
+      if (found == names.end()) {
+        throw py::value_error(std::string(what) + ": '" + name + "' is not a measurement");
+      }
+      out[static_cast<std::size_t>(found - names.begin())] = value.cast<double>();
+    }
+    return out;
+  }
+  return std::vector<double>(names.size(), given.cast<double>());
+}
 
 /// A Python callable motion(t) -> (theta, dtheta, ddtheta) as the prescribed command.
 class CallableMotion final : public Command {
@@ -177,13 +234,21 @@ std::unique_ptr<Controller> makeLaw(const ArmModel& arm, const py::object& descr
     controller = std::make_unique<StateFeedback>(model, law.gain, reference, torques,
                                                  law.reference ? nullptr : &command);
     options = law.options;
+  } else if (py::isinstance<DigitalSpec>(description)) {
+    const auto& spec = description.cast<const DigitalSpec&>();
+    controller = std::make_unique<PythonDigitalController>(model, spec, &command);
+    if (spec.torque_limit) {
+      arm.checkJoints(*spec.torque_limit, "torque_limit");
+      controller->setTorqueLimit(*spec.torque_limit);
+    }
+    return controller;
   } else if (py::isinstance<py::function>(description) || py::hasattr(description, "__call__")) {
     controller =
         std::make_unique<CallableController>(model, description.cast<py::function>(), &command);
   } else {
     throw py::value_error(
-        "controller: expected flexarm.PD, flexarm.PDDeflection, flexarm.StateFeedback, a callable "
-        "controller(t, q, v) -> tau, or None");
+        "controller: expected flexarm.PD, flexarm.PDDeflection, flexarm.StateFeedback, "
+        "flexarm.DigitalController, a callable controller(t, q, v) -> tau, or None");
   }
   if (options.feedforward != "none" && py::isinstance<StateFeedbackSpec>(description) &&
       description.cast<const StateFeedbackSpec&>().reference) {
@@ -264,6 +329,10 @@ Result simulateArm(ArmModel& arm, std::optional<Eigen::VectorXd> q0,
     controller = controller_description.is_none() ? std::make_unique<ZeroTorque>(model)
                                                   : makeLaw(arm, controller_description, *command);
     if (sample_rate > 0.0) {
+      if (py::isinstance<DigitalSpec>(controller_description)) {
+        throw py::value_error(
+            "sample_rate: a DigitalController samples at its own rate; give it there");
+      }
       controller->setSampleRate(sample_rate);
     }
   } else {
@@ -414,6 +483,42 @@ void bindControl(py::module_& m) {
            py::arg("feedforward") = py::none(), py::kw_only(), py::arg("torque_limit") = py::none(),
            py::arg("sample_rate") = 0.0)
       .def_readonly("K", &StateFeedbackSpec::gain);
+
+  py::class_<DigitalSpec>(
+      m, "DigitalController",
+      "A digital controller that reads measurements, not states: step(t, y) -> tau is called once "
+      "per sample (rate, Hz) with y a dict of the named outputs (any column of timeseries.csv "
+      "that the arm's state gives: 'theta_1', 'dtheta_1', 'root_strain_1', 'root_moment_1', "
+      "'tip_acceleration_x', 'x', ...; flexarm.outputs() lists them), optionally with Gaussian "
+      "noise (a standard deviation for all, or a dict by name) and quantisation (a step, or a "
+      "dict), and keeps its own state (filters, observers) from one sample to the next; the "
+      "torques are held between samples. The sensors see the torques in effect before the "
+      "sample.")
+      .def(py::init([](double rate, py::function step, std::vector<std::string> measurements,
+                       const py::object& noise, const py::object& quantization, std::uint64_t seed,
+                       std::optional<Eigen::VectorXd> torque_limit) {
+             DigitalSpec spec;
+             spec.rate = rate;
+             spec.step = std::move(step);
+             spec.errors.noise = perMeasurement(noise, measurements, "noise");
+             spec.errors.quantization = perMeasurement(quantization, measurements, "quantization");
+             spec.errors.seed = seed;
+             spec.measurements = std::move(measurements);
+             spec.torque_limit = std::move(torque_limit);
+             if (!(rate > 0.0)) {
+               throw InputError("rate: expected a positive sample rate in Hz, got " +
+                                std::to_string(rate));
+             }
+             return spec;
+           }),
+           py::arg("rate"), py::arg("step"), py::arg("measurements"), py::arg("noise") = py::none(),
+           py::arg("quantization") = py::none(), py::arg("seed") = 0, py::kw_only(),
+           py::arg("torque_limit") = py::none(),
+           "rate [Hz]; step(t, y) -> tau (N joint torques); measurements: output names; noise, "
+           "quantization: None, a number for every measurement or a dict by name (their units); "
+           "seed of the noise.")
+      .def_readonly("rate", &DigitalSpec::rate)
+      .def_readonly("measurements", &DigitalSpec::measurements);
 
   // ---- Commands ----------------------------------------------------------------------------
   py::class_<Command, std::shared_ptr<Command>>(

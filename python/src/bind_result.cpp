@@ -11,6 +11,7 @@
 
 #include "bindings.hpp"
 #include "flexarm/io/scenario.hpp"
+#include "flexarm/pipeline/figures.hpp"
 #include "flexarm/pipeline/result.hpp"
 #include "flexarm/pipeline/run.hpp"
 
@@ -19,14 +20,17 @@ namespace py = pybind11;
 namespace flexarm::python {
 namespace {
 
-using Rows = Result::Rows;
-
-// A copy of a matrix as a numpy array; None for an empty one (a column group the run has not).
-py::object array(const Rows& rows) {
-  if (rows.cols() == 0) {
-    return py::none();
-  }
-  return py::cast(Eigen::MatrixXd(rows));
+// The rows as a read-only numpy array over the Result's own storage (no copy): `owner` is the
+// Python object of the Result, which the array keeps alive.
+py::array rowsView(const py::object& owner) {
+  const Result& result = owner.cast<const Result&>();
+  const auto rows = static_cast<py::ssize_t>(result.values.rows());
+  const auto columns = static_cast<py::ssize_t>(result.values.cols());
+  const auto size = static_cast<py::ssize_t>(sizeof(double));
+  py::array view(py::dtype::of<double>(), {rows, columns}, {columns * size, size},
+                 result.values.data(), owner);
+  view.attr("setflags")(py::arg("write") = false);
+  return view;
 }
 
 std::vector<ScenarioOverride> overridesFrom(
@@ -44,26 +48,14 @@ void bindResult(py::module_& m) {
   py::class_<Result>(m, "NativeResult",
                      "A run's rows and figures as the C++ library holds them (flexarm.Result "
                      "wraps it).")
-      .def_property_readonly("t", [](const Result& r) { return Eigen::VectorXd(r.t); })
-      .def_property_readonly("q", [](const Result& r) { return array(r.q); })
-      .def_property_readonly("v", [](const Result& r) { return array(r.v); })
-      .def_property_readonly("torques", [](const Result& r) { return array(r.torques); })
-      .def_property_readonly("tip", [](const Result& r) { return array(r.tip); })
-      .def_property_readonly("tip_deflection",
-                             [](const Result& r) { return array(r.tip_deflection); })
-      .def_property_readonly("theta_ref", [](const Result& r) { return array(r.theta_ref); })
-      .def_property_readonly("tip_ref", [](const Result& r) { return array(r.tip_ref); })
+      .def_readonly("header", &Result::header, "timeseries.csv's columns, in order.")
+      .def_property_readonly("values", &rowsView,
+                             "The rows (rows, columns) as timeseries.csv has them: a read-only "
+                             "view of the result's own storage.")
       .def_readonly("coordinate_names", &Result::coordinate_names)
       .def_readonly("joint_indices", &Result::joint_indices)
       .def_readonly("source", &Result::source)
       .def_property_readonly("summary_json", [](const Result& r) { return summaryJson(r.summary); })
-      .def(
-          "table",
-          [](const Result& r) {
-            Table table = timeseriesTable(r);
-            return py::make_tuple(table.header, Eigen::MatrixXd(table.values));
-          },
-          "(header, values): timeseries.csv's columns and their values (rows, columns).")
       .def(
           "save",
           [](const Result& r, const std::string& folder) {
@@ -72,6 +64,31 @@ void bindResult(py::module_& m) {
           },
           py::arg("folder"), "Writes FOLDER/timeseries.csv and FOLDER/summary.json.");
 
+  m.def(
+      "outputs",
+      [] {
+        py::list out;
+        for (const OutputDescription& output : outputDescriptions()) {
+          py::list places;
+          for (const auto& [flag, name] :
+               {std::pair{kInTimeseries, "timeseries"}, std::pair{kInSummary, "summary"},
+                std::pair{kInSweep, "sweep"}}) {
+            if ((output.places & flag) != 0U) {
+              places.append(name);
+            }
+          }
+          py::dict entry;
+          entry["name"] = std::string(output.name);
+          entry["unit"] = std::string(output.unit);
+          entry["description"] = std::string(output.description);
+          entry["in"] = places;
+          out.append(entry);
+        }
+        return out;
+      },
+      "Every output flexarm declares, as `flexarm outputs --json` prints them: a list of dicts "
+      "with name (its index placeholders {link}, {joint}, {mode}, {segment}, {station}), unit, "
+      "description and in (timeseries, summary, sweep).");
   m.def(
       "_run_scenario_file",
       [](const std::string& path, const std::vector<std::pair<std::string, std::string>>& given) {

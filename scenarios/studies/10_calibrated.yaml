@@ -21,4 +21,4 @@ runs:
      set: {"arm.links[0].section.thickness": 0.004, "arm.links[1].section.thickness": 0.004}}
   - {name: strip_4mm_zvdd, label: "a 4 mm strip, ZVDD", scenario: ../semicircle_zvdd.yaml,
      set: {"arm.links[0].section.thickness": 0.004, "arm.links[1].section.thickness": 0.004}}
-columns: [shaper_frequency, deflection_1, deflection_2, error_path_1, error_path_2, residual_tip]
+columns: [shaper_frequency, max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_to_path_1, max_error_to_path_2, residual_max_tip_distance]

@@ -28,5 +28,5 @@ runs:
      set: {shaper.type: zvdd}}
   - {name: bs2_path, label: "BS2, path-space ZVDD", scenario: ../bspline2.yaml,
      set: {shaper.type: zvdd, shaper.space: path}}
-columns: [deflection_1, deflection_2, error_path_1, error_command_1, command_deviation_1,
-          residual_tip, tip_at_rest, residual_deflection_1, added_motion_time]
+columns: [max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_to_path_1, max_error_to_command_1, command_max_deviation_from_path_1,
+          residual_max_tip_distance, residual_tip_distance_at_rest, residual_max_abs_tip_deflection_1, added_motion_time]

@@ -39,7 +39,7 @@ runs:
      scenario: ../semicircle_flexible.yaml}
   - {name: semicircle_zvdd_paper, label: "the paper's task, ZVDD, paper's model",
      scenario: ../semicircle_zvdd.yaml}
-columns: [deflection_1, deflection_2, error_path_1, error_path_2, time_reached, outcome]
+columns: [max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_to_path_1, max_error_to_path_2, time_reached, complete]
 modal_tables:
   - title: "The rotating beam (units of sqrt(EI / rho A L^4)): in-plane frequencies about a steady rotation at gamma"
     frequencies: 2

@@ -6,4 +6,4 @@ text: >
   pendulum; the links bend slightly under the swinging loads.
 runs:
   - {name: free_fall, label: free fall, scenario: ../free_fall_validation.yaml}
-columns: [deflection_1, deflection_2, final_theta_1, final_theta_2]
+columns: [max_abs_tip_deflection_1, max_abs_tip_deflection_2, final_theta_1, final_theta_2]

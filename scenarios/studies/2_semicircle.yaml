@@ -13,5 +13,5 @@ runs:
   - {name: rigid, label: rigid arm, scenario: ../semicircle_rigid.yaml}
   - {name: flexible, label: "flexible, unshaped", scenario: ../semicircle_flexible.yaml}
   - {name: flexible_zvdd, label: "flexible, ZVDD-shaped", scenario: ../semicircle_zvdd.yaml}
-columns: [deflection_1, deflection_2, error_path_1, error_path_2, error_command_1, error_command_2,
-          error_time_1, error_time_2, residual_tip, residual_deflection_1, added_motion_time]
+columns: [max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_to_path_1, max_error_to_path_2, max_error_to_command_1, max_error_to_command_2,
+          max_error_time_aligned_1, max_error_time_aligned_2, residual_max_tip_distance, residual_max_abs_tip_deflection_1, added_motion_time]

@@ -14,5 +14,5 @@ runs:
      set: {arm.payload.mass: 0.1}}
   - {name: flexible_zvdd_100g, label: "100 g, ZVDD", scenario: ../semicircle_zvdd.yaml,
      set: {arm.payload.mass: 0.1}}
-columns: [deflection_1, deflection_2, error_path_1, error_path_2, residual_tip,
-          residual_deflection_1, delay, added_motion_time, shaper_frequency]
+columns: [max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_to_path_1, max_error_to_path_2, residual_max_tip_distance,
+          residual_max_abs_tip_deflection_1, shaper_delay, added_motion_time, shaper_frequency]

@@ -16,4 +16,4 @@ runs:
   - {name: bs2_flexible, label: "BS2, flexible, PD", scenario: ../bspline2.yaml}
   - {name: bs2_flexible_shaped_ff, label: "BS2, flexible, shaped FF + PD", scenario: ../bspline2.yaml,
      set: {shaper.type: zvdd, control.feedforward: rigid_inverse_dynamics}}
-columns: [deflection_1, deflection_2, error_time_1, error_path_1, residual_tip, delay]
+columns: [max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_time_aligned_1, max_error_to_path_1, residual_max_tip_distance, shaper_delay]

@@ -35,4 +35,4 @@ runs:
      set: {shaper.type: ei3, shaper.design_payload: 0.0, arm.payload.mass: 0.1}}
   - {name: si_tuned0g_100g, label: "SI (0.8–1.2), tuned for 0 g, 100 g", scenario: ../semicircle_flexible.yaml,
      set: {shaper.type: si, shaper.design_payload: 0.0, arm.payload.mass: 0.1}}
-columns: [deflection_1, deflection_2, error_path_1, error_path_2, residual_tip, residual_deflection_1, delay]
+columns: [max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_to_path_1, max_error_to_path_2, residual_max_tip_distance, residual_max_abs_tip_deflection_1, shaper_delay]

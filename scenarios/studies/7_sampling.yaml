@@ -29,5 +29,5 @@ runs:
      expect: divergence,
      set: {control.sample_rate: 200, control.kd: [1, 1], "arm.links[0].hub_inertia": 0.03,
            "arm.links[1].hub_inertia": 0.03}}
-columns: [outcome, time_reached, deflection_1, deflection_2, error_path_1, error_path_2, residual_tip,
-          residual_deflection_1]
+columns: [complete, time_reached, max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_to_path_1, max_error_to_path_2, residual_max_tip_distance,
+          residual_max_abs_tip_deflection_1]

@@ -31,5 +31,5 @@ runs:
      set: {arm.payload.mass: 0.1}}
   - {name: lqr_zvdd_100g, label: "LQR, ZVDD, 100 g", scenario: ../semicircle_lqr.yaml,
      set: {shaper.type: zvdd, arm.payload.mass: 0.1}}
-columns: [deflection_1, deflection_2, error_path_1, error_path_2, residual_tip, residual_deflection_1,
-          peak_torque_1, peak_torque_2, delay]
+columns: [max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_to_path_1, max_error_to_path_2, residual_max_tip_distance, residual_max_abs_tip_deflection_1,
+          max_abs_torque_1, max_abs_torque_2, shaper_delay]

@@ -25,5 +25,5 @@ runs:
            shaper.damping: 0.025, shaper.scheme: sequential}}
   - {name: tuned_zvdd_100g, label: "flexarm's tuned ZVDD, 100 g", scenario: ../semicircle_zvdd.yaml,
      set: {arm.payload.mass: 0.1}}
-columns: [deflection_1, deflection_2, error_path_1, error_path_2, error_command_1,
-          command_deviation_1, residual_tip, residual_deflection_1, added_motion_time]
+columns: [max_abs_tip_deflection_1, max_abs_tip_deflection_2, max_error_to_path_1, max_error_to_path_2, max_error_to_command_1,
+          command_max_deviation_from_path_1, residual_max_tip_distance, residual_max_abs_tip_deflection_1, added_motion_time]

@@ -16,15 +16,7 @@ using testing::CommandTest;
 
 class RunCommand : public CommandTest {};
 
-std::vector<std::string> splitLine(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) {
-    cells.push_back(cell);
-  }
-  return cells;
-}
+using testing::splitCsvLine;
 
 TEST_F(RunCommand, WritesTheTimeseriesAndSummaryTheInterfaceFixes) {
   const auto out = scratch() / "ff";
@@ -34,19 +26,22 @@ TEST_F(RunCommand, WritesTheTimeseriesAndSummaryTheInterfaceFixes) {
   std::stringstream csv(testing::readText(out / "timeseries.csv"));
   std::string header;
   std::getline(csv, header);
+  // The columns docs/interface.md fixes, in its order, then the later ones (the modal rates, the
+  // root moments of the two links, which have no thickness given, and the tip's acceleration).
   EXPECT_EQ(
       header,
       "t,theta_1,theta_2,dtheta_1,dtheta_2,tip_deflection_1,tip_deflection_2,x,y,torque_1,torque_2,"
-      "d_1_1,d_1_2,d_2_1,d_2_2");
+      "d_1_1,d_1_2,d_2_1,d_2_2,dd_1_1,dd_1_2,dd_2_1,dd_2_2,root_moment_1,root_moment_2,"
+      "tip_acceleration_x,tip_acceleration_y");
   std::string line;
   int rows = 0;
   std::vector<std::string> first, last;
   while (std::getline(csv, line)) {
-    (rows == 0 ? first : last) = splitLine(line);
+    (rows == 0 ? first : last) = splitCsvLine(line);
     ++rows;
   }
   EXPECT_EQ(rows, 5001);  // 5 s at 1 ms, t = 0 included
-  ASSERT_EQ(first.size(), 15U);
+  ASSERT_EQ(first.size(), 23U);
   EXPECT_DOUBLE_EQ(std::stod(first[0]), 0.0);
   EXPECT_DOUBLE_EQ(std::stod(first[1]), -M_PI / 2);
   EXPECT_DOUBLE_EQ(std::stod(first[2]), 5 * M_PI / 180);

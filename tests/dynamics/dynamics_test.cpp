@@ -429,5 +429,53 @@ TEST(Kinematics, StraightArmConventions) {
   EXPECT_EQ(deflections(1), 0.0);
 }
 
+TEST(TipAcceleration, IsTheSecondTimeDerivativeOfTheTipPosition) {
+  // Along the motion q(t) = q + v t + a t^2 / 2, d^2 p / dt^2 at t = 0 by a central difference of
+  // the tip position (step 1e-4 s, an error of order 1e-8 of the acceleration), for arms with
+  // rigid and flexible links, tip masses, a payload and the foreshortened (stiffened) kinematics.
+  ArmParameters stiffened = testing::irregularArm(2, 3);
+  stiffened.geometric_stiffening = true;
+  stiffened.links[0].tip_mass = 0.3;
+  for (const ArmParameters& parameters :
+       {testing::paperArm(2), testing::mixedChainArm(), stiffened}) {
+    const Model model = Model::build(parameters);
+    Workspace ws(model);
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const State s = randomState(model, seed);
+      const auto at = [&](double t) {
+        const VectorXd q = s.q + s.v * t + 0.5 * s.a * t * t;
+        return tipPosition(model, ws, q);
+      };
+      constexpr double h = 1e-4;
+      const Eigen::Vector2d difference = (at(h) - 2.0 * at(0.0) + at(-h)) / (h * h);
+      const Eigen::Vector2d acceleration = tipAcceleration(model, ws, s.q, s.v, s.a);
+      EXPECT_LT((acceleration - difference).norm(), 1e-5 * std::max(1.0, acceleration.norm()))
+          << "seed " << seed << ": " << acceleration.transpose() << " against "
+          << difference.transpose();
+    }
+  }
+}
+
+TEST(RootMoments, AreTheClampedFreeClosedFormEIPhiDoublePrimeAtTheRoot) {
+  // phi_j(x) = cosh - cos - sigma (sinh - sin) of beta_j x has phi_j''(0) = 2 beta_j^2: the root
+  // moment of d is EI sum_j 2 (lambda_j / L)^2 d_j, with the clamped-free roots lambda_j.
+  const Model model = Model::build(testing::paperArm(3));
+  const double roots[] = {1.8751040687119611, 4.6940911329741745, 7.8547574382376126};
+  VectorXd q = VectorXd::Zero(model.coordinateCount());
+  q << 0.2, 0.01, -0.004, 0.002, -0.5, 0.003, 0.001, -0.0007;
+  VectorXd moments(2);
+  rootMoments(model, q, moments);
+  for (int i = 0; i < 2; ++i) {
+    const LinkModel& link = model.link(i);
+    double expected = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      const double beta = roots[j] / link.parameters.length;
+      expected += 2.0 * beta * beta * q(link.coordinate_offset + 1 + j);
+    }
+    expected *= link.parameters.flexural_rigidity;
+    EXPECT_NEAR(moments(i), expected, 1e-10 * std::abs(expected)) << "link " << i + 1;
+  }
+}
+
 }  // namespace
 }  // namespace flexarm

@@ -104,9 +104,9 @@ TEST_P(SpinUp, WithStiffeningTheTipStaysBoundedAndFollowsTheIndependentReference
   ASSERT_EQ(result.rows(), reference.size());
   const double peak = reference.cwiseAbs().maxCoeff();
   double largest_difference = 0.0;
+  const Eigen::VectorXd deflection = result.columnValues("tip_deflection_1");
   for (long row = 0; row < result.rows(); ++row) {
-    largest_difference =
-        std::max(largest_difference, std::abs(result.tip_deflection(row, 0) - reference(row)));
+    largest_difference = std::max(largest_difference, std::abs(deflection(row) - reference(row)));
   }
   EXPECT_LT(peak, 0.1 * kLength) << "bounded: a small deflection of the 10 m beam";
   EXPECT_GT(peak, 0.1) << "the manoeuvre does bend the beam";
@@ -122,12 +122,15 @@ TEST_P(SpinUp, TheBeamsEnergyChangesByTheWorkOfTheDrivingTorque) {
   ASSERT_TRUE(result.summary.complete);
   const Model model = Model::build(scenario.arm);
   Workspace ws(model);
+  const Result::Rows coordinates = result.q();
+  const Result::Rows rates = result.v();
+  const Eigen::VectorXd torque = result.columnValues("torque_1");
   const auto energy = [&](long row) {
-    const Eigen::VectorXd q = result.q.row(row).transpose(), v = result.v.row(row).transpose();
+    const Eigen::VectorXd q = coordinates.row(row).transpose(), v = rates.row(row).transpose();
     return kineticEnergy(model, ws, q, v) + elasticEnergy(model, q);
   };
   // The work of the hub torque, int tau theta' dt, by Simpson's rule on the output rows.
-  const auto power = [&](long row) { return result.torques(row, 0) * result.v(row, 0); };
+  const auto power = [&](long row) { return torque(row) * rates(row, 0); };
   double work = 0.0;
   double largest_error = 0.0;
   for (long row = 2; row < result.rows(); row += 2) {
@@ -144,7 +147,7 @@ TEST_P(SpinUp, WithoutStiffeningTheBeamIsNotHeldAboveItsFirstFrequency) {
   const double rate = GetParam();
   const Result result = runScenario(parseScenario(spinUpScenario(rate, false), "spin_up.yaml"));
   const double peak = referenceTipDeflection(rate, 8).cwiseAbs().maxCoeff();
-  const double unstiffened = result.tip_deflection.cwiseAbs().maxCoeff();
+  const double unstiffened = result.columnValues("tip_deflection_1").cwiseAbs().maxCoeff();
   EXPECT_TRUE(!result.summary.complete || unstiffened > 3.0 * peak)
       << "peak without stiffening " << unstiffened << ", with " << peak;
 }

@@ -63,9 +63,10 @@ TEST(EquilibriumStart, TheArmStartsWithoutAccelerationAndStaysThere) {
   // Held, it stays where it started.
   const Result result = runScenario(scenario);
   ASSERT_TRUE(result.summary.complete);
+  const Result::Rows q = result.q();
+  const Eigen::VectorXd t = result.columnValues("t");
   for (Eigen::Index k = 0; k < result.rows(); ++k) {
-    EXPECT_LT((result.q.row(k).transpose() - plan.q0).cwiseAbs().maxCoeff(), 1e-9)
-        << "t = " << result.t(k);
+    EXPECT_LT((q.row(k).transpose() - plan.q0).cwiseAbs().maxCoeff(), 1e-9) << "t = " << t(k);
   }
 }
 
@@ -102,7 +103,9 @@ TEST(StartTheta, AThreeLinkPathStartsFromTheGivenHubAngles) {
   EXPECT_LT((alone.initial.theta - theta).norm(), 1e-12);
   const Result result = runScenario(alone);
   EXPECT_TRUE(result.summary.complete);
-  EXPECT_LT((result.tip_ref.row(0).transpose() - tip).norm(), 1e-12);
+  const Eigen::Vector2d desired(result.values(0, result.column("x_ref")),
+                                result.values(0, result.column("y_ref")));
+  EXPECT_LT((desired - tip).norm(), 1e-12);
   // With a start point as well, the two must agree.
   std::ostringstream both;
   both.precision(17);
@@ -135,7 +138,7 @@ control: {kp: [200, 200], kd: [10, 10]}
 )";
   const Result result = runScenario(parseScenario(text, "default.yaml"));
   ASSERT_TRUE(result.summary.complete);
-  EXPECT_NEAR(result.t(result.rows() - 1), 3.0 + kSettlingTime, 1e-12);
+  EXPECT_NEAR(result.values(result.rows() - 1, result.column("t")), 3.0 + kSettlingTime, 1e-12);
   EXPECT_TRUE(result.summary.residual.measured);
   EXPECT_TRUE(result.summary.warnings.empty());
   // Without a trajectory there is no command to measure the duration by: refused, naming the key.

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace flexarm::testing {
 
@@ -19,6 +20,17 @@ struct CommandResult {
   std::string out;
   std::string err;
 };
+
+/// The cells of one CSV line (no quoting: the numeric lines flexarm writes).
+inline std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream stream(line);
+  std::string cell;
+  while (std::getline(stream, cell, ',')) {
+    cells.push_back(cell);
+  }
+  return cells;
+}
 
 inline std::string readText(const std::filesystem::path& path) {
   std::ifstream in(path);

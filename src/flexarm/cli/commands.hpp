@@ -14,5 +14,6 @@ void registerModesCommand(CLI::App& app);
 void registerShaperCommand(CLI::App& app);
 void registerReproduceCommand(CLI::App& app);
 void registerSweepCommand(CLI::App& app);
+void registerOutputsCommand(CLI::App& app);
 
 }  // namespace flexarm::cli

@@ -34,7 +34,8 @@ void tipDeflectionsAndRates(const Model& model, const Eigen::Ref<const Eigen::Ve
 
 }  // namespace
 
-Controller::Controller(const Model& model, const Command* command) : model_(model) {
+Controller::Controller(const Model& model, const Command* command)
+    : model_(model), applied_(Eigen::VectorXd::Zero(model.linkCount())) {
   if (command != nullptr) {
     sampler_.emplace(*command, model.linkCount());
   }
@@ -53,6 +54,7 @@ void Controller::jointTorques(double t, const Eigen::Ref<const Eigen::VectorXd>&
   if (torque_limit_.size() > 0) {
     torques = torques.cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
   }
+  applied_ = torques;
 }
 
 void Controller::commandedAngles(double t, Eigen::Ref<Eigen::VectorXd> angles) {

@@ -66,6 +66,8 @@ class Controller {
                               const Eigen::Ref<const Eigen::VectorXd>& v,
                               Eigen::Ref<Eigen::VectorXd> torques) = 0;
   [[nodiscard]] const Model& model() const { return model_; }
+  /// The torques of the last call, after the feed-forward and the limits (zero before any).
+  [[nodiscard]] const Eigen::VectorXd& appliedTorques() const { return applied_; }
   /// The command sampled at t (angles(), rates(), accelerations()); needs a command.
   const CommandSampler& commandAt(double t) {
     sampler_->at(t);
@@ -76,6 +78,7 @@ class Controller {
   const Model& model_;
   std::optional<CommandSampler> sampler_;
   Eigen::VectorXd torque_limit_;
+  Eigen::VectorXd applied_;
   double sample_period_ = 0.0;
   // The feed-forward's rigid arm and its workspace.
   std::optional<Model> rigid_model_;

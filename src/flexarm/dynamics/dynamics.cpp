@@ -879,3 +879,65 @@ void tipDeflections(const Model& model, const ConstVectorRef& q,
 }
 
 }  // namespace flexarm
+
+namespace flexarm {
+
+Eigen::Vector2d tipAcceleration(const Model& model, Workspace& workspace, const ConstVectorRef& q,
+                                const ConstVectorRef& v, const ConstVectorRef& a) {
+  updateKinematics(model, workspace, q);
+  // Point kinematics link by link in the world frame: a point at r = [x + u_a, u] of a frame
+  // turning at omega (its root tangent's absolute rate) has p'' = o'' + omega' k x R r -
+  // omega^2 R r + 2 omega k x R r' + R r''. The next link's frame starts at the tip and turns
+  // with omega + gamma' + theta'_{i+1} (gamma = phi'(L)^T d, the paper's tip slope).
+  const auto across = [](const Vector2d& x) { return Vector2d(-x.y(), x.x()); };  // k x x
+  Vector2d origin_velocity = Vector2d::Zero();
+  Vector2d origin_acceleration = Vector2d::Zero();
+  double omega = 0.0;
+  double omega_rate = 0.0;
+  for (int i = 0; i < model.linkCount(); ++i) {
+    const LinkModel& link = model.link(i);
+    const LinkState& state = workspace.links[index(i)];
+    const int o = link.coordinate_offset;
+    const int m = link.modes;
+    omega += v(o);
+    omega_rate += a(o);
+    const auto d_rate = v.segment(o + 1, m);
+    const auto d_acceleration = a.segment(o + 1, m);
+    const double u_rate = link.tip_shape.dot(d_rate);
+    const double u_acceleration = link.tip_shape.dot(d_acceleration);
+    double shortening_rate = 0.0;
+    double shortening_acceleration = 0.0;
+    if (model.geometricStiffening() && m > 0) {
+      // u_a = -1/2 d^T H_L d: u_a' = -(H_L d)^T d', u_a'' = -d'^T H_L d' - (H_L d)^T d''.
+      const auto gradient = state.tip_shortening_gradient.head(m);
+      shortening_rate = -gradient.dot(d_rate);
+      shortening_acceleration =
+          -quadraticForm(link.foreshortening_tip, d_rate) - gradient.dot(d_acceleration);
+    }
+    const double c = state.cos_absolute;
+    const double s = state.sin_absolute;
+    const Vector2d r =
+        rotate(c, s, Vector2d(link.parameters.length + state.tip_shortening, state.tip_deflection));
+    const Vector2d r_rate = rotate(c, s, Vector2d(shortening_rate, u_rate));
+    const Vector2d r_acceleration = rotate(c, s, Vector2d(shortening_acceleration, u_acceleration));
+    const Vector2d tip_velocity = origin_velocity + omega * across(r) + r_rate;
+    const Vector2d tip_acceleration = origin_acceleration + omega_rate * across(r) -
+                                      omega * omega * r + 2.0 * omega * across(r_rate) +
+                                      r_acceleration;
+    origin_velocity = tip_velocity;
+    origin_acceleration = tip_acceleration;
+    omega += link.tip_slope.dot(d_rate);
+    omega_rate += link.tip_slope.dot(d_acceleration);
+  }
+  return origin_acceleration;
+}
+
+void rootMoments(const Model& model, const ConstVectorRef& q, Eigen::Ref<Eigen::VectorXd> moments) {
+  for (int i = 0; i < model.linkCount(); ++i) {
+    const LinkModel& link = model.link(i);
+    moments(i) = link.parameters.flexural_rigidity *
+                 link.root_curvature.dot(q.segment(link.coordinate_offset + 1, link.modes));
+  }
+}
+
+}  // namespace flexarm

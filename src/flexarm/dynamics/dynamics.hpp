@@ -79,4 +79,15 @@ void tipJacobian(const Model& model, Workspace& workspace, const ConstVectorRef&
 void tipDeflections(const Model& model, const ConstVectorRef& q,
                     Eigen::Ref<Eigen::VectorXd> deflections);
 
+/// Acceleration of the last link's tip in the world frame (m/s^2) for the state (q, v) and the
+/// generalised accelerations a (forwardDynamics' workspace.accelerations, or any): the kinematic
+/// acceleration d^2 p / dt^2 of tipPosition(q(t)), gravity not included.
+Eigen::Vector2d tipAcceleration(const Model& model, Workspace& workspace, const ConstVectorRef& q,
+                                const ConstVectorRef& v, const ConstVectorRef& a);
+
+/// The bending moment at every link's root, EI_i w_i''(0) = EI_i phi_i''(0)^T d_i (N m, zero for
+/// a rigid link), into `moments` (size N). Positive w'' bends the link's tip toward its frame's
+/// +y (counter-clockwise).
+void rootMoments(const Model& model, const ConstVectorRef& q, Eigen::Ref<Eigen::VectorXd> moments);
+
 }  // namespace flexarm

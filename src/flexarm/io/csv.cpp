@@ -8,6 +8,21 @@ namespace {
 constexpr std::size_t kRowsPerWrite = 256;
 }  // namespace
 
+void appendCsvText(std::string& line, const std::string& text) {
+  if (text.empty()) {
+    return;
+  }
+  line += '"';
+  for (const char c : text) {
+    if (c == '"') {
+      line += "\"\"";
+    } else {
+      line += (c == '\n' || c == '\r') ? ' ' : c;
+    }
+  }
+  line += '"';
+}
+
 void writeCsv(std::ostream& out, const std::vector<std::string>& header, const double* values,
               std::size_t rows) {
   std::string text;

@@ -56,6 +56,12 @@ struct ShaperSettings {
   [[nodiscard]] bool automatic() const { return !frequenciesGiven() || !damping_ratio; }
 };
 
+/// How the figures of a run are measured (`metrics:`).
+struct MetricsSettings {
+  /// The band about its final point the tip must stay in to count as settled, m.
+  double settling_tolerance = 1e-3;
+};
+
 /// Largest number of output rows a run may ask for (duration / output_step); checked before
 /// anything is allocated.
 inline constexpr double kMaxOutputRows = 1e8;
@@ -68,6 +74,7 @@ struct Scenario {
   SimulationSettings simulation;
   std::optional<trajectory::TrajectorySpec> trajectory;  // absent: PD holds the initial angles
   ShaperSettings shaper;
+  MetricsSettings metrics;
   /// The joint reference the loader built to check the trajectory (reach, singularities), kept so
   /// that a run does not build it again; trajectoryReference() returns a copy of it.
   std::shared_ptr<const trajectory::PathInverseKinematics> checked_reference;

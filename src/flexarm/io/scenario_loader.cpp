@@ -27,7 +27,8 @@ std::string indexed(const std::string& key, std::size_t i) {
 LinkParameters readLink(const YamlReader& reader, const YAML::Node& node, const std::string& key) {
   reader.allowOnly(node, key,
                    {"length", "mass_per_length", "flexural_rigidity", "density", "youngs_modulus",
-                    "section", "modes", "hub_inertia", "modal_damping", "tip_mass", "mode_shapes"});
+                    "section", "modes", "hub_inertia", "modal_damping", "tip_mass", "mode_shapes",
+                    "thickness", "stations"});
   LinkParameters link;
   link.length = reader.positive(node["length"], key + ".length");
   link.modes = reader.integer(node["modes"], key + ".modes", 0, kMaxModesPerLink);
@@ -51,10 +52,25 @@ LinkParameters readLink(const YamlReader& reader, const YAML::Node& node, const 
     const double width = reader.positive(section["width"], key + ".section.width");
     const double thickness = reader.positive(section["thickness"], key + ".section.thickness");
     link.mass_per_length = density * width * thickness;
+    link.thickness = thickness;
+    if (node["thickness"]) {
+      reader.fail(key + ".thickness", "no thickness beside section (section.thickness gives it)");
+    }
     if (link.modes > 0 || node["youngs_modulus"]) {
       const double modulus = reader.positive(node["youngs_modulus"], key + ".youngs_modulus");
       // Bending across the thickness: I = w t^3 / 12.
       link.flexural_rigidity = modulus * width * thickness * thickness * thickness / 12.0;
+    }
+  }
+  if (direct && node["thickness"]) {
+    link.thickness = reader.positive(node["thickness"], key + ".thickness");
+  }
+  if (const YAML::Node stations = node["stations"]) {
+    if (!stations.IsSequence()) {
+      reader.fail(key + ".stations", "a list of points along the link, m from its root", stations);
+    }
+    for (std::size_t s = 0; s < stations.size(); ++s) {
+      link.stations.push_back(reader.nonNegative(stations[s], indexed(key + ".stations", s)));
     }
   }
   if (node["hub_inertia"]) {
@@ -731,7 +747,8 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     if (!root.IsMap()) {
       reader.fail("(top level)", "a map with arm, initial, control and simulation", root);
     }
-    reader.allowOnly(root, "", {"arm", "initial", "control", "simulation", "trajectory", "shaper"});
+    reader.allowOnly(
+        root, "", {"arm", "initial", "control", "simulation", "trajectory", "shaper", "metrics"});
     Scenario scenario;
     scenario.source = source;
     scenario.arm = readArm(reader, root["arm"]);
@@ -740,6 +757,14 @@ Scenario parseScenario(const std::string& text, const std::string& source,
       scenario.control = readControl(reader, root["control"], scenario.arm.links.size());
     }
     scenario.simulation = readSimulation(reader, root["simulation"]);
+    if (const YAML::Node metrics = root["metrics"]) {
+      reader.requireMap(metrics, "metrics");
+      reader.allowOnly(metrics, "metrics", {"settling_tolerance"});
+      if (metrics["settling_tolerance"]) {
+        scenario.metrics.settling_tolerance =
+            reader.positive(metrics["settling_tolerance"], "metrics.settling_tolerance");
+      }
+    }
     if (root["trajectory"]) {
       scenario.trajectory = readTrajectory(reader, root["trajectory"], scenario.arm.links.size());
       const YAML::Node initial = root["initial"];

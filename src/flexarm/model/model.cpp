@@ -63,6 +63,15 @@ void validate(const ArmParameters& parameters) {
         link.modal_damping >= 1.0) {
       reject(linkKey(i, "modal_damping"), "a damping ratio in [0, 1)", link.modal_damping);
     }
+    requireNonNegative(linkKey(i, "thickness"), link.thickness, "thickness in m");
+    for (std::size_t s = 0; s < link.stations.size(); ++s) {
+      const double x = link.stations[s];
+      if (!std::isfinite(x) || x < 0.0 || x > link.length) {
+        std::ostringstream expected;
+        expected << "a point along the link in m, from 0 to its length " << link.length;
+        reject(linkKey(i, "stations") + "[" + std::to_string(s) + "]", expected.str(), x);
+      }
+    }
   }
   requireNonNegative("arm.payload.mass", parameters.payload.mass, "mass in kg");
   requireNonNegative("arm.payload.inertia", parameters.payload.inertia, "inertia in kg m^2");
@@ -235,10 +244,18 @@ LinkModel buildLink(const ArmParameters& arm, std::size_t index, int offset) {
 
   link.tip_shape.resize(m);
   link.tip_slope.resize(m);
+  link.root_curvature.resize(m);
+  link.station_curvature.resize(m, static_cast<Eigen::Index>(parameters.stations.size()));
   for (int j = 0; j < m; ++j) {
-    const ModeShapeValue tip = link.shapes[static_cast<std::size_t>(j)].evaluate(length);
+    const CantileverMode& shape = link.shapes[static_cast<std::size_t>(j)];
+    const ModeShapeValue tip = shape.evaluate(length);
     link.tip_shape(j) = tip.value;
     link.tip_slope(j) = tip.slope;
+    link.root_curvature(j) = shape.evaluate(0.0).curvature;
+    for (std::size_t s = 0; s < parameters.stations.size(); ++s) {
+      link.station_curvature(j, static_cast<Eigen::Index>(s)) =
+          shape.evaluate(parameters.stations[s]).curvature;
+    }
   }
 
   // Modal damping: each mode of the clamped link gets the ratio zeta, D_jj = 2 zeta omega_j M_jj,

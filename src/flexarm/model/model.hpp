@@ -53,6 +53,12 @@ struct LinkParameters {
   double tip_mass = 0.0;     // kg
   double tip_inertia = 0.0;  // kg m^2
   ModeShapes mode_shapes = ModeShapes::kClampedFree;
+  /// The section's depth across the bending plane (m): what turns the bending moment into the
+  /// surface strain of a gauge, eps = (t / 2) w''. Zero when unknown (moments only).
+  double thickness = 0.0;
+  /// Points along the link (m from its root, in [0, L]) where the bending moment (and the
+  /// strain, with a thickness) are output besides the root.
+  std::vector<double> stations{};
 };
 
 struct PayloadParameters {
@@ -92,6 +98,11 @@ struct LinkModel {
   Eigen::MatrixXd modal_damping;        // 2 zeta omega_j M_jj on the diagonal
   Eigen::VectorXd tip_shape;            // phi(L)
   Eigen::VectorXd tip_slope;            // phi'(L)
+  /// phi''(0): the link's curvature at its root per unit of each modal coordinate, so that the
+  /// root's bending moment is EI phi''(0)^T d (what a strain gauge at the root reads).
+  Eigen::VectorXd root_curvature;
+  /// phi''(x_s) at the link's stations, one column per station (modes x stations).
+  Eigen::MatrixXd station_curvature;
   std::vector<CantileverMode> shapes;
 
   /// The load fixed to the tip that the dynamics carry: the link's tip_mass and tip_inertia,

@@ -3,16 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <sstream>
 
 #include "flexarm/dynamics/dynamics.hpp"
 
 namespace flexarm {
 
 RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
-    : run_(run), keep_rows_(storage == RowStorage::kKeep), workspace_(*run.model) {
+    : run_(run),
+      keep_rows_(storage == RowStorage::kKeep),
+      context_(*run.model),
+      layout_(*run.model, run.command != nullptr) {
   const Model& model = *run.model;
   const int links = model.linkCount();
-  deflections_ = Eigen::VectorXd::Zero(links);
   angles_ = Eigen::VectorXd::Zero(links);
   rates_ = Eigen::VectorXd::Zero(links);
   accelerations_ = Eigen::VectorXd::Zero(links);
@@ -31,55 +35,67 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
       metrics_.emplace(run.unshaped->partTimes(), rigid_arm_->tipPosition(angles_), run.settle_time,
                        links);
     }
+    context_.setCommand(angles_, desired_);
   }
   result_.source = run.source;
   result_.joint_indices = model.jointIndices();
   result_.coordinate_names = model.coordinateNames();
+  result_.header = layout_.header();
   Summary& summary = result_.summary;
   summary.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);
   summary.max_abs_torque = Eigen::VectorXd::Zero(links);
   summary.max_abs_link_rate = Eigen::VectorXd::Zero(links);
   summary.final_theta = Eigen::VectorXd::Zero(links);
+  summary.max_abs_root_moment = Eigen::VectorXd::Zero(links);
+  summary.max_abs_root_strain = Eigen::VectorXd::Zero(links);
+  for (int i = 0; i < links; ++i) {
+    if (!(model.link(i).parameters.thickness > 0.0)) {
+      summary.max_abs_root_strain(i) = std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  summary.settling_tolerance = run.settling_tolerance;
+  // Sized once for the rows the settings ask for; a run stopped early is cut in finish().
+  const long rows = outputRowCount(run.settings);
+  tips_.reserve(static_cast<std::size_t>(rows));
+  times_.reserve(static_cast<std::size_t>(rows));
   if (keep_rows_) {
-    // Sized once for the rows the settings ask for; a run stopped early is cut in finish().
-    const long rows = outputRowCount(run.settings);
-    const int n = model.coordinateCount();
-    result_.t.resize(rows);
-    result_.q.resize(rows, n);
-    result_.v.resize(rows, n);
-    result_.torques.resize(rows, links);
-    result_.tip.resize(rows, 2);
-    result_.tip_deflection.resize(rows, links);
-    if (run.command != nullptr) {
-      result_.theta_ref.resize(rows, links);
-    }
-    if (run.command != nullptr) {
-      result_.tip_ref.resize(rows, 2);
-    }
+    result_.values.resize(rows, layout_.size());
   }
 }
 
 void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                          const Eigen::VectorXd& torques) {
   const Model& model = *run_.model;
-  tipDeflections(model, q, deflections_);
-  const Eigen::Vector2d tip = tipPosition(model, workspace_, q);
+  context_.set(t, q, v, torques);
+  const Eigen::VectorXd& deflections = context_.tipDeflections();
+  const Eigen::Vector2d tip = context_.tip();
+  const Eigen::VectorXd& moments = context_.rootMoments();
   Summary& summary = result_.summary;
-  summary.max_abs_tip_deflection = summary.max_abs_tip_deflection.cwiseMax(deflections_.cwiseAbs());
+  summary.max_abs_tip_deflection = summary.max_abs_tip_deflection.cwiseMax(deflections.cwiseAbs());
+  summary.max_abs_root_moment = summary.max_abs_root_moment.cwiseMax(moments.cwiseAbs());
   double link_rate = 0.0;
   for (int i = 0; i < model.linkCount(); ++i) {
     summary.max_abs_torque(i) = std::max(summary.max_abs_torque(i), std::abs(torques(i)));
     link_rate += v(result_.joint_indices[static_cast<std::size_t>(i)]);
     summary.max_abs_link_rate(i) = std::max(summary.max_abs_link_rate(i), std::abs(link_rate));
     summary.final_theta(i) = q(result_.joint_indices[static_cast<std::size_t>(i)]);
+    const LinkParameters& link = model.link(i).parameters;
+    if (link.thickness > 0.0 && link.flexural_rigidity > 0.0) {
+      // eps = (t / 2) w'' = (t / 2) M / EI at the root.
+      summary.max_abs_root_strain(i) =
+          std::max(summary.max_abs_root_strain(i),
+                   0.5 * link.thickness * std::abs(moments(i)) / link.flexural_rigidity);
+    }
   }
   summary.final_tip = tip;
-  Eigen::Vector2d desired = tip;
+  tips_.push_back(tip);
+  times_.push_back(t);
+  desired_ = tip;
   if (run_.path != nullptr) {
-    desired = run_.path->at(t).position;
+    desired_ = run_.path->at(t).position;
   } else if (rigid_arm_) {
     run_.unshaped->evaluate(t, angles_, rates_, accelerations_);
-    desired = rigid_arm_->tipPosition(angles_);
+    desired_ = rigid_arm_->tipPosition(angles_);
   }
   if (run_.command != nullptr) {
     // The command the controller has just sampled at this time (or the prescribed motion's).
@@ -90,41 +106,54 @@ void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::Vector
     }
   }
   if (metrics_) {
-    metrics_->add(t, tip, deflections_, desired, rigid_arm_->tipPosition(angles_));
+    metrics_->add(t, tip, deflections, desired_, rigid_arm_->tipPosition(angles_));
   }
   if (keep_rows_) {
-    storeRow(t, q, v, torques, tip, desired);
+    storeRow();
   }
   ++rows_;
   last_time_ = t;
 }
 
-void RunRecorder::storeRow(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                           const Eigen::VectorXd& torques, const Eigen::Vector2d& tip,
-                           const Eigen::Vector2d& desired) {
-  if (rows_ == result_.t.size()) {
+void RunRecorder::storeRow() {
+  if (rows_ == result_.values.rows()) {
     // More rows than the settings said (never, for the simulator): grow by half.
-    const Eigen::Index capacity = std::max<Eigen::Index>(16, 3 * result_.t.size() / 2);
-    result_.t.conservativeResize(capacity);
-    for (Result::Rows* rows : {&result_.q, &result_.v, &result_.torques, &result_.tip,
-                               &result_.tip_deflection, &result_.theta_ref, &result_.tip_ref}) {
-      if (rows->cols() > 0) {
-        rows->conservativeResize(capacity, Eigen::NoChange);
-      }
+    const Eigen::Index capacity = std::max<Eigen::Index>(16, 3 * result_.values.rows() / 2);
+    result_.values.conservativeResize(capacity, Eigen::NoChange);
+  }
+  layout_.evaluate(context_, result_.values.row(rows_).data());
+}
+
+void RunRecorder::findSettlingTime(Summary& summary) const {
+  summary.settling_time = std::numeric_limits<double>::quiet_NaN();
+  if (!summary.complete || tips_.empty()) {
+    summary.settling_note = "the run did not complete";
+    return;
+  }
+  // The last row outside the band about the final point; the tip has stayed inside from the row
+  // after it on.
+  const Eigen::Vector2d& rest = tips_.back();
+  const double band = summary.settling_tolerance;
+  std::size_t first_inside = 0;
+  for (std::size_t k = tips_.size(); k-- > 0;) {
+    if ((tips_[k] - rest).norm() > band) {
+      first_inside = k + 1;
+      break;
     }
   }
-  result_.t(rows_) = t;
-  result_.q.row(rows_) = q.transpose();
-  result_.v.row(rows_) = v.transpose();
-  result_.torques.row(rows_) = torques.transpose();
-  result_.tip.row(rows_) = tip.transpose();
-  result_.tip_deflection.row(rows_) = deflections_.transpose();
-  if (run_.command != nullptr) {
-    result_.theta_ref.row(rows_) = angles_.transpose();
+  // Evidence that the tip rests rather than passes its final point: it stays inside over at least
+  // a quarter of the time the run has after its command comes to rest.
+  const double end = times_.back();
+  const double from = run_.command != nullptr ? std::min(run_.settle_time, end) : times_.front();
+  const double settled = times_[first_inside];
+  if (end - settled < 0.25 * (end - from) || first_inside + 1 >= tips_.size()) {
+    std::ostringstream note;
+    note << "the tip is still moving at the end of the run: within " << band * 1e3
+         << " mm of its final point only over the last " << end - settled << " s";
+    summary.settling_note = note.str();
+    return;
   }
-  if (run_.command != nullptr) {
-    result_.tip_ref.row(rows_) = desired.transpose();
-  }
+  summary.settling_time = settled;
 }
 
 std::vector<std::string> stiffeningWarnings(const Model& model,
@@ -160,13 +189,7 @@ std::vector<std::string> stiffeningWarnings(const Model& model,
 
 Result RunRecorder::finish(const SimulationOutcome& outcome) {
   if (keep_rows_) {
-    result_.t.conservativeResize(rows_);
-    for (Result::Rows* rows : {&result_.q, &result_.v, &result_.torques, &result_.tip,
-                               &result_.tip_deflection, &result_.theta_ref, &result_.tip_ref}) {
-      if (rows->cols() > 0) {
-        rows->conservativeResize(rows_, Eigen::NoChange);
-      }
-    }
+    result_.values.conservativeResize(rows_, Eigen::NoChange);
   }
   Summary& summary = result_.summary;
   summary.complete = outcome.complete;
@@ -179,6 +202,7 @@ Result RunRecorder::finish(const SimulationOutcome& outcome) {
   summary.steps = outcome.steps;
   summary.rhs_evaluations = outcome.rhs_evaluations;
   summary.jacobian_evaluations = outcome.jacobian_evaluations;
+  findSettlingTime(summary);
   if (metrics_) {
     summary.has_trajectory = true;
     summary.trajectory_duration = run_.unshaped->restTime();

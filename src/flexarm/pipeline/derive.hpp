@@ -9,10 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "flexarm/control/controller.hpp"
 #include "flexarm/control/command.hpp"
+#include "flexarm/control/controller.hpp"
 #include "flexarm/dynamics/workspace.hpp"
 #include "flexarm/model/model.hpp"
+#include "flexarm/outputs/outputs.hpp"
 #include "flexarm/pipeline/result.hpp"
 #include "flexarm/pipeline/tracking_metrics.hpp"
 #include "flexarm/simulate/simulator.hpp"
@@ -43,14 +44,14 @@ struct RunDescription {
   /// With a command: the largest turning rate it asks of each link's base frame (the sum of the
   /// commanded hub rates up to it), rad/s; empty without one.
   Eigen::VectorXd commanded_link_rates;
+  /// The band about its final point the tip must stay in to count as settled, m
+  /// (`metrics.settling_tolerance`).
+  double settling_tolerance = 1e-3;
 };
 
 /// Whether a Result keeps its rows or only its figures.
 enum class RowStorage { kKeep, kFiguresOnly };
 
-/// The sink the simulator writes into. Each row is completed and its figures gathered as it is
-/// recorded; finish() makes the Result. The model, command and path the description points to
-/// must outlive the recorder.
 /// The fraction of a link's first (cantilever) frequency above which a run without geometric
 /// stiffening is warned about.
 inline constexpr double kStiffeningWarningFraction = 0.3;
@@ -61,6 +62,9 @@ inline constexpr double kStiffeningWarningFraction = 0.3;
 std::vector<std::string> stiffeningWarnings(const Model& model,
                                             const Eigen::VectorXd& max_abs_link_rate);
 
+/// The sink the simulator writes into. Each row is completed (outputs/outputs.hpp's declared
+/// outputs) and its figures gathered as it is recorded; finish() makes the Result. The model,
+/// command and path the description points to must outlive the recorder.
 class RunRecorder final : public SampleSink {
  public:
   RunRecorder(const RunDescription& run, RowStorage storage);
@@ -73,15 +77,18 @@ class RunRecorder final : public SampleSink {
   [[nodiscard]] double lastTime() const { return last_time_; }
 
  private:
-  void storeRow(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                const Eigen::VectorXd& torques, const Eigen::Vector2d& tip,
-                const Eigen::Vector2d& desired);
+  void storeRow();
+  void findSettlingTime(Summary& summary) const;
   RunDescription run_;
   const bool keep_rows_;
-  Workspace workspace_;
-  Eigen::VectorXd deflections_, angles_, rates_, accelerations_;
-  std::optional<trajectory::RigidArm> rigid_arm_;  // joint moves: the desired tip
+  RowContext context_;
+  RowLayout layout_;
+  Eigen::VectorXd angles_, rates_, accelerations_;
+  Eigen::Vector2d desired_ = Eigen::Vector2d::Zero();
+  std::optional<trajectory::RigidArm> rigid_arm_;  // the rigid tip of a command
   std::optional<TrackingMetrics> metrics_;
+  std::vector<Eigen::Vector2d> tips_;  // every row's tip, for the settling time
+  std::vector<double> times_;
   long rows_ = 0;
   double last_time_ = 0.0;
   Result result_;

@@ -285,7 +285,10 @@ Eigen::VectorXd commandedLinkRates(const Command& command, double duration) {
 }  // namespace
 
 RunPlan::RunPlan(const Scenario& scenario)
-    : source(scenario.source), model(Model::build(scenario.arm)), settings(scenario.simulation) {
+    : source(scenario.source),
+      model(Model::build(scenario.arm)),
+      settings(scenario.simulation),
+      settling_tolerance(scenario.metrics.settling_tolerance) {
   if (settings.duration <= 0.0 && !scenario.trajectory) {
     throw InputError(scenario.source +
                      ": simulation.duration: expected a positive duration in s (without a "
@@ -355,6 +358,7 @@ RunDescription RunPlan::description() const {
     run.segment_types = segment_types;
   }
   run.warnings = warnings;
+  run.settling_tolerance = settling_tolerance;
   if (has_trajectory) {
     run.commanded_link_rates = commandedLinkRates(*command, settings.duration);
   }

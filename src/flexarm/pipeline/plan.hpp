@@ -42,6 +42,7 @@ class RunPlan {
   Model model;
   Eigen::VectorXd q0, v0;
   SimulationSettings settings;
+  double settling_tolerance = 1e-3;  // m, metrics.settling_tolerance
   /// The unshaped command: the trajectory's (a tip path or joint moves), or the held angles.
   std::shared_ptr<const Command> unshaped;
   /// The command the joints follow: `unshaped`, or it shaped.

@@ -4,7 +4,9 @@
 // package returns and what a sweep reduces to one row.
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "flexarm/pipeline/tracking_metrics.hpp"
@@ -34,7 +36,8 @@ struct ShaperFigures {
   [[nodiscard]] bool active() const { return type != "none"; }
 };
 
-/// The figures of a run (summary.json). Lengths in m, angles in rad, torques in N m, times in s.
+/// The figures of a run (summary.json; each declared in pipeline/figures.cpp). Lengths in m,
+/// angles in rad, torques in N m, times in s; NaN for a figure not measured.
 struct Summary {
   bool complete = false;
   double time_reached = 0.0;
@@ -46,6 +49,15 @@ struct Summary {
   Eigen::VectorXd max_abs_link_rate;
   Eigen::VectorXd final_theta;
   Eigen::Vector2d final_tip = Eigen::Vector2d::Zero();
+  /// The largest |bending moment| at each link's root (N m), and |surface strain| there (NaN for a
+  /// link whose thickness is not known).
+  Eigen::VectorXd max_abs_root_moment;
+  Eigen::VectorXd max_abs_root_strain;
+  /// From when on the tip stays within `settling_tolerance` of the point where it ends (s); NaN
+  /// when it does not come to rest, with the reason in `settling_note`.
+  double settling_time = std::numeric_limits<double>::quiet_NaN();
+  double settling_tolerance = 1e-3;  // m
+  std::string settling_note;
   // With a trajectory:
   bool has_trajectory = false;
   double trajectory_duration = 0.0;
@@ -68,32 +80,28 @@ struct Summary {
   std::vector<std::string> warnings;
 };
 
-/// A run's rows and figures. Matrices are row-major, one row per output time.
+/// A run's rows and figures: the rows as timeseries.csv has them (one column per declared row
+/// output, outputs/outputs.hpp), row-major, one row per output time.
 struct Result {
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Eigen::VectorXd t;    // (rows)
-  Rows q, v;            // (rows, n): generalised coordinates and rates
-  Rows torques;         // (rows, N): the joint torques in effect
-  Rows tip;             // (rows, 2): the last link's tip, deflection included
-  Rows tip_deflection;  // (rows, N): u_i(L_i)
-  Rows theta_ref;       // (rows, N), with a trajectory: the hub-angle command (after shaping)
-  Rows tip_ref;         // (rows, 2), with a trajectory: the desired tip path (unshaped)
+  std::vector<std::string> header;            // timeseries.csv's columns
+  Rows values;                                // (rows, header.size())
   std::vector<int> joint_indices;             // index of theta_i in q
-  std::vector<std::string> coordinate_names;  // theta_1, d_1_1, ..., per column of q
+  std::vector<std::string> coordinate_names;  // theta_1, d_1_1, ..., per entry of q
   Summary summary;
   std::string source;  // the scenario it came from, for messages
 
-  [[nodiscard]] long rows() const { return static_cast<long>(t.size()); }
+  [[nodiscard]] long rows() const { return static_cast<long>(values.rows()); }
   [[nodiscard]] int linkCount() const { return static_cast<int>(joint_indices.size()); }
+  /// The position of a column by name, or -1.
+  [[nodiscard]] Eigen::Index column(std::string_view name) const;
+  /// A column's values; throws std::out_of_range naming it when the run has no such column.
+  [[nodiscard]] Eigen::VectorXd columnValues(std::string_view name) const;
+  /// The generalised coordinates and rates (rows, n), gathered from the columns theta_i, d_i_j,
+  /// dtheta_i and dd_i_j.
+  [[nodiscard]] Rows q() const;
+  [[nodiscard]] Rows v() const;
 };
-
-/// timeseries.csv's columns (docs/interface.md): t, theta_i, dtheta_i, tip_deflection_i, x, y,
-/// torque_i, with a trajectory x_ref, y_ref, theta_ref_i, then the modal coordinates d_i_j.
-struct Table {
-  std::vector<std::string> header;
-  Result::Rows values;  // (rows, header.size())
-};
-Table timeseriesTable(const Result& result);
 
 /// summary.json's text (docs/interface.md, "Outputs").
 std::string summaryJson(const Summary& summary);

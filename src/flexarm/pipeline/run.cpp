@@ -36,10 +36,9 @@ void writeOutputs(const Result& result, const std::filesystem::path& folder) {
   if (error) {
     throw InputError(folder.string() + ": cannot create the output folder: " + error.message());
   }
-  const Table table = timeseriesTable(result);
   io::AtomicFile timeseries(folder / "timeseries.csv");
-  io::writeCsv(timeseries.stream(), table.header, table.values.data(),
-               static_cast<std::size_t>(table.values.rows()));
+  io::writeCsv(timeseries.stream(), result.header, result.values.data(),
+               static_cast<std::size_t>(result.values.rows()));
   timeseries.commit();
   io::writeFileAtomically(folder / "summary.json", summaryJson(result.summary));
 }

@@ -263,8 +263,8 @@ ordered_json paperComparison(const ComparisonInputs& inputs, const PaperValues& 
     ordered_json arms = table("Arms that vibrate at the paper's frequencies (study 10)",
                               {"arm", "first mode at P1 [Hz]", "peak u₁(L₁), unshaped [mm]",
                                "peak u₁(L₁), ZVDD [mm]", "the paper's [mm]"});
-    const double paper_unshaped = paperNumber(paper, "semicircle", "flexible", "deflection_1");
-    const double paper_shaped = paperNumber(paper, "semicircle", "flexible_zvdd", "deflection_1");
+    const double paper_unshaped = paperNumber(paper, "semicircle", "flexible", "max_abs_tip_deflection_1");
+    const double paper_shaped = paperNumber(paper, "semicircle", "flexible_zvdd", "max_abs_tip_deflection_1");
     const std::string paper_text = format(paper_unshaped) + " → " + format(paper_shaped);
     const auto row = [&](const std::string& label, const std::string& unshaped,
                          const std::string& shaped) {
@@ -351,8 +351,8 @@ ordered_json paperComparison(const ComparisonInputs& inputs, const PaperValues& 
   {
     ordered_json open = table("What flexarm cannot explain",
                               {"figure", "the paper's", "flexarm's", "why it is left open"});
-    const double link2_0g = paperNumber(paper, "payloads", "flexible_zvdd_0g", "deflection_2");
-    const double link2_25g = paperNumber(paper, "payloads", "flexible_zvdd_25g", "deflection_2");
+    const double link2_0g = paperNumber(paper, "payloads", "flexible_zvdd_0g", "max_abs_tip_deflection_2");
+    const double link2_25g = paperNumber(paper, "payloads", "flexible_zvdd_25g", "max_abs_tip_deflection_2");
     open["rows"].push_back(
         {"the payload trend R at P1",
          cell(convexityRatio(
@@ -367,7 +367,7 @@ ordered_json paperComparison(const ComparisonInputs& inputs, const PaperValues& 
                             cell(1e3 * peakDeflection(inputs, "payloads/flexible_zvdd_25g", 1)),
                             "the paper's four digits repeat its 0 g value (" + format(link2_0g) +
                                 "): a transcription, most likely"});
-    const double their_peak = paperNumber(paper, "semicircle", "flexible", "deflection_1");
+    const double their_peak = paperNumber(paper, "semicircle", "flexible", "max_abs_tip_deflection_1");
     const double our_peak = 1e3 * peakDeflection(inputs, "semicircle/flexible", 0);
     open["rows"].push_back(
         {"unshaped peak u₁(L₁) at 0 g [mm]", cell(their_peak), cell(our_peak),

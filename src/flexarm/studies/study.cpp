@@ -18,6 +18,7 @@
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/io/yaml_reader.hpp"
 #include "flexarm/modal/modal.hpp"
+#include "flexarm/pipeline/figures.hpp"
 #include "flexarm/pipeline/run.hpp"
 #include "flexarm/studies/modal_tables.hpp"
 #include "flexarm/studies/paper_comparison.hpp"
@@ -152,151 +153,42 @@ std::vector<StudySpec> loadStudies(const fs::path& folder) {
 
 namespace {
 
-// ---- The figures a runs table can show, by name -------------------------------------------------
+// ---- The figures a runs table can show: the flat figures of pipeline/figures.hpp, by name ------
 
 struct Column {
+  std::string name;
   std::string header;
-  std::function<ordered_json(const ordered_json&)> value;  // from a run's summary
+  double scale = 1.0;  // SI to the table's display unit
+  bool flag = false;   // 1/0 shown as complete/diverged
 };
 
-ordered_json at(const ordered_json& json, std::initializer_list<const char*> path) {
-  const ordered_json* node = &json;
-  for (const char* key : path) {
-    if (!node->is_object() || !node->contains(key)) {
-      return nullptr;
-    }
-    node = &(*node)[key];
-  }
-  return *node;
-}
-
-ordered_json scaled(const ordered_json& value, double factor) {
-  return value.is_number() ? ordered_json(value.get<double>() * factor) : ordered_json(nullptr);
-}
-
+// A figure's column in the report's tables: lengths in mm, angles in degrees, the outcome in words.
 std::optional<Column> columnFor(const std::string& name) {
-  // The 0-based index k of a name PREFIX<k + 1>; none unless the name is the prefix followed by
-  // a positive integer.
-  auto indexOf = [&](const std::string& prefix) -> std::optional<std::size_t> {
-    if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() ||
-        name.size() > prefix.size() + 3 ||
-        !std::all_of(name.begin() + static_cast<std::ptrdiff_t>(prefix.size()), name.end(),
-                     [](char c) { return c >= '0' && c <= '9'; })) {
-      return std::nullopt;
-    }
-    const auto number = std::stoul(name.substr(prefix.size()));
-    return number == 0 ? std::nullopt : std::optional<std::size_t>(number - 1);
-  };
-  if (const auto index = indexOf("deflection_")) {
-    const std::size_t i = *index;
-    return Column{"peak tip deflection " + std::to_string(i + 1) + " [mm]",
-                  [i](const ordered_json& s) {
-                    const ordered_json v = at(s, {"max_abs_tip_deflection"});
-                    return v.is_array() && i < v.size() ? scaled(v[i], 1e3) : ordered_json(nullptr);
-                  }};
+  const std::optional<FigureColumn> figure = figureColumn(name);
+  if (!figure) {
+    return std::nullopt;
   }
-  if (const auto index = indexOf("peak_torque_")) {
-    const std::size_t i = *index;
-    return Column{"peak torque " + std::to_string(i + 1) + " [N m]", [i](const ordered_json& s) {
-                    const ordered_json v = at(s, {"max_abs_torque"});
-                    return v.is_array() && i < v.size() ? v[i] : ordered_json(nullptr);
-                  }};
+  Column column{name, figure->label, 1.0, name == "complete"};
+  std::string unit = figure->unit;
+  if (unit == "m") {
+    unit = "mm";
+    column.scale = 1e3;
+  } else if (unit == "rad") {
+    unit = "deg";
+    column.scale = 180.0 / std::numbers::pi;
   }
-  // Per segment k: {column prefix, summary key, header after "segment k "}.
-  struct SegmentFigure {
-    const char* prefix;
-    const char* key;
-    const char* header;
-  };
-  static const SegmentFigure kSegmentFigures[] = {
-      {"error_path_", "max_error_to_path", "max error to path [mm]"},
-      {"error_command_", "max_error_to_command", "max error to the command [mm]"},
-      {"command_deviation_", "command_max_deviation_from_path",
-       "command's own max distance from the path [mm]"},
-      {"error_time_", "max_error_time_aligned",
-       "max error, time-aligned (includes the shaper's delay) [mm]"},
-  };
-  for (const SegmentFigure& figure : kSegmentFigures) {
-    const auto index = indexOf(figure.prefix);
-    if (!index) {
-      continue;
-    }
-    const std::size_t k = *index;
-    const std::string key = figure.key;
-    return Column{"segment " + std::to_string(k + 1) + " " + figure.header,
-                  [k, key](const ordered_json& s) {
-                    const ordered_json segments = at(s, {"tracking", "segments"});
-                    if (!segments.is_array() || k >= segments.size()) {
-                      return ordered_json(nullptr);
-                    }
-                    return scaled(segments[k][key], 1e3);
-                  }};
+  if (!unit.empty() && unit != "1") {
+    column.header += " [" + unit + "]";
   }
-  if (const auto index = indexOf("residual_deflection_")) {
-    const std::size_t i = *index;
-    return Column{"residual tip deflection " + std::to_string(i + 1) + " [mm]",
-                  [i](const ordered_json& s) {
-                    if (at(s, {"residual", "measured"}) != ordered_json(true)) {
-                      return ordered_json(nullptr);
-                    }
-                    const ordered_json v = at(s, {"residual", "max_abs_tip_deflection"});
-                    return v.is_array() && i < v.size() ? scaled(v[i], 1e3) : ordered_json(nullptr);
-                  }};
+  return column;
+}
+
+ordered_json cellFor(const Column& column, const Summary& summary) {
+  const double value = figureValue(summary, column.name);
+  if (column.flag) {
+    return value == 1.0 ? "complete" : "diverged";
   }
-  if (name == "residual_tip") {
-    return Column{"residual tip motion [mm]", [](const ordered_json& s) {
-                    if (at(s, {"residual", "measured"}) != ordered_json(true)) {
-                      return ordered_json(nullptr);
-                    }
-                    return scaled(at(s, {"residual", "max_tip_distance"}), 1e3);
-                  }};
-  }
-  if (name == "delay") {
-    return Column{"shaper centroid delay [s]", [](const ordered_json& s) {
-                    const ordered_json v = at(s, {"shaper", "delay_s"});
-                    return v.is_null() ? ordered_json(0.0) : v;
-                  }};
-  }
-  if (name == "added_motion_time") {
-    return Column{"added motion time [s]", [](const ordered_json& s) {
-                    const ordered_json v = at(s, {"shaper", "added_motion_time"});
-                    return v.is_null() ? ordered_json(0.0) : v;
-                  }};
-  }
-  if (name == "tip_at_rest") {
-    return Column{"tip from the end point when the command stops [mm]", [](const ordered_json& s) {
-                    return scaled(at(s, {"residual", "tip_distance_at_rest"}), 1e3);
-                  }};
-  }
-  if (name == "shaper_frequency") {
-    return Column{"shaper frequency at start [Hz]", [](const ordered_json& s) {
-                    return at(s, {"shaper", "frequency_hz"});
-                  }};
-  }
-  if (const auto index = indexOf("final_theta_")) {
-    const std::size_t i = *index;
-    return Column{"final theta " + std::to_string(i + 1) + " [deg]", [i](const ordered_json& s) {
-                    const ordered_json v = at(s, {"final_theta"});
-                    return v.is_array() && i < v.size() ? scaled(v[i], 180.0 / std::numbers::pi)
-                                                        : ordered_json(nullptr);
-                  }};
-  }
-  if (name == "time_reached") {
-    return Column{"simulated to [s]",
-                  [](const ordered_json& s) { return at(s, {"time_reached"}); }};
-  }
-  if (name == "outcome") {
-    return Column{"outcome", [](const ordered_json& s) {
-                    const ordered_json complete = at(s, {"complete"});
-                    return ordered_json(complete.is_boolean() && complete.get<bool>() ? "complete"
-                                                                                      : "diverged");
-                  }};
-  }
-  if (name == "compute_ms") {
-    return Column{"compute [ms]",
-                  [](const ordered_json& s) { return scaled(at(s, {"compute_seconds"}), 1e3); }};
-  }
-  return std::nullopt;
+  return std::isfinite(value) ? ordered_json(value * column.scale) : ordered_json(nullptr);
 }
 
 std::string formatCell(const ordered_json& value) {
@@ -343,6 +235,7 @@ struct Job {
   ordered_json summary;
   std::string error;
   ordered_json facts;  // payload, shaper, rigid
+  Summary figures;     // the run's, for the tables
 };
 
 void runJob(Job& job) {
@@ -350,6 +243,7 @@ void runJob(Job& job) {
   const Result result = runScenario(scenario);
   writeOutputs(result, job.folder);
   job.summary = ordered_json::parse(summaryJson(result.summary));
+  job.figures = result.summary;
   bool rigid = true;
   for (const LinkParameters& link : scenario.arm.links) {
     rigid = rigid && link.modes == 0;
@@ -507,6 +401,7 @@ std::vector<Job> loadJobs(const std::vector<StudySpec>& studies, const fs::path&
                       loadScenario(run.scenario.string(), run.set),
                       {},
                       {},
+                      {},
                       {}});
     }
   }
@@ -588,7 +483,8 @@ ordered_json runsStudy(const StudySpec& study, const std::vector<Job>& jobs, con
     out["runs"].push_back(run);
     ordered_json row = {job.run->label};
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      row.push_back(job.summary.is_null() ? ordered_json(nullptr) : columns[c].value(job.summary));
+      row.push_back(job.summary.is_null() ? ordered_json(nullptr)
+                                          : cellFor(columns[c], job.figures));
       if (with_paper[c]) {
         row.push_back(paperCell(paper.figure(study.name, job.run->name, study.columns[c])));
       }

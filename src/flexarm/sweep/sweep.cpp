@@ -19,8 +19,10 @@
 #include "flexarm/common/parallel_for.hpp"
 #include "flexarm/common/read_file.hpp"
 #include "flexarm/io/atomic_file.hpp"
+#include "flexarm/io/csv.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/io/yaml_reader.hpp"
+#include "flexarm/pipeline/figures.hpp"
 #include "flexarm/pipeline/run.hpp"
 
 namespace flexarm::sweep {
@@ -209,10 +211,7 @@ double draw(const Parameter& parameter, std::mt19937_64& rng) {
 // ---- Results rows
 // --------------------------------------------------------------------------------
 
-struct Layout {
-  std::size_t links = 0;
-  std::size_t segments = 0;
-};
+using Layout = FigureLayout;
 
 std::string header(const Spec& spec, const Layout& layout) {
   std::string line = "index";
@@ -220,96 +219,28 @@ std::string header(const Spec& spec, const Layout& layout) {
     line += ',';
     line += parameter.key;
   }
-  line += ",complete,time_reached";
-  for (std::size_t i = 1; i <= layout.links; ++i) {
-    line += ",max_abs_tip_deflection_" + std::to_string(i);
+  for (const std::string& name : sweepFigureHeader(layout)) {
+    line += ',';
+    line += name;
   }
-  for (std::size_t k = 1; k <= layout.segments; ++k) {
-    line += ",max_error_time_aligned_" + std::to_string(k);
-  }
-  for (std::size_t k = 1; k <= layout.segments; ++k) {
-    line += ",max_error_to_path_" + std::to_string(k);
-  }
-  line += ",residual_max_tip_distance";
-  for (std::size_t i = 1; i <= layout.links; ++i) {
-    line += ",residual_max_abs_tip_deflection_" + std::to_string(i);
-  }
-  line += ",shaper_delay,compute_seconds,message,shaper_frequency,shaper_damping,warnings";
   return line;
 }
 
-std::string quoted(const std::string& message) {
-  if (message.empty()) {
-    return "";
-  }
-  std::string out = "\"";
-  for (char c : message) {
-    if (c == '"') {
-      out += "\"\"";
-    } else {
-      out += (c == '\n' || c == '\r') ? ' ' : c;
-    }
-  }
-  return out + "\"";
-}
-
+// A run's line: its index, the swept values, then its figures (pipeline/figures.hpp). A run
+// refused before it simulated is a summary with no rows and its message.
 std::string row(const Spec& spec, const Layout& layout, std::uint64_t index,
-                const std::vector<double>& values, const Summary* summary, double seconds,
-                const std::string& message) {
+                const std::vector<double>& values, const Summary& summary) {
   std::string line = std::to_string(index);
   for (std::size_t k = 0; k < values.size(); ++k) {
     line += ',';
-    const std::string text =
-        parameterText(spec.parameters[k], values[k]);  // const: not std::quoted
-    line += spec.parameters[k].words.empty() ? text : quoted(text);
-  }
-  // A figure not measured (a segment never reached, a residual of a run that ended moving) is an
-  // empty cell, never 0 or "nan".
-  auto cell = [&line](bool present, double value) {
-    line += ",";
-    if (present && std::isfinite(value)) {
-      line += formatShortest(value);
+    const std::string text = parameterText(spec.parameters[k], values[k]);
+    if (spec.parameters[k].words.empty()) {
+      line += text;
+    } else {
+      io::appendCsvText(line, text);
     }
-  };
-  const bool ran = summary != nullptr;
-  line += ran && summary->complete ? ",1" : ",0";
-  cell(ran, ran ? summary->time_reached : 0.0);
-  for (std::size_t i = 0; i < layout.links; ++i) {
-    const auto j = static_cast<Eigen::Index>(i);
-    const bool present = ran && j < summary->max_abs_tip_deflection.size();
-    cell(present, present ? summary->max_abs_tip_deflection(j) : 0.0);
   }
-  for (std::size_t k = 0; k < layout.segments; ++k) {
-    const bool present = ran && k < summary->tracking.size();
-    cell(present, present ? summary->tracking[k].max_error_time_aligned : 0.0);
-  }
-  for (std::size_t k = 0; k < layout.segments; ++k) {
-    const bool present = ran && k < summary->tracking.size();
-    cell(present, present ? summary->tracking[k].max_error_to_path : 0.0);
-  }
-  const bool residual = ran && summary->residual.measured;
-  cell(residual, residual ? summary->residual.max_tip_distance : 0.0);
-  for (std::size_t i = 0; i < layout.links; ++i) {
-    const auto j = static_cast<Eigen::Index>(i);
-    const bool present = residual && j < summary->residual.max_abs_tip_deflection.size();
-    cell(present, present ? summary->residual.max_abs_tip_deflection(j) : 0.0);
-  }
-  const bool shaped = ran && summary->shaper.active();
-  cell(ran, shaped ? summary->shaper.delay_s : 0.0);
-  cell(true, seconds);
-  line += ',';
-  line += quoted(message);
-  // The shaper as designed (at the start, for a frequency that follows the path), and the run's
-  // warnings joined by " | ".
-  cell(shaped, shaped ? summary->shaper.frequency_hz : 0.0);
-  cell(shaped, shaped ? summary->shaper.damping_ratio : 0.0);
-  std::string warnings;
-  for (std::size_t k = 0; ran && k < summary->warnings.size(); ++k) {
-    warnings += (k == 0 ? "" : " | ") + summary->warnings[k];
-  }
-  line += ',';
-  const std::string& joined = warnings;
-  line += quoted(joined);
+  appendSweepFigures(summary, layout, line);
   line += '\n';
   return line;
 }
@@ -567,11 +498,14 @@ std::string runRow(const Prepared& prepared, std::uint64_t index) {
   try {
     const Scenario scenario =
         parseScenario(prepared.scenario_text, spec.scenario.string(), runOverrides(spec, index));
-    const flexarm::Result result = runScenario(scenario, RowStorage::kFiguresOnly);
-    return row(spec, layout, index, values, &result.summary, elapsed(),
-               result.summary.complete ? "" : result.summary.message);
+    flexarm::Result result = runScenario(scenario, RowStorage::kFiguresOnly);
+    result.summary.compute_seconds = elapsed();
+    return row(spec, layout, index, values, result.summary);
   } catch (const std::exception& failure) {
-    return row(spec, layout, index, values, nullptr, elapsed(), failure.what());
+    Summary refused;
+    refused.message = failure.what();
+    refused.compute_seconds = elapsed();
+    return row(spec, layout, index, values, refused);
   }
 }
 

@@ -8,10 +8,9 @@
 //   flexarm::forwardDynamics(model, workspace, q, v, tau);  // workspace.accelerations
 //   const flexarm::Result result = flexarm::runScenario(scenario);  // rows and figures
 //
-//   flexarm::RunPlan plan(scenario);             // or the run's pieces, to replace one:
-//   plan.controller = std::make_unique<MyLaw>(plan.model, *plan.command);
-//   flexarm::RunRecorder recorder(plan.description(), flexarm::RowStorage::kKeep);
-//   const flexarm::Result mine = recorder.finish(plan.simulate(recorder));
+//   const flexarm::Result mine = flexarm::runScenario(scenario,   // with a law of one's own
+//       [](const flexarm::Model& m, const flexarm::Command& c) { return std::make_unique<MyLaw>(m,
+//       c); });
 //
 // docs/architecture.md describes the concerns; docs/tutorial.md builds a program on them.
 

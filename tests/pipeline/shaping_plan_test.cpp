@@ -28,12 +28,12 @@ TEST(ShapingPlan, ThePapersSequentialZvddAddsItsQuotedDelay) {
                                                        {"shaper.damping", "0.025"},
                                                        {"shaper.scheme", "sequential"}});
   const RunPlan plan(scenario);
-  EXPECT_NEAR(plan.shaper.added_motion_time, 0.6966, 0.5e-3);
+  EXPECT_NEAR(plan.shaper().added_motion_time, 0.6966, 0.5e-3);
   // It is the two lengths, 1.5 damped periods each.
   const double first = shaping::designShaper("zvdd", 3.6139, 0.025).length();
   const double second = shaping::designShaper("zvdd", 5.3319, 0.025).length();
-  EXPECT_NEAR(plan.shaper.added_motion_time, first + second, 1e-12);
-  EXPECT_EQ(plan.shaper.scheme, "sequential");
+  EXPECT_NEAR(plan.shaper().added_motion_time, first + second, 1e-12);
+  EXPECT_EQ(plan.shaper().scheme, "sequential");
 }
 
 TEST(ShapingPlan, TwoModesAreTheConvolutionOfTheOneModeShapers) {
@@ -43,7 +43,7 @@ TEST(ShapingPlan, TwoModesAreTheConvolutionOfTheOneModeShapers) {
                                  {"shaper.frequency", "[[1.8, 9.1], [2.1, 9.6]]"},
                                  {"shaper.damping", "0.02"}});
   const RunPlan plan(scenario);
-  const auto* shaped = dynamic_cast<const ShapedCommand*>(plan.command.get());
+  const auto* shaped = dynamic_cast<const ShapedCommand*>(&plan.command());
   ASSERT_NE(shaped, nullptr);
   ASSERT_EQ(shaped->pieces().size(), 2U);
   const double frequencies[2][2] = {{1.8, 9.1}, {2.1, 9.6}};
@@ -75,8 +75,8 @@ TEST(ShapingPlan, PathSpaceShapingKeepsTheCommandOnThePath) {
   const Scenario scenario =
       loadScenario(kSemicircle, {{"shaper.type", "zvdd"}, {"shaper.space", "path"}});
   const RunPlan plan(scenario);
-  EXPECT_EQ(plan.shaper.space, "path");
-  EXPECT_EQ(plan.shaper.scheme, "sequential");
+  EXPECT_EQ(plan.shaper().space, "path");
+  EXPECT_EQ(plan.shaper().scheme, "sequential");
   const trajectory::RigidArm arm({0.5, 0.5});
   Eigen::VectorXd angles(2), rates(2), accelerations(2);
   double largest = 0.0;
@@ -85,9 +85,9 @@ TEST(ShapingPlan, PathSpaceShapingKeepsTheCommandOnThePath) {
   const RunPlan joint_plan(joint_space);
   for (int k = 0; k <= 5000; ++k) {
     const double t = 1e-3 * k;
-    plan.command->evaluate(t, angles, rates, accelerations);
+    plan.command().evaluate(t, angles, rates, accelerations);
     largest = std::max(largest, distanceToThePapersPath(arm.tipPosition(angles)));
-    joint_plan.command->evaluate(t, angles, rates, accelerations);
+    joint_plan.command().evaluate(t, angles, rates, accelerations);
     farthest_joint_space =
         std::max(farthest_joint_space, distanceToThePapersPath(arm.tipPosition(angles)));
   }
@@ -96,11 +96,11 @@ TEST(ShapingPlan, PathSpaceShapingKeepsTheCommandOnThePath) {
   EXPECT_GT(farthest_joint_space, 1e-2);
   // Each segment lasts its shaper's length longer, in turn: the motion ends later by their sum.
   double lengths = 0.0;
-  for (const auto& frequencies : plan.shaper.part_frequencies_hz) {
+  for (const auto& frequencies : plan.shaper().part_frequencies_hz) {
     lengths +=
-        shaping::designShaper("zvdd", frequencies.front(), plan.shaper.damping_ratio).length();
+        shaping::designShaper("zvdd", frequencies.front(), plan.shaper().damping_ratio).length();
   }
-  EXPECT_NEAR(plan.shaper.added_motion_time, lengths, 1e-12);
+  EXPECT_NEAR(plan.shaper().added_motion_time, lengths, 1e-12);
 }
 
 TEST(ShapingPlan, PathSpaceIsRefusedWhereItCannotHold) {

@@ -34,20 +34,20 @@ simulation: {duration: 1.0, output_step: 0.01, rtol: 1.0e-10, atol: 1.0e-12}
 TEST(EquilibriumStart, TheArmStartsWithoutAccelerationAndStaysThere) {
   const Scenario scenario = parseScenario(kHorizontalUnderGravity, "vertical.yaml");
   const RunPlan plan(scenario);
-  const Model& model = plan.model;
+  const Model& model = plan.model();
   // At the start state the controller's torques balance gravity and the links' elasticity.
   Workspace workspace(model);
   Eigen::VectorXd torques(2);
-  plan.controller->jointTorques(0.0, plan.q0, plan.v0, torques);
+  plan.controller()->jointTorques(0.0, plan.q0(), plan.v0(), torques);
   Eigen::VectorXd applied = Eigen::VectorXd::Zero(model.coordinateCount());
   for (int i = 0; i < 2; ++i) {
     applied(model.jointIndices()[static_cast<std::size_t>(i)]) = torques(i);
   }
-  forwardDynamics(model, workspace, plan.q0, plan.v0, applied);
+  forwardDynamics(model, workspace, plan.q0(), plan.v0(), applied);
   // Relative to gravity's: the accelerations the undeformed arm would start with.
   Eigen::VectorXd undeformed, at_rest;
   initialState(scenario, model, undeformed, at_rest);
-  plan.controller->jointTorques(0.0, undeformed, at_rest, torques);
+  plan.controller()->jointTorques(0.0, undeformed, at_rest, torques);
   Eigen::VectorXd applied_undeformed = Eigen::VectorXd::Zero(model.coordinateCount());
   for (int i = 0; i < 2; ++i) {
     applied_undeformed(model.jointIndices()[static_cast<std::size_t>(i)]) = torques(i);
@@ -58,15 +58,15 @@ TEST(EquilibriumStart, TheArmStartsWithoutAccelerationAndStaysThere) {
   EXPECT_GT(falling, 1.0);  // the undeformed arm would start by falling, fast
   EXPECT_LT(workspace.accelerations.cwiseAbs().maxCoeff(), 1e-9 * falling);
   // Deflected by its weight, and the hub sagged below its command.
-  EXPECT_LT(plan.q0(1), -1e-4);
-  EXPECT_LT(plan.q0(0), scenario.initial.theta(0));
+  EXPECT_LT(plan.q0()(1), -1e-4);
+  EXPECT_LT(plan.q0()(0), scenario.initial.theta(0));
   // Held, it stays where it started.
   const Result result = runScenario(scenario);
   ASSERT_TRUE(result.summary.complete);
   const Result::Rows q = result.q();
   const Eigen::VectorXd t = result.columnValues("t");
   for (Eigen::Index k = 0; k < result.rows(); ++k) {
-    EXPECT_LT((q.row(k).transpose() - plan.q0).cwiseAbs().maxCoeff(), 1e-9) << "t = " << t(k);
+    EXPECT_LT((q.row(k).transpose() - plan.q0()).cwiseAbs().maxCoeff(), 1e-9) << "t = " << t(k);
   }
 }
 

@@ -54,8 +54,7 @@ TEST_F(TrackingStudy, RigidArmTracksBetterThanTheFlexibleOne) {
 }
 
 TEST_F(TrackingStudy, ShapingLowersLinkOnesPeakDeflectionAndTheResidualVibration) {
-  EXPECT_LT(shaped_->max_abs_tip_deflection(0),
-            flexible_->max_abs_tip_deflection(0));
+  EXPECT_LT(shaped_->max_abs_tip_deflection(0), flexible_->max_abs_tip_deflection(0));
   ASSERT_TRUE(shaped_->residual.measured);
   ASSERT_TRUE(flexible_->residual.measured);
   // Residual vibration: measured from when each command has come to rest.

@@ -68,9 +68,9 @@ double ModeSchedule::meanFrequency(double begin, double end) const {
 }
 
 std::vector<ModeSchedule> modesAlongCommand(const Model& model, const Command& command,
-                                            const JointImpedance& impedance, double step,
-                                            const std::vector<int>& modes,
-                                            const std::string& key) {
+                                            const JointFeedback& feedback, double step,
+                                            const std::vector<int>& modes, const std::string& key,
+                                            const ModalAnalysis* at_start) {
   std::vector<ModeSchedule> schedules(modes.size());
   Workspace workspace(model);
   const double end = command.restTime();
@@ -80,7 +80,9 @@ std::vector<ModeSchedule> modesAlongCommand(const Model& model, const Command& c
   for (long k = 0; k <= samples; ++k) {
     const double t = std::min(end, static_cast<double>(k) * step);
     command.evaluate(t, angles, rates, accelerations);
-    const ModalAnalysis analysis = closedLoopModes(model, workspace, angles, impedance);
+    const ModalAnalysis analysis = k == 0 && at_start != nullptr
+                                       ? *at_start
+                                       : feedbackModes(model, workspace, angles, feedback);
     for (std::size_t m = 0; m < modes.size(); ++m) {
       const auto number = static_cast<std::size_t>(modes[m]);
       if (number < 1 || number > analysis.modes.size()) {

@@ -81,8 +81,8 @@ void Controller::addRigidFeedforward() {
   rigid_workspace_ = std::make_unique<Workspace>(*rigid_model_);
 }
 
-PD::PD(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
-                           const Command& command, Feedforward feedforward)
+PD::PD(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd, const Command& command,
+       Feedforward feedforward)
     : Controller(model, &command), kp_(std::move(kp)), kd_(std::move(kd)) {
   if (feedforward == Feedforward::kRigidInverseDynamics) {
     addRigidFeedforward();
@@ -90,8 +90,8 @@ PD::PD(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
 }
 
 void PD::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                  const Eigen::Ref<const Eigen::VectorXd>& v,
-                                  Eigen::Ref<Eigen::VectorXd> torques) {
+                        const Eigen::Ref<const Eigen::VectorXd>& v,
+                        Eigen::Ref<Eigen::VectorXd> torques) {
   const CommandSampler& command = commandAt(t);
   const std::vector<int>& joints = model().jointIndices();
   for (int i = 0; i < model().linkCount(); ++i) {
@@ -101,10 +101,9 @@ void PD::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
   }
 }
 
-PDDeflection::PDDeflection(const Model& model, Eigen::VectorXd kp,
-                                               Eigen::VectorXd kd, Eigen::VectorXd deflection_gain,
-                                               Eigen::VectorXd deflection_rate_gain,
-                                               const Command& command)
+PDDeflection::PDDeflection(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
+                           Eigen::VectorXd deflection_gain, Eigen::VectorXd deflection_rate_gain,
+                           const Command& command)
     : Controller(model, &command),
       kp_(std::move(kp)),
       kd_(std::move(kd)),
@@ -112,8 +111,8 @@ PDDeflection::PDDeflection(const Model& model, Eigen::VectorXd kp,
       kv_(std::move(deflection_rate_gain)) {}
 
 void PDDeflection::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                            const Eigen::Ref<const Eigen::VectorXd>& v,
-                                            Eigen::Ref<Eigen::VectorXd> torques) {
+                                  const Eigen::Ref<const Eigen::VectorXd>& v,
+                                  Eigen::Ref<Eigen::VectorXd> torques) {
   const CommandSampler& command = commandAt(t);
   const std::vector<int>& joints = model().jointIndices();
   for (int i = 0; i < model().linkCount(); ++i) {
@@ -126,10 +125,8 @@ void PDDeflection::computeTorques(double t, const Eigen::Ref<const Eigen::Vector
   }
 }
 
-StateFeedback::StateFeedback(const Model& model, Eigen::MatrixXd gain,
-                                                 Eigen::VectorXd reference,
-                                                 Eigen::VectorXd reference_torques,
-                                                 const Command* command)
+StateFeedback::StateFeedback(const Model& model, Eigen::MatrixXd gain, Eigen::VectorXd reference,
+                             Eigen::VectorXd reference_torques, const Command* command)
     : Controller(model, command),
       gain_(std::move(gain)),
       reference_(std::move(reference)),
@@ -137,8 +134,8 @@ StateFeedback::StateFeedback(const Model& model, Eigen::MatrixXd gain,
       error_(Eigen::VectorXd::Zero(2 * Eigen::Index{model.coordinateCount()})) {}
 
 void StateFeedback::computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                             const Eigen::Ref<const Eigen::VectorXd>& v,
-                                             Eigen::Ref<Eigen::VectorXd> torques) {
+                                   const Eigen::Ref<const Eigen::VectorXd>& v,
+                                   Eigen::Ref<Eigen::VectorXd> torques) {
   const Eigen::Index n = model().coordinateCount();
   error_.head(n) = q - reference_.head(n);
   error_.tail(n) = v - reference_.tail(n);
@@ -155,11 +152,14 @@ void StateFeedback::computeTorques(double t, const Eigen::Ref<const Eigen::Vecto
   torques.noalias() -= gain_ * error_;
 }
 
-JointFeedback linearFeedback(const Model& model, const ControllerSettings& settings,
-                             const Eigen::VectorXd& linearised_at) {
+LinearLaw linearLaw(const Model& model, const ControllerSettings& settings,
+                    const Eigen::VectorXd& linearised_at) {
   const int n = model.coordinateCount();
   const int joints = model.linkCount();
-  JointFeedback feedback{Eigen::MatrixXd::Zero(joints, n), Eigen::MatrixXd::Zero(joints, n)};
+  LinearLaw law;
+  JointFeedback& feedback = law.feedback;
+  feedback =
+      JointFeedback{Eigen::MatrixXd::Zero(joints, n), Eigen::MatrixXd::Zero(joints, n), {}, {}};
   switch (settings.law) {
     case ControlLaw::kPd:
     case ControlLaw::kPdDeflection:
@@ -177,29 +177,38 @@ JointFeedback linearFeedback(const Model& model, const ControllerSettings& setti
       }
       break;
     case ControlLaw::kLqr: {
-      const Eigen::MatrixXd gain = designLqr(model, linearised_at, settings.lqr).gain;
-      feedback.position = gain.leftCols(n);
-      feedback.rate = gain.rightCols(n);
+      // About the rest state it was designed for: its deflections and holding torques.
+      law.lqr = designLqr(model, linearised_at, settings.lqr);
+      feedback.position = law.lqr->gain.leftCols(n);
+      feedback.rate = law.lqr->gain.rightCols(n);
+      feedback.reference_deflections = law.lqr->equilibrium;
+      feedback.reference_torques = law.lqr->holding_torques;
       break;
     }
     case ControlLaw::kPrescribed:
       throw InputError("control.type: prescribed motion has no feedback");
   }
-  return feedback;
+  return law;
+}
+
+JointFeedback linearFeedback(const Model& model, const ControllerSettings& settings,
+                             const Eigen::VectorXd& linearised_at) {
+  return linearLaw(model, settings, linearised_at).feedback;
 }
 
 std::unique_ptr<Controller> makeController(const Model& model, const ControllerSettings& settings,
                                            const Command& command,
-                                           const Eigen::VectorXd& linearised_at) {
+                                           const Eigen::VectorXd& linearised_at,
+                                           const LqrDesign* designed) {
   std::unique_ptr<Controller> controller;
   switch (settings.law) {
     case ControlLaw::kPd:
       controller = std::make_unique<PD>(model, settings.kp, settings.kd, command);
       break;
     case ControlLaw::kPdDeflection:
-      controller = std::make_unique<PDDeflection>(
-          model, settings.kp, settings.kd, settings.deflection_gain, settings.deflection_rate_gain,
-          command);
+      controller =
+          std::make_unique<PDDeflection>(model, settings.kp, settings.kd, settings.deflection_gain,
+                                         settings.deflection_rate_gain, command);
       break;
     case ControlLaw::kLqr: {
       Eigen::VectorXd at = linearised_at;
@@ -208,7 +217,7 @@ std::unique_ptr<Controller> makeController(const Model& model, const ControllerS
         at.resize(command.jointCount());
         command.evaluate(0.0, at, rates, accelerations);
       }
-      const LqrDesign design = designLqr(model, at, settings.lqr);
+      const LqrDesign design = designed != nullptr ? *designed : designLqr(model, at, settings.lqr);
       // The reference: the equilibrium's deflections (zero without gravity), the command's hub
       // angles and rates; the torques that hold the arm there.
       Eigen::VectorXd reference = Eigen::VectorXd::Zero(2 * Eigen::Index{model.coordinateCount()});

@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "flexarm/control/command.hpp"
+#include "flexarm/control/lqr.hpp"
 #include "flexarm/control/settings.hpp"
 #include "flexarm/dynamics/workspace.hpp"
 #include "flexarm/modal/modal.hpp"
@@ -32,12 +33,11 @@ class Controller {
   /// The joint torques (size N) at time t for the state (q, v): the law, clipped to the torque
   /// limits. Does not allocate.
   void jointTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> torques);
+                    const Eigen::Ref<const Eigen::VectorXd>& v,
+                    Eigen::Ref<Eigen::VectorXd> torques);
 
   /// The command the law follows, if it follows one (its discontinuities restart the integrator).
-  [[nodiscard]] const Command* command() const {
-    return sampler_ ? &sampler_->command() : nullptr;
-  }
+  [[nodiscard]] const Command* command() const { return sampler_ ? &sampler_->command() : nullptr; }
   /// The commanded hub angles at t (zero without a command), for the outputs; uses the value the
   /// law has just sampled when t is its last time.
   void commandedAngles(double t, Eigen::Ref<Eigen::VectorXd> angles);
@@ -102,8 +102,8 @@ class ZeroTorque final : public Controller {
 /// Eq. 16: tau = Kp (theta_d - theta) + Kd (theta_d' - theta') on the hub angles and rates alone.
 class PD final : public Controller {
  public:
-  PD(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
-               const Command& command, Feedforward feedforward = Feedforward::kNone);
+  PD(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd, const Command& command,
+     Feedforward feedforward = Feedforward::kNone);
   [[nodiscard]] bool readsDeflections() const override { return false; }
 
  protected:
@@ -124,8 +124,8 @@ class PD final : public Controller {
 class PDDeflection final : public Controller {
  public:
   PDDeflection(const Model& model, Eigen::VectorXd kp, Eigen::VectorXd kd,
-                         Eigen::VectorXd deflection_gain, Eigen::VectorXd deflection_rate_gain,
-                         const Command& command);
+               Eigen::VectorXd deflection_gain, Eigen::VectorXd deflection_rate_gain,
+               const Command& command);
 
  protected:
   void computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -141,7 +141,7 @@ class PDDeflection final : public Controller {
 class StateFeedback final : public Controller {
  public:
   StateFeedback(const Model& model, Eigen::MatrixXd gain, Eigen::VectorXd reference,
-                          Eigen::VectorXd reference_torques, const Command* command = nullptr);
+                Eigen::VectorXd reference_torques, const Command* command = nullptr);
 
  protected:
   void computeTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -153,18 +153,27 @@ class StateFeedback final : public Controller {
   Eigen::VectorXd reference_, reference_torques_, error_;
 };
 
-/// The linear feedback of a law (modal/modal.hpp's JointFeedback): what the closed-loop modes of
-/// an `auto` shaper are computed with. An LQR gain is designed at `linearised_at` as by
-/// makeController.
+/// A law as linear feedback (modal/modal.hpp's JointFeedback: what its closed-loop modes are
+/// computed with, for the warnings and an `auto` shaper alike) and, for LQR, the design it comes
+/// from (designed at `linearised_at` as by makeController, which can take it, so that a run
+/// designs it once).
+struct LinearLaw {
+  JointFeedback feedback;
+  std::optional<LqrDesign> lqr;
+};
+LinearLaw linearLaw(const Model& model, const ControllerSettings& settings,
+                    const Eigen::VectorXd& linearised_at);
+/// linearLaw's feedback alone.
 JointFeedback linearFeedback(const Model& model, const ControllerSettings& settings,
                              const Eigen::VectorXd& linearised_at);
 
 /// The controller a scenario's settings describe (any law but kPrescribed), following `command`
 /// (which must outlive it), with the settings' feed-forward, torque limits and sample rate. An
 /// LQR gain is designed on the arm linearised at rest at `linearised_at` (hub angles; empty: the
-/// command's angles at t = 0).
+/// command's angles at t = 0), or taken from `designed` (linearLaw's) when given.
 std::unique_ptr<Controller> makeController(const Model& model, const ControllerSettings& settings,
                                            const Command& command,
-                                           const Eigen::VectorXd& linearised_at = {});
+                                           const Eigen::VectorXd& linearised_at = {},
+                                           const LqrDesign* designed = nullptr);
 
 }  // namespace flexarm

@@ -54,31 +54,19 @@ MatrixXd elasticBlock(const MatrixXd& full, const std::vector<int>& elastic) {
   return block;
 }
 
-bool hasImpedance(const JointImpedance& impedance) {
-  return impedance.stiffness.size() > 0;
-}
-
-// The static generalised forces: elastic, gravity, and the PD spring pulling each hub angle towards
-// its command. Their zero is the equilibrium; their gradient the linearised stiffness.
-VectorXd staticForces(const Model& model, Workspace& ws, const VectorXd& q,
-                      const VectorXd& commanded, const JointImpedance& impedance) {
+// The generalised forces of the arm at rest: elastic and gravity. Their zero, with the feedback's
+// torques, is the equilibrium; their gradient the physical part of the linearised stiffness.
+VectorXd staticForces(const Model& model, Workspace& ws, const VectorXd& q) {
   VectorXd forces(model.coordinateCount());
   elasticForces(model, q, ws.zero_velocity, forces);
   gravityForces(model, ws, q);
   forces += ws.generalized_forces;
-  if (hasImpedance(impedance)) {
-    for (int i = 0; i < model.linkCount(); ++i) {
-      const int o = model.jointIndices()[static_cast<std::size_t>(i)];
-      forces(o) += impedance.stiffness(i) * (q(o) - commanded(i));
-    }
-  }
   return forces;
 }
 
-// Tangent stiffness by central differences of the analytic forces (symmetric, as the forces derive
-// from a potential).
-MatrixXd tangentStiffness(const Model& model, Workspace& ws, const VectorXd& q,
-                          const VectorXd& commanded, const JointImpedance& impedance) {
+// Tangent stiffness of the elastic and gravity forces by central differences (symmetric, as they
+// derive from a potential).
+MatrixXd tangentStiffness(const Model& model, Workspace& ws, const VectorXd& q) {
   const int n = model.coordinateCount();
   MatrixXd stiffness(n, n);
   for (int k = 0; k < n; ++k) {
@@ -86,29 +74,50 @@ MatrixXd tangentStiffness(const Model& model, Workspace& ws, const VectorXd& q,
     VectorXd plus = q, minus = q;
     plus(k) += h;
     minus(k) -= h;
-    stiffness.col(k) = (staticForces(model, ws, plus, commanded, impedance) -
-                        staticForces(model, ws, minus, commanded, impedance)) /
-                       (2 * h);
+    stiffness.col(k) = (staticForces(model, ws, plus) - staticForces(model, ws, minus)) / (2 * h);
   }
   return 0.5 * (stiffness + stiffness.transpose());
 }
 
-// The static equilibrium near `commanded` (hub angles) by Newton's method: all coordinates under
-// PD control; only the deflections (hub angles held where they are put) for free joints.
-VectorXd staticEquilibrium(const Model& model, Workspace& ws, const VectorXd& commanded,
-                           const JointImpedance& impedance) {
-  VectorXd q = configurationAt(model, commanded);
+// The feedback's torques at rest at q on the hub-angle rows: S (position (q - q_ref) - tau_0),
+// the generalised force the law adds to the static balance.
+void addFeedbackForces(const Model& model, const JointFeedback& feedback, const VectorXd& q,
+                       const VectorXd& reference, VectorXd& forces) {
+  for (int i = 0; i < model.linkCount(); ++i) {
+    double torque = feedback.position.row(i).dot(q - reference);
+    if (feedback.reference_torques.size() > 0) {
+      torque -= feedback.reference_torques(i);
+    }
+    forces(model.jointIndices()[static_cast<std::size_t>(i)]) += torque;
+  }
+}
+
+// The static equilibrium of the arm under the feedback near the reference, by Newton's method:
+// every coordinate, but a hub angle the feedback does not stiffen (a free joint) held where it is
+// commanded. Without gravity and reference torques the reference itself.
+VectorXd staticEquilibrium(const Model& model, Workspace& ws, const VectorXd& reference,
+                           const JointFeedback& feedback) {
+  VectorXd q = reference;
   std::vector<int> unknowns;
-  for (const LinkModel& link : model.links()) {
-    for (int j = hasImpedance(impedance) ? 0 : 1; j <= link.modes; ++j) {
-      unknowns.push_back(link.coordinate_offset + j);
+  for (int i = 0; i < model.linkCount(); ++i) {
+    const LinkModel& link = model.link(i);
+    const int o = link.coordinate_offset;
+    for (int j = feedback.position(i, o) != 0.0 ? 0 : 1; j <= link.modes; ++j) {
+      unknowns.push_back(o + j);
     }
   }
   const auto unknown_count = static_cast<Eigen::Index>(unknowns.size());
-  if (model.gravity() > 0.0 && unknown_count > 0) {
+  const bool loaded = model.gravity() > 0.0 ||
+                      (feedback.reference_torques.size() > 0 && feedback.reference_torques.any());
+  if (loaded && unknown_count > 0) {
     for (int iteration = 0; iteration < 20; ++iteration) {
-      const VectorXd forces = staticForces(model, ws, q, commanded, impedance);
-      const MatrixXd stiffness = tangentStiffness(model, ws, q, commanded, impedance);
+      VectorXd forces = staticForces(model, ws, q);
+      addFeedbackForces(model, feedback, q, reference, forces);
+      MatrixXd stiffness = tangentStiffness(model, ws, q);
+      for (int i = 0; i < model.linkCount(); ++i) {
+        stiffness.row(model.jointIndices()[static_cast<std::size_t>(i)]) +=
+            feedback.position.row(i);
+      }
       VectorXd residual(unknown_count);
       MatrixXd jacobian(unknown_count, unknown_count);
       for (Eigen::Index r = 0; r < unknown_count; ++r) {
@@ -130,6 +139,18 @@ VectorXd staticEquilibrium(const Model& model, Workspace& ws, const VectorXd& co
   return q;
 }
 
+// q_ref: the commanded hub angles with the feedback's reference deflections.
+VectorXd referenceConfiguration(const Model& model, const VectorXd& hub_angles,
+                                const JointFeedback& feedback) {
+  VectorXd reference = feedback.reference_deflections.size() > 0
+                           ? feedback.reference_deflections
+                           : VectorXd::Zero(model.coordinateCount());
+  for (int i = 0; i < model.linkCount(); ++i) {
+    reference(model.jointIndices()[static_cast<std::size_t>(i)]) = hub_angles(i);
+  }
+  return reference;
+}
+
 ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
                       const MatrixXd& stiffness, const MatrixXd& damping, bool with_vectors);
 
@@ -149,10 +170,11 @@ LinearizedArm linearizeAtRest(const Model& model, Workspace& ws,
                               const Eigen::Ref<const Eigen::VectorXd>& hub_angles) {
   const int n = model.coordinateCount();
   const int joints = model.linkCount();
-  const JointImpedance free;
+  const JointFeedback free = pdFeedback(model, {});
   LinearizedArm arm;
-  arm.equilibrium = staticEquilibrium(model, ws, hub_angles, free);
-  arm.stiffness = tangentStiffness(model, ws, arm.equilibrium, hub_angles, free);
+  arm.equilibrium =
+      staticEquilibrium(model, ws, referenceConfiguration(model, hub_angles, free), free);
+  arm.stiffness = tangentStiffness(model, ws, arm.equilibrium);
   arm.damping = modalDamping(model);
   massMatrix(model, ws, arm.equilibrium);
   arm.mass = ws.mass_matrix;
@@ -177,30 +199,33 @@ LinearizedArm linearizeAtRest(const Model& model, Workspace& ws,
   return arm;
 }
 
+JointFeedback pdFeedback(const Model& model, const JointImpedance& impedance) {
+  const int n = model.coordinateCount();
+  const int joints = model.linkCount();
+  JointFeedback feedback{
+      Eigen::MatrixXd::Zero(joints, n), Eigen::MatrixXd::Zero(joints, n), {}, {}};
+  if (impedance.stiffness.size() > 0) {
+    for (int i = 0; i < joints; ++i) {
+      const int o = model.jointIndices()[static_cast<std::size_t>(i)];
+      feedback.position(i, o) = impedance.stiffness(i);
+      feedback.rate(i, o) = impedance.damping(i);
+    }
+  }
+  return feedback;
+}
+
 ModalAnalysis closedLoopModes(const Model& model, Workspace& ws,
                               const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
                               const JointImpedance& impedance, bool with_vectors) {
-  const VectorXd commanded = hub_angles;
-  const VectorXd q = staticEquilibrium(model, ws, commanded, impedance);
-
-  const MatrixXd stiffness = tangentStiffness(model, ws, q, commanded, impedance);
-  MatrixXd damping = modalDamping(model);
-  if (hasImpedance(impedance)) {
-    for (int i = 0; i < model.linkCount(); ++i) {
-      const int o = model.jointIndices()[static_cast<std::size_t>(i)];
-      damping(o, o) += impedance.damping(i);
-    }
-  }
-  return modesOf(model, ws, q, stiffness, damping, with_vectors);
+  return feedbackModes(model, ws, hub_angles, pdFeedback(model, impedance), with_vectors);
 }
 
 ModalAnalysis feedbackModes(const Model& model, Workspace& ws,
                             const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
                             const JointFeedback& feedback, bool with_vectors) {
-  const JointImpedance held;  // hub angles held by the reference torques
-  const VectorXd commanded = hub_angles;
-  const VectorXd q = staticEquilibrium(model, ws, commanded, held);
-  MatrixXd stiffness = tangentStiffness(model, ws, q, commanded, held);
+  const VectorXd reference = referenceConfiguration(model, hub_angles, feedback);
+  const VectorXd q = staticEquilibrium(model, ws, reference, feedback);
+  MatrixXd stiffness = tangentStiffness(model, ws, q);
   MatrixXd damping = modalDamping(model);
   for (int i = 0; i < model.linkCount(); ++i) {
     const int o = model.jointIndices()[static_cast<std::size_t>(i)];

@@ -48,18 +48,28 @@ ModalAnalysis closedLoopModes(const Model& model, Workspace& workspace,
                               const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
                               const JointImpedance& impedance, bool with_vectors = false);
 
-/// A linear feedback of the whole state on the joint torques, tau = tau_0 - position (q - q_0) -
-/// rate v (each N x n): a PD law is diagonal on the hub angles; a deflection or full-state
-/// feedback has entries on the modal coordinates too (and need not be symmetric).
+/// A linear feedback of the whole state on the joint torques about a reference,
+///   tau = reference_torques - position (q - q_ref) - rate v   (position, rate: N x n),
+/// q_ref the commanded hub angles with the reference deflections: a PD law is diagonal on the hub
+/// angles (no reference torques: under gravity its hubs sag); a deflection or full-state feedback
+/// has entries on the modal coordinates too (and need not be symmetric); an LQR law carries the
+/// torques and deflections of the rest state it was designed about.
 struct JointFeedback {
   Eigen::MatrixXd position;  // N m per unit of each coordinate
   Eigen::MatrixXd rate;
+  Eigen::VectorXd reference_deflections;  // the modal entries of q_ref (size n; empty: zero)
+  Eigen::VectorXd reference_torques;      // N m, per joint (empty: zero)
 };
 
-/// The modes of the arm under a linear feedback that holds it at rest at `hub_angles`:
-/// M q'' + (D + S rate) q' + (K + S position) q = 0 (S puts the torques on the hub-angle rows)
-/// about the static equilibrium of the deflections under gravity with the hub angles held (the
-/// feedback's reference torques hold them).
+/// PD's feedback: Kp and Kd on each hub angle and rate (empty impedance: free joints).
+JointFeedback pdFeedback(const Model& model, const JointImpedance& impedance);
+
+/// The modes of the arm under a linear feedback, linearised about its static equilibrium near
+/// `hub_angles` (the commanded angles): M q'' + (D + S rate) q' + (K_t + S position) q = 0, S
+/// putting the torques on the hub-angle rows, K_t the tangent stiffness of the elastic and gravity
+/// forces. The equilibrium balances gravity with the elastic forces and the feedback's torques over
+/// every coordinate (a hub without position feedback is held where it is commanded). One mechanism
+/// for every law: closedLoopModes is this with pdFeedback.
 ModalAnalysis feedbackModes(const Model& model, Workspace& workspace,
                             const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
                             const JointFeedback& feedback, bool with_vectors = false);

@@ -7,17 +7,10 @@
 
 #include "flexarm/control/controller.hpp"
 #include "flexarm/modal/modal.hpp"
+#include "flexarm/pipeline/plan.hpp"
 
 namespace flexarm {
 namespace {
-
-// The closed-loop modes at the start under the scenario's feedback law, as an `auto` shaper
-// computes them (pipeline/plan.cpp): the law's linear feedback, PD included.
-ModalAnalysis startModes(const Scenario& scenario, const Model& model) {
-  Workspace workspace(model);
-  return feedbackModes(model, workspace, scenario.initial.theta,
-                       linearFeedback(model, *scenario.control, scenario.initial.theta));
-}
 
 // A shaper frequency (Hz) given for closed-loop mode `mode` (1 the lowest) against that mode at the
 // start: nothing when it is within the factor.
@@ -58,12 +51,14 @@ void checkShaperFrequency(double frequency, int mode, const std::string& key,
 }  // namespace
 
 std::vector<std::string> planWarnings(const Scenario& scenario, const Model& model,
-                                      const SimulationSettings& settings) {
+                                      const SimulationSettings& settings,
+                                      const StartAnalysis& start) {
   std::vector<std::string> warnings;
-  if (!scenario.control || scenario.control->law == ControlLaw::kPrescribed) {
+  if (!start.analysed()) {
     return warnings;
   }
-  const ModalAnalysis modes = startModes(scenario, model);
+  // The closed-loop modes at the start, as an `auto` shaper's schedule begins with them.
+  const ModalAnalysis& modes = start.modes;
   const ShaperSettings& shaper = scenario.shaper;
   if (shaper.active() && shaper.frequenciesGiven() && shaper.space == ShaperSpace::kJoint) {
     if (shaper.frequency_hz) {

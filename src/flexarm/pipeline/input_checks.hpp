@@ -15,9 +15,13 @@ namespace flexarm {
 /// closed-loop mode at the start.
 inline constexpr double kShaperMismatchFactor = 1.5;
 
-/// The warnings of a scenario's plan: the closed-loop modes at the start (with the scenario's
-/// feedback law) against its shaper frequencies and its output step.
+struct StartAnalysis;
+
+/// The warnings of a scenario's plan: the closed-loop modes at the start (the plan's start
+/// analysis, under the scenario's feedback law) against its shaper frequencies and its output
+/// step.
 std::vector<std::string> planWarnings(const Scenario& scenario, const Model& model,
-                                      const SimulationSettings& settings);
+                                      const SimulationSettings& settings,
+                                      const StartAnalysis& start);
 
 }  // namespace flexarm

@@ -41,46 +41,18 @@ std::shared_ptr<const Command> unshapedCommand(const Scenario& scenario) {
   return std::make_shared<PathCommand>(trajectoryReference(scenario));
 }
 
-// The closed-loop modes along the command that `auto` designs for, one schedule per mode shaped.
+// The closed-loop modes along the command that `auto` designs for, one schedule per mode shaped:
+// under the law's linear feedback, PD's included, on the design model (the arm, or with
+// shaper.design_payload). On the arm itself the start's analysis is the first sample.
 std::vector<ModeSchedule> modeSchedules(const Scenario& scenario, const Command& command,
-                                        const std::string& key) {
-  const ControllerSettings& control = *scenario.control;
+                                        const StartAnalysis& start, const std::string& key) {
+  if (!scenario.shaper.design_payload) {
+    return modesAlongCommand(start.model(), command, start.law.feedback, kModeScheduleStep,
+                             scenario.shaper.modes, key, &start.modes);
+  }
   const Model model = designModel(scenario);
-  if (control.law == ControlLaw::kPd) {
-    const JointImpedance impedance{control.kp, control.kd};
-    return modesAlongCommand(model, command, impedance, kModeScheduleStep, scenario.shaper.modes,
-                             key);
-  }
-  // Another law: its linear feedback, the LQR gain designed at the start as the controller's.
-  Eigen::VectorXd start(command.jointCount()), rates(command.jointCount()),
-      accelerations(command.jointCount());
-  command.evaluate(0.0, start, rates, accelerations);
-  const JointFeedback feedback = linearFeedback(model, control, start);
-  std::vector<ModeSchedule> schedules(scenario.shaper.modes.size());
-  Workspace workspace(model);
-  const double end = command.restTime();
-  const auto samples = static_cast<long>(std::ceil(end / kModeScheduleStep - 1e-9));
-  for (long k = 0; k <= samples; ++k) {
-    const double t = std::min(end, static_cast<double>(k) * kModeScheduleStep);
-    command.evaluate(t, start, rates, accelerations);
-    const ModalAnalysis analysis = feedbackModes(model, workspace, start, feedback);
-    for (std::size_t m = 0; m < schedules.size(); ++m) {
-      const auto number = static_cast<std::size_t>(scenario.shaper.modes[m]);
-      if (number > analysis.modes.size()) {
-        throw InputError(key + ": auto found " + std::to_string(analysis.modes.size()) +
-                         " oscillatory closed-loop modes at t = " + std::to_string(t) +
-                         " s, not a mode " + std::to_string(number) +
-                         "; give the shaper a frequency and damping");
-      }
-      schedules[m].times.push_back(t);
-      schedules[m].frequency_hz.push_back(analysis.modes[number - 1].frequency_hz);
-      schedules[m].damping_ratio.push_back(analysis.modes[number - 1].damping_ratio);
-    }
-  }
-  for (ModeSchedule& schedule : schedules) {
-    schedule.prepare();
-  }
-  return schedules;
+  const JointFeedback feedback = linearFeedback(model, *scenario.control, start.hub_angles);
+  return modesAlongCommand(model, command, feedback, kModeScheduleStep, scenario.shaper.modes, key);
 }
 
 // The frequency (Hz) of mode m on part k: given, or the mean of its schedule over the part.
@@ -101,7 +73,7 @@ double partFrequency(const ShaperSettings& shaper, const std::vector<ModeSchedul
 // The command shaped as the scenario's shaper says, and what was designed, into `figures`.
 std::shared_ptr<const Command> shapeCommand(const Scenario& scenario,
                                             std::shared_ptr<const Command> unshaped,
-                                            ShaperFigures& figures) {
+                                            const StartAnalysis& start, ShaperFigures& figures) {
   const ShaperSettings& shaper = scenario.shaper;
   figures.type = shaper.type;
   if (!shaper.active()) {
@@ -117,7 +89,7 @@ std::shared_ptr<const Command> shapeCommand(const Scenario& scenario,
     // The modes along the command, when anything is automatic.
     std::vector<ModeSchedule> schedules;
     if (shaper.automatic()) {
-      schedules = modeSchedules(scenario, *unshaped, key + ".frequency");
+      schedules = modeSchedules(scenario, *unshaped, start, key + ".frequency");
       for (ModeSchedule& schedule : schedules) {
         for (double& frequency : schedule.frequency_hz) {
           frequency *= shaper.frequency_scale;
@@ -284,83 +256,94 @@ Eigen::VectorXd commandedLinkRates(const Command& command, double duration) {
 
 }  // namespace
 
-RunPlan::RunPlan(const Scenario& scenario)
-    : source(scenario.source),
-      model(Model::build(scenario.arm)),
-      settings(scenario.simulation),
-      settling_tolerance(scenario.metrics.settling_tolerance) {
-  if (settings.duration <= 0.0 && !scenario.trajectory) {
+RunPlan::RunPlan(const Scenario& scenario, const ControllerFactory& controller)
+    : source_(scenario.source),
+      model_(Model::build(scenario.arm)),
+      settings_(scenario.simulation),
+      settling_tolerance_(scenario.metrics.settling_tolerance) {
+  if (settings_.duration <= 0.0 && !scenario.trajectory) {
     throw InputError(scenario.source +
                      ": simulation.duration: expected a positive duration in s (without a "
                      "trajectory there is no command whose length could set it), got nothing");
   }
-  initialState(scenario, model, q0, v0);
-  has_trajectory = scenario.trajectory.has_value();
-  if (has_trajectory) {
+  initialState(scenario, model_, q0_, v0_);
+  has_trajectory_ = scenario.trajectory.has_value();
+  if (has_trajectory_) {
     for (const trajectory::SegmentSpec& segment : scenario.trajectory->segments) {
-      segment_types.emplace_back(nameOf(trajectory::kSegmentTypeNames, segment.type));
+      segment_types_.emplace_back(nameOf(trajectory::kSegmentTypeNames, segment.type));
     }
   }
-  unshaped = unshapedCommand(scenario);
-  command = shapeCommand(scenario, unshaped, shaper);
-  prescribed = scenario.control && scenario.control->law == ControlLaw::kPrescribed;
-  if (!scenario.control) {
-    controller = std::make_unique<ZeroTorque>(model);
-  } else if (!prescribed) {
-    controller = makeController(model, *scenario.control, *command, scenario.initial.theta);
+  prescribed_ = scenario.control && scenario.control->law == ControlLaw::kPrescribed;
+  if (scenario.control && !prescribed_) {
+    // The start, once: the law's linear feedback (an LQR gain designed here) and its modes.
+    start_.arm = &model_;
+    start_.hub_angles = scenario.initial.theta;
+    start_.law = linearLaw(model_, *scenario.control, start_.hub_angles);
+    Workspace workspace(model_);
+    start_.modes = feedbackModes(model_, workspace, start_.hub_angles, start_.law.feedback);
+  }
+  unshaped_ = unshapedCommand(scenario);
+  command_ = shapeCommand(scenario, unshaped_, start_, shaper_);
+  if (controller) {
+    controller_ = controller(model_, *command_);
+  } else if (!scenario.control) {
+    controller_ = std::make_unique<ZeroTorque>(model_);
+  } else if (!prescribed_) {
+    controller_ = makeController(model_, *scenario.control, *command_, start_.hub_angles,
+                                 start_.law.lqr ? &*start_.law.lqr : nullptr);
   }
   if (scenario.initial.equilibrium) {
-    q0 = equilibriumStart(model, controller.get(), q0, scenario.source);
+    q0_ = equilibriumStart(model_, controller_.get(), q0_, scenario.source);
   }
-  if (settings.duration <= 0.0) {
+  if (settings_.duration <= 0.0) {
     // No duration given: the command's length and time to see what it leaves behind.
-    settings.duration = command->restTime() + kSettlingTime;
-    if (settings.duration / settings.output_step > kMaxOutputRows) {
+    settings_.duration = command_->restTime() + kSettlingTime;
+    if (settings_.duration / settings_.output_step > kMaxOutputRows) {
       throw InputError(scenario.source +
                        ": simulation.output_step: expected at most 1e8 output rows over the "
                        "command's length plus the settling time");
     }
   }
-  warnings = scenario.warnings;
-  const std::vector<std::string> found = planWarnings(scenario, model, settings);
-  warnings.insert(warnings.end(), found.begin(), found.end());
-  if (has_trajectory && settings.duration < command->restTime() - 1e-9) {
+  warnings_ = scenario.warnings;
+  const std::vector<std::string> found = planWarnings(scenario, model_, settings_, start_);
+  warnings_.insert(warnings_.end(), found.begin(), found.end());
+  if (has_trajectory_ && settings_.duration < command_->restTime() - 1e-9) {
     // The residual vibration and the tracking of the last parts are then not measured.
     std::ostringstream text;
-    text << std::setprecision(4) << "simulation.duration: the run ends at " << settings.duration
-         << " s, before the command comes to rest at " << command->restTime()
+    text << std::setprecision(4) << "simulation.duration: the run ends at " << settings_.duration
+         << " s, before the command comes to rest at " << command_->restTime()
          << " s: what the motion leaves behind is not measured (give a longer duration, or none "
             "for the command's length plus "
          << kSettlingTime << " s)";
-    warnings.push_back(text.str());
+    warnings_.push_back(text.str());
   }
 }
 
 SimulationOutcome RunPlan::simulate(SampleSink& sink) const {
-  if (prescribed) {
-    return simulatePrescribed(model, *command, q0, v0, settings, sink);
+  if (prescribed_) {
+    return simulatePrescribed(model_, *command_, q0_, v0_, settings_, sink);
   }
-  return flexarm::simulate(model, *controller, q0, v0, settings, sink);
+  return flexarm::simulate(model_, *controller_, q0_, v0_, settings_, sink);
 }
 
 RunDescription RunPlan::description() const {
   RunDescription run;
-  run.source = source;
-  run.model = &model;
-  run.settings = settings;
-  if (has_trajectory) {
-    run.command = command.get();
-    run.unshaped = unshaped.get();
-    run.controller = controller.get();
-    run.path = unshaped->tipPath();  // the desired path: the unshaped command's
-    run.settle_time = command->restTime();
-    run.shaper = shaper;
-    run.segment_types = segment_types;
+  run.source = source_;
+  run.model = &model_;
+  run.settings = settings_;
+  if (has_trajectory_) {
+    run.command = command_.get();
+    run.unshaped = unshaped_.get();
+    run.controller = controller_.get();
+    run.path = unshaped_->tipPath();  // the desired path: the unshaped command's
+    run.settle_time = command_->restTime();
+    run.shaper = shaper_;
+    run.segment_types = segment_types_;
   }
-  run.warnings = warnings;
-  run.settling_tolerance = settling_tolerance;
-  if (has_trajectory) {
-    run.commanded_link_rates = commandedLinkRates(*command, settings.duration);
+  run.warnings = warnings_;
+  run.settling_tolerance = settling_tolerance_;
+  if (has_trajectory_) {
+    run.commanded_link_rates = commandedLinkRates(*command_, settings_.duration);
   }
   return run;
 }

@@ -15,8 +15,13 @@
 namespace flexarm {
 
 Result runScenario(const Scenario& scenario, RowStorage storage) {
+  return runScenario(scenario, ControllerFactory(), storage);
+}
+
+Result runScenario(const Scenario& scenario, const ControllerFactory& controller,
+                   RowStorage storage) {
   const auto start = std::chrono::steady_clock::now();
-  const RunPlan plan(scenario);
+  const RunPlan plan(scenario, controller);
   RunRecorder recorder(plan.description(), storage);
   const SimulationOutcome outcome = plan.simulate(recorder);
   Result result = recorder.finish(outcome);

@@ -11,6 +11,7 @@
 
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/pipeline/derive.hpp"
+#include "flexarm/pipeline/plan.hpp"
 #include "flexarm/pipeline/result.hpp"
 
 namespace flexarm {
@@ -20,6 +21,11 @@ namespace flexarm {
 /// anything is simulated; a run that diverges or whose integrator fails returns with
 /// summary.complete false and the rows up to then.
 Result runScenario(const Scenario& scenario, RowStorage storage = RowStorage::kKeep);
+
+/// The same with a controller of one's own in place of the scenario's law (pipeline/plan.hpp's
+/// ControllerFactory; the start's equilibrium is then that law's).
+Result runScenario(const Scenario& scenario, const ControllerFactory& controller,
+                   RowStorage storage = RowStorage::kKeep);
 
 /// Loads (with overrides), validates and simulates a scenario file.
 Result runScenarioFile(const std::string& scenario_path,

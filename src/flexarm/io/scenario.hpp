@@ -75,6 +75,8 @@ struct Scenario {
   std::optional<trajectory::TrajectorySpec> trajectory;  // absent: PD holds the initial angles
   ShaperSettings shaper;
   MetricsSettings metrics;
+  /// The model the loader built to check `arm` (a run reuses it while `arm` is unchanged).
+  std::shared_ptr<const Model> checked_model;
   /// The joint reference the loader built to check the trajectory (reach, singularities), kept so
   /// that a run does not build it again; trajectoryReference() returns a copy of it.
   std::shared_ptr<const trajectory::PathInverseKinematics> checked_reference;
@@ -93,6 +95,22 @@ Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverrid
 /// The same from YAML text (`source` names it in messages).
 Scenario parseScenario(const std::string& text, const std::string& source,
                        const std::vector<ScenarioOverride>& overrides = {});
+
+/// A scenario file's text, parsed once, for many scenarios that differ by their overrides (a
+/// sweep's runs): each load clones the parsed YAML rather than parsing the text again, and a run
+/// whose trajectory and link lengths are the text's own takes the trajectory's checks (its
+/// inverse kinematics, reach and singularities) from the first read. Loading is thread-safe.
+class ScenarioText {
+ public:
+  /// Throws flexarm::InputError for text that is no YAML, or too large.
+  ScenarioText(const std::string& text, const std::string& source);
+  /// As parseScenario(text, source, overrides).
+  [[nodiscard]] Scenario load(const std::vector<ScenarioOverride>& overrides) const;
+
+ private:
+  struct Parsed;
+  std::shared_ptr<const Parsed> parsed_;
+};
 
 /// The rigid arm's joint reference for the scenario's trajectory (which must be present): checks
 /// reach and singularities, throwing flexarm::InputError naming the file, segment, time and point.

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <mutex>
 #include <numbers>
 #include <sstream>
 
@@ -733,13 +734,86 @@ std::vector<std::string> meaningWarnings(const YAML::Node& root) {
 
 }  // namespace
 
+namespace {
+
+// What a scenario read again from the same text can take from an earlier read of it: the checked
+// trajectory (its inverse kinematics, reach and singularities), for the same trajectory block and
+// link lengths.
+struct CheckedTrajectory {
+  std::string trajectory_text;  // the trajectory block as flow YAML
+  std::vector<double> lengths;
+  std::shared_ptr<const trajectory::PathInverseKinematics> reference;
+  std::shared_ptr<const trajectory::JointTrajectory> joint_trajectory;
+};
+
+std::vector<double> linkLengths(const ArmParameters& arm) {
+  std::vector<double> lengths;
+  for (const LinkParameters& link : arm.links) {
+    lengths.push_back(link.length);
+  }
+  return lengths;
+}
+
+Scenario readScenario(YAML::Node root, const std::string& source,
+                      const std::vector<ScenarioOverride>& overrides,
+                      const CheckedTrajectory* checked);
+
+}  // namespace
+
 Scenario parseScenario(const std::string& text, const std::string& source,
                        const std::vector<ScenarioOverride>& overrides) {
   if (text.size() > kMaxInputFileBytes) {
     refuseOversizedInput(source, "scenario");
   }
+  return readScenario(io::parseYaml(text, source), source, overrides, nullptr);
+}
+
+struct ScenarioText::Parsed {
+  std::string source;
+  YAML::Node root;
+  std::optional<CheckedTrajectory> checked;
+  // yaml-cpp keeps mutable caches in its nodes, so even reading one is not safe from two threads
+  // at once: the clones are made one at a time.
+  mutable std::mutex clone;
+};
+
+ScenarioText::ScenarioText(const std::string& text, const std::string& source) {
+  if (text.size() > kMaxInputFileBytes) {
+    refuseOversizedInput(source, "scenario");
+  }
+  auto parsed = std::make_shared<Parsed>();
+  parsed->source = source;
+  parsed->root = io::parseYaml(text, source);
+  // The base scenario's checked trajectory, when it reads on its own (its runs may complete it).
+  try {
+    const Scenario base = readScenario(YAML::Clone(parsed->root), source, {}, nullptr);
+    if (base.trajectory) {
+      parsed->checked = CheckedTrajectory{io::flowText(parsed->root["trajectory"]),
+                                          linkLengths(base.arm), base.checked_reference,
+                                          base.checked_joint_trajectory};
+    }
+  } catch (const InputError&) {
+    parsed->checked.reset();
+  }
+  parsed_ = std::move(parsed);
+}
+
+Scenario ScenarioText::load(const std::vector<ScenarioOverride>& overrides) const {
+  YAML::Node root;
+  {
+    const std::lock_guard lock(parsed_->clone);
+    root = YAML::Clone(parsed_->root);
+  }
+  return readScenario(root, parsed_->source, overrides,
+                      parsed_->checked ? &*parsed_->checked : nullptr);
+}
+
+namespace {
+
+Scenario readScenario(YAML::Node root, const std::string& source,
+                      const std::vector<ScenarioOverride>& overrides,
+                      const CheckedTrajectory* checked) {
   YamlReader reader(source);
-  YAML::Node root = io::parseYaml(text, source);
   try {
     for (const ScenarioOverride& override : overrides) {
       io::applyOverride(root, override, source);
@@ -786,13 +860,23 @@ Scenario parseScenario(const std::string& text, const std::string& source,
                     "needs control.kp and control.kd");
       }
     }
-    // The model's own validation (it names the same key paths).
+    // The model's own validation (it names the same key paths); the model is kept for the run.
     try {
-      (void)Model::build(scenario.arm);
+      scenario.checked_model = std::make_shared<const Model>(Model::build(scenario.arm));
     } catch (const InputError& error) {
       throw InputError(source + ": " + error.what() + io::inWords(error.what()));
     }
-    if (scenario.trajectory) {
+    // The same trajectory on the same links as a read of this text before: its checks hold.
+    const bool reuse = checked != nullptr && scenario.trajectory &&
+                       checked->lengths == linkLengths(scenario.arm) &&
+                       checked->trajectory_text == io::flowText(root["trajectory"]);
+    if (reuse) {
+      scenario.checked_reference = checked->reference;
+      scenario.checked_joint_trajectory = checked->joint_trajectory;
+      scenario.initial.theta = scenario.trajectory->jointSpace()
+                                   ? checked->joint_trajectory->startConfiguration()
+                                   : checked->reference->initialConfiguration();
+    } else if (scenario.trajectory) {
       // The path's geometry, its reach and its singularities (or the joint moves), before
       // anything is simulated.
       if (scenario.trajectory->jointSpace()) {
@@ -813,6 +897,7 @@ Scenario parseScenario(const std::string& text, const std::string& source,
       scenario.arm.load_configuration.assign(
           scenario.initial.theta.data(),
           scenario.initial.theta.data() + scenario.initial.theta.size());
+      scenario.checked_model = std::make_shared<const Model>(Model::build(scenario.arm));
     }
     try {
       checkShaper(reader, root["shaper"], scenario);
@@ -835,6 +920,8 @@ Scenario parseScenario(const std::string& text, const std::string& source,
     throw InputError(message.str());
   }
 }
+
+}  // namespace
 
 Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
   return parseScenario(readFileCapped(path, "scenario file", "scenario"), path, overrides);

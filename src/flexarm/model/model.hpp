@@ -59,11 +59,13 @@ struct LinkParameters {
   /// Points along the link (m from its root, in [0, L]) where the bending moment (and the
   /// strain, with a thickness) are output besides the root.
   std::vector<double> stations{};
+  bool operator==(const LinkParameters&) const = default;
 };
 
 struct PayloadParameters {
   double mass = 0.0;     // kg
   double inertia = 0.0;  // kg m^2, about the tip, turning with the tip tangent
+  bool operator==(const PayloadParameters&) const = default;
 };
 
 struct ArmParameters {
@@ -76,6 +78,7 @@ struct ArmParameters {
   /// The hub angles (rad, one per link) at which a clamped-mass link's distal load is lumped;
   /// empty: the straight arm. The loader gives the run's initial configuration.
   std::vector<double> load_configuration;
+  bool operator==(const ArmParameters&) const = default;
 };
 
 /// The integrals of one link that the equations of motion need, all computed once.

@@ -9,6 +9,35 @@
 #include "flexarm/dynamics/dynamics.hpp"
 
 namespace flexarm {
+namespace {
+
+// The buffers that keep a run's tip positions for its settling time, pooled per thread: a sweep's
+// runs on one thread reuse them rather than allocating and freeing some 50 kB per run (whose
+// pages the allocator would give back and fault in again). A recorder takes one for its life, so
+// that recorders alive at once (a run nested in another's controller) never share one.
+std::vector<std::vector<Eigen::Vector2d>>& historyPool() {
+  thread_local std::vector<std::vector<Eigen::Vector2d>> pool;
+  return pool;
+}
+
+std::vector<Eigen::Vector2d> takeHistory() {
+  std::vector<std::vector<Eigen::Vector2d>>& pool = historyPool();
+  if (pool.empty()) {
+    return {};
+  }
+  std::vector<Eigen::Vector2d> history = std::move(pool.back());
+  pool.pop_back();
+  history.clear();
+  return history;
+}
+
+}  // namespace
+
+RunRecorder::~RunRecorder() {
+  if (tips_.capacity() > 0) {
+    historyPool().push_back(std::move(tips_));
+  }
+}
 
 RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
     : run_(run),
@@ -29,7 +58,7 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
     }
     rigid_arm_.emplace(lengths);
     if (run.path != nullptr) {
-      metrics_.emplace(*run.path, run.settle_time, links);
+      metrics_.emplace(*run.path, run.settle_time, links, run.command == run.unshaped);
     } else {
       run.unshaped->evaluate(run.unshaped->restTime(), angles_, rates_, accelerations_);
       metrics_.emplace(run.unshaped->partTimes(), rigid_arm_->tipPosition(angles_), run.settle_time,
@@ -56,8 +85,8 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
   summary.settling_tolerance = run.settling_tolerance;
   // Sized once for the rows the settings ask for; a run stopped early is cut in finish().
   const long rows = outputRowCount(run.settings);
+  tips_ = takeHistory();
   tips_.reserve(static_cast<std::size_t>(rows));
-  times_.reserve(static_cast<std::size_t>(rows));
   if (keep_rows_) {
     result_.values.resize(rows, layout_.size());
   }
@@ -89,7 +118,9 @@ void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::Vector
   }
   summary.final_tip = tip;
   tips_.push_back(tip);
-  times_.push_back(t);
+  if (rows_ == 0) {
+    first_time_ = t;
+  }
   desired_ = tip;
   if (run_.path != nullptr) {
     desired_ = run_.path->at(t).position;
@@ -143,9 +174,13 @@ void RunRecorder::findSettlingTime(Summary& summary) const {
   }
   // Evidence that the tip rests rather than passes its final point: it stays inside over at least
   // a quarter of the time the run has after its command comes to rest.
-  const double end = times_.back();
-  const double from = run_.command != nullptr ? std::min(run_.settle_time, end) : times_.front();
-  const double settled = times_[first_inside];
+  // The rows are on the output grid: row k at min(t_0 + k dt, duration).
+  const auto timeOf = [&](std::size_t k) {
+    return std::min(first_time_ + static_cast<double>(k) * run_.settings.output_step, last_time_);
+  };
+  const double end = last_time_;
+  const double from = run_.command != nullptr ? std::min(run_.settle_time, end) : first_time_;
+  const double settled = timeOf(first_inside);
   if (end - settled < 0.25 * (end - from) || first_inside + 1 >= tips_.size()) {
     std::ostringstream note;
     note << "the tip is still moving at the end of the run: within " << band * 1e3

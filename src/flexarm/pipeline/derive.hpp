@@ -68,6 +68,9 @@ std::vector<std::string> stiffeningWarnings(const Model& model,
 class RunRecorder final : public SampleSink {
  public:
   RunRecorder(const RunDescription& run, RowStorage storage);
+  ~RunRecorder() override;
+  RunRecorder(const RunRecorder&) = delete;
+  RunRecorder& operator=(const RunRecorder&) = delete;
   void record(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
               const Eigen::VectorXd& torques) override;
   /// The Result, with the simulation's outcome; the recorder is spent.
@@ -88,7 +91,7 @@ class RunRecorder final : public SampleSink {
   std::optional<trajectory::RigidArm> rigid_arm_;  // the rigid tip of a command
   std::optional<TrackingMetrics> metrics_;
   std::vector<Eigen::Vector2d> tips_;  // every row's tip, for the settling time
-  std::vector<double> times_;
+  double first_time_ = 0.0;
   long rows_ = 0;
   double last_time_ = 0.0;
   Result result_;

@@ -258,7 +258,9 @@ Eigen::VectorXd commandedLinkRates(const Command& command, double duration) {
 
 RunPlan::RunPlan(const Scenario& scenario, const ControllerFactory& controller)
     : source_(scenario.source),
-      model_(Model::build(scenario.arm)),
+      model_(scenario.checked_model && scenario.checked_model->parameters() == scenario.arm
+                 ? *scenario.checked_model
+                 : Model::build(scenario.arm)),
       settings_(scenario.simulation),
       settling_tolerance_(scenario.metrics.settling_tolerance) {
   if (settings_.duration <= 0.0 && !scenario.trajectory) {

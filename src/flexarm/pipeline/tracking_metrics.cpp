@@ -36,10 +36,12 @@ TrackingMetrics::TrackingMetrics(std::vector<double> segment_times, const Eigen:
 }
 
 TrackingMetrics::TrackingMetrics(const trajectory::Trajectory& trajectory, double settle_time,
-                                 int links)
+                                 int links, bool command_follows_path_in_time)
     : TrackingMetrics(trajectory.segmentTimes(), trajectory.end(), settle_time, links) {
   tip_to_path_.emplace(trajectory);
-  command_to_path_.emplace(trajectory);
+  if (!command_follows_path_in_time) {
+    command_to_path_.emplace(trajectory);
+  }
 }
 
 PathDistance::PathDistance(const trajectory::Trajectory& trajectory) : trajectory_(&trajectory) {
@@ -197,8 +199,12 @@ void TrackingMetrics::add(double t, const Eigen::Vector2d& tip, const Eigen::Vec
     figures.max_error_to_command = larger(figures.max_error_to_command, (tip - commanded).norm());
     if (tip_to_path_) {
       figures.max_error_to_path = larger(figures.max_error_to_path, (*tip_to_path_)(tip));
+      // The command's own distance from the path: where it is the path's own inverse kinematics
+      // (unshaped), its rigid tip is the desired point itself, to the rounding of the inverse.
+      const double deviation =
+          command_to_path_ ? (*command_to_path_)(commanded) : (commanded - desired).norm();
       figures.command_max_deviation_from_path =
-          larger(figures.command_max_deviation_from_path, (*command_to_path_)(commanded));
+          larger(figures.command_max_deviation_from_path, deviation);
     }
   } else {
     if (!residual_.measured) {

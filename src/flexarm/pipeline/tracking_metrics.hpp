@@ -58,7 +58,10 @@ class PathDistance {
 class TrackingMetrics {
  public:
   /// `settle_time`: when the command comes to rest (the residual is measured from then on).
-  TrackingMetrics(const trajectory::Trajectory& trajectory, double settle_time, int links);
+  /// `command_follows_path_in_time`: the command is the path's unshaped inverse kinematics, so that
+  /// its rigid tip at t is the path's point at t and its distance from the path needs no search.
+  TrackingMetrics(const trajectory::Trajectory& trajectory, double settle_time, int links,
+                  bool command_follows_path_in_time = false);
   /// Without a geometric path (joint moves): the segments' times and the tip's final point; the
   /// distances to the path are not measured.
   TrackingMetrics(std::vector<double> segment_times, const Eigen::Vector2d& end, double settle_time,

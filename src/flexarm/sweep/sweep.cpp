@@ -475,6 +475,8 @@ Prepared prepare(const Spec& spec) {
     throw InputError(spec.file.string() + ": scenario: " + error.what());
   }
   const Layout layout = checkScenario(spec, prepared.scenario_text);
+  prepared.scenario =
+      std::make_shared<const ScenarioText>(prepared.scenario_text, spec.scenario.string());
   prepared.links = layout.links;
   prepared.segments = layout.segments;
   prepared.header = header(spec, layout);
@@ -493,11 +495,10 @@ std::string runRow(const Prepared& prepared, std::uint64_t index) {
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
   };
-  // Each run parses its own copy of the scenario text (with its overrides) and has its own model
+  // Each run reads its own copy of the parsed scenario (with its overrides) and has its own model
   // and workspace.
   try {
-    const Scenario scenario =
-        parseScenario(prepared.scenario_text, spec.scenario.string(), runOverrides(spec, index));
+    const Scenario scenario = prepared.scenario->load(runOverrides(spec, index));
     flexarm::Result result = runScenario(scenario, RowStorage::kFiguresOnly);
     result.summary.compute_seconds = elapsed();
     return row(spec, layout, index, values, result.summary);

@@ -7,12 +7,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "flexarm/common/names.hpp"
 #include "flexarm/io/overrides.hpp"
+#include "flexarm/io/scenario.hpp"
 
 namespace flexarm::sweep {
 
@@ -116,6 +118,8 @@ std::string resultsHeader(const Spec& spec);
 struct Prepared {
   Spec spec;
   std::string scenario_text;
+  /// The same, parsed once for every run (io/scenario.hpp).
+  std::shared_ptr<const ScenarioText> scenario;
   std::size_t links = 0;
   std::size_t segments = 0;
   std::string header;  // results.csv's first line, without '\n'

@@ -119,11 +119,30 @@ include(CMakePackageConfigHelpers)
 install(TARGETS flexarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS flexarm_shared EXPORT flexarmTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# The public headers; the two that expose a third-party library's types are the library's own
-# business (yaml-cpp's in the scenario reader, SUNDIALS' in the simulator), not the API.
-install(DIRECTORY src/flexarm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
-        PATTERN "cli" EXCLUDE PATTERN "yaml_reader.hpp" EXCLUDE
-        PATTERN "sundials_operations.hpp" EXCLUDE PATTERN "paper_comparison.hpp" EXCLUDE)
+# The public headers: what a user programs against (flexarm.hpp includes them all), each
+# compiling on its own with Eigen's headers alone (tests/install/test_install.sh checks both).
+# The rest of the tree is private: the scenario reader's YAML, the integrator's SUNDIALS, the
+# studies, sweeps and the command line.
+set(FLEXARM_PUBLIC_HEADERS
+    flexarm.hpp
+    common/error.hpp common/names.hpp
+    model/model.hpp model/beam_modes.hpp
+    dynamics/dynamics.hpp dynamics/workspace.hpp
+    modal/modal.hpp
+    outputs/outputs.hpp
+    control/command.hpp control/controller.hpp control/digital_controller.hpp control/lqr.hpp
+    control/settings.hpp
+    command/commands.hpp command/shaped_command.hpp
+    shaping/shaper.hpp shaping/designs.hpp shaping/residual_vibration.hpp shaping/shape_samples.hpp
+    trajectory/trajectory.hpp trajectory/path.hpp trajectory/spec.hpp trajectory/kinematics.hpp
+    trajectory/path_inverse_kinematics.hpp trajectory/joint_trajectory.hpp trajectory/timing.hpp
+    simulate/simulator.hpp simulate/settings.hpp
+    io/scenario.hpp io/overrides.hpp
+    pipeline/run.hpp pipeline/result.hpp pipeline/figures.hpp)
+foreach(header ${FLEXARM_PUBLIC_HEADERS})
+  get_filename_component(folder ${header} DIRECTORY)
+  install(FILES src/flexarm/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flexarm/${folder})
+endforeach()
 install(FILES ${PROJECT_BINARY_DIR}/include/flexarm/common/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flexarm/common)
 install(DIRECTORY scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/flexarm)

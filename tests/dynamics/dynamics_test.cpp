@@ -477,5 +477,27 @@ TEST(RootMoments, AreTheClampedFreeClosedFormEIPhiDoublePrimeAtTheRoot) {
   }
 }
 
+TEST(PublicEntries, RefuseVectorsOfTheWrongSizeAndAnotherModelsWorkspace) {
+  const Model model = Model::build(testing::paperArm(2));
+  const Model other = Model::build(testing::paperArm(3));
+  Workspace ws(model);
+  Workspace wrong(other);
+  const VectorXd q = VectorXd::Zero(model.coordinateCount());
+  const VectorXd short_q = VectorXd::Zero(model.coordinateCount() - 1);
+  EXPECT_THROW(forwardDynamics(model, ws, short_q, q, q), std::invalid_argument);
+  EXPECT_THROW(forwardDynamics(model, ws, q, q, short_q), std::invalid_argument);
+  EXPECT_THROW(massMatrix(model, wrong, q), std::invalid_argument);
+  EXPECT_THROW(inverseDynamics(model, ws, q, short_q, q), std::invalid_argument);
+  EXPECT_THROW((void)tipPosition(model, ws, short_q), std::invalid_argument);
+  EXPECT_THROW((void)elasticEnergy(model, short_q), std::invalid_argument);
+  try {
+    massMatrix(model, ws, short_q);
+    FAIL();
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "massMatrix: q has 5 entries, the model 6");
+  }
+  EXPECT_NO_THROW(forwardDynamics(model, ws, q, q, q));
+}
+
 }  // namespace
 }  // namespace flexarm

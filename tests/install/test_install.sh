@@ -42,6 +42,24 @@ fi
 mv "$build" "$moved"
 cd "$work"
 
+echo "test_install: each public header compiles on its own against the prefix"
+headers=$(cd "$prefix/include" && find flexarm -name '*.hpp' | sort)
+[[ $(echo "$headers" | wc -l) -le 40 ]] || fail "more headers installed than the public API: $headers"
+for private in io/yaml_reader.hpp simulate/sundials_operations.hpp studies/study.hpp sweep/sweep.hpp \
+               cli/commands.hpp pipeline/derive.hpp common/format.hpp; do
+  [[ ! -e $prefix/include/flexarm/$private ]] || fail "a private header is installed: $private"
+done
+mkdir -p "$work/headers"
+echo "$headers" | while read -r header; do
+  name=$(echo "$header" | tr '/.' '__')
+  printf '#include <%s>\n' "$header" > "$work/headers/$name.cpp"
+done
+if ! ls "$work"/headers/*.cpp | xargs -P "$(nproc)" -I{} \
+    g++ -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -I"$prefix/include" -I/usr/include/eigen3 {} \
+    > "$work/headers.log" 2>&1; then
+  fail "a public header does not compile alone: $(grep -m3 error "$work/headers.log")"
+fi
+
 echo "test_install: building examples/cpp against the prefix"
 cmake -S "$root/examples/cpp" -B "$work/example" -DCMAKE_PREFIX_PATH="$prefix" \
   > "$work/example-configure.log"

@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace flexarm {
@@ -21,6 +23,26 @@ Vector2d rotateBack(double c, double s, const Vector2d& v) {
 
 std::size_t index(int i) {
   return static_cast<std::size_t>(i);
+}
+
+// The public entries check what they are given: a vector of the wrong size would otherwise be
+// read and written past its end in a Release build (Eigen's own checks are assertions).
+void requireSize(Eigen::Index size, Eigen::Index expected, const char* what, const char* entry) {
+  if (size != expected) {
+    throw std::invalid_argument(std::string(entry) + ": " + what + " has " + std::to_string(size) +
+                                " entries, the model " + std::to_string(expected));
+  }
+}
+void requireCoordinates(const Model& model, const ConstVectorRef& x, const char* what,
+                        const char* entry) {
+  requireSize(x.size(), model.coordinateCount(), what, entry);
+}
+void requireWorkspace(const Model& model, const Workspace& workspace, const char* entry) {
+  if (static_cast<int>(workspace.links.size()) != model.linkCount() ||
+      workspace.accelerations.size() != model.coordinateCount()) {
+    throw std::invalid_argument(std::string(entry) +
+                                ": the workspace was made for another model (Workspace(model))");
+  }
 }
 
 // The per-link work is written once, for a compile-time number of modes M (0 to 4, the sizes that
@@ -369,6 +391,8 @@ void updateRates(const Model& model, Workspace& workspace, const ConstVectorRef&
 }  // namespace
 
 void updateKinematics(const Model& model, Workspace& workspace, const ConstVectorRef& q) {
+  requireWorkspace(model, workspace, "updateKinematics");
+  requireCoordinates(model, q, "q", "updateKinematics");
   const int links = model.linkCount();
   for (int i = 0; i < links; ++i) {
     const LinkModel& link = model.link(i);
@@ -446,6 +470,9 @@ void updateKinematics(const Model& model, Workspace& workspace, const ConstVecto
 
 void updateVelocities(const Model& model, Workspace& workspace, const ConstVectorRef& q,
                       const ConstVectorRef& v) {
+  requireWorkspace(model, workspace, "updateVelocities");
+  requireCoordinates(model, q, "q", "updateVelocities");
+  requireCoordinates(model, v, "v", "updateVelocities");
   updateInertias(model, workspace, q);
   updateRates(model, workspace, q, v);
 }
@@ -552,11 +579,16 @@ using RigidForce = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 1 + kMaxModesP
 
 void velocityProducts(const Model& model, Workspace& workspace, const ConstVectorRef& q,
                       const ConstVectorRef& v) {
+  requireWorkspace(model, workspace, "velocityProducts");
+  requireCoordinates(model, q, "q", "velocityProducts");
+  requireCoordinates(model, v, "v", "velocityProducts");
   updateVelocities(model, workspace, q, v);
   recursiveNewtonEuler(model, workspace, workspace.zero_velocity, false, true);
 }
 
 void gravityForces(const Model& model, Workspace& workspace, const ConstVectorRef& q) {
+  requireWorkspace(model, workspace, "gravityForces");
+  requireCoordinates(model, q, "q", "gravityForces");
   updateInertias(model, workspace, q);
   recursiveNewtonEuler(model, workspace, workspace.zero_velocity, true, false);
 }
@@ -582,6 +614,9 @@ void addModalForces(const LinkModel& link, const ConstVectorRef& q, const ConstV
 
 void elasticForces(const Model& model, const ConstVectorRef& q, const ConstVectorRef& v,
                    Eigen::Ref<Eigen::VectorXd> forces) {
+  requireCoordinates(model, q, "q", "elasticForces");
+  requireCoordinates(model, v, "v", "elasticForces");
+  requireSize(forces.size(), model.coordinateCount(), "forces", "elasticForces");
   for (const LinkModel& link : model.links()) {
     forces.segment(link.coordinate_offset, 1 + link.modes).setZero();
     addModalForces(link, q, v, forces);
@@ -590,6 +625,10 @@ void elasticForces(const Model& model, const ConstVectorRef& q, const ConstVecto
 
 void inverseDynamics(const Model& model, Workspace& workspace, const ConstVectorRef& q,
                      const ConstVectorRef& v, const ConstVectorRef& a) {
+  requireWorkspace(model, workspace, "inverseDynamics");
+  requireCoordinates(model, q, "q", "inverseDynamics");
+  requireCoordinates(model, v, "v", "inverseDynamics");
+  requireCoordinates(model, a, "a", "inverseDynamics");
   updateVelocities(model, workspace, q, v);
   recursiveNewtonEuler(model, workspace, a, true, true);
   for (const LinkModel& link : model.links()) {
@@ -598,6 +637,8 @@ void inverseDynamics(const Model& model, Workspace& workspace, const ConstVector
 }
 
 void massMatrix(const Model& model, Workspace& workspace, const ConstVectorRef& q) {
+  requireWorkspace(model, workspace, "massMatrix");
+  requireCoordinates(model, q, "q", "massMatrix");
   updateInertias(model, workspace, q);
   const int links = model.linkCount();
   for (int i = links - 1; i >= 0; --i) {
@@ -784,6 +825,10 @@ void articulatedOutward(const Model& model, Workspace& workspace, int i) {
 
 void forwardDynamics(const Model& model, Workspace& workspace, const ConstVectorRef& q,
                      const ConstVectorRef& v, const ConstVectorRef& applied_forces) {
+  requireWorkspace(model, workspace, "forwardDynamics");
+  requireCoordinates(model, q, "q", "forwardDynamics");
+  requireCoordinates(model, v, "v", "forwardDynamics");
+  requireCoordinates(model, applied_forces, "applied_forces", "forwardDynamics");
   updateVelocities(model, workspace, q, v);
   const int links = model.linkCount();
   for (int i = links - 1; i >= 0; --i) {
@@ -799,6 +844,9 @@ void forwardDynamics(const Model& model, Workspace& workspace, const ConstVector
 
 double kineticEnergy(const Model& model, Workspace& workspace, const ConstVectorRef& q,
                      const ConstVectorRef& v) {
+  requireWorkspace(model, workspace, "kineticEnergy");
+  requireCoordinates(model, q, "q", "kineticEnergy");
+  requireCoordinates(model, v, "v", "kineticEnergy");
   updateVelocities(model, workspace, q, v);
   double energy = 0.0;
   for (const LinkState& state : workspace.links) {
@@ -808,6 +856,7 @@ double kineticEnergy(const Model& model, Workspace& workspace, const ConstVector
 }
 
 double elasticEnergy(const Model& model, const ConstVectorRef& q) {
+  requireCoordinates(model, q, "q", "elasticEnergy");
   double energy = 0.0;
   for (const LinkModel& link : model.links()) {
     const auto d = q.segment(link.coordinate_offset + 1, link.modes);
@@ -820,6 +869,8 @@ double elasticEnergy(const Model& model, const ConstVectorRef& q) {
 }
 
 double gravityEnergy(const Model& model, Workspace& workspace, const ConstVectorRef& q) {
+  requireWorkspace(model, workspace, "gravityEnergy");
+  requireCoordinates(model, q, "q", "gravityEnergy");
   updateKinematics(model, workspace, q);
   const double g = model.gravity();
   double energy = 0.0;
@@ -847,6 +898,8 @@ Eigen::Vector2d tipPosition(const Model& model, Workspace& workspace, const Cons
 }
 
 void tipJacobian(const Model& model, Workspace& workspace, const ConstVectorRef& q) {
+  requireWorkspace(model, workspace, "tipJacobian");
+  requireCoordinates(model, q, "q", "tipJacobian");
   updateKinematics(model, workspace, q);
   const Vector2d tip = workspace.links.back().tip_position;
   for (int i = 0; i < model.linkCount(); ++i) {
@@ -872,6 +925,8 @@ void tipJacobian(const Model& model, Workspace& workspace, const ConstVectorRef&
 
 void tipDeflections(const Model& model, const ConstVectorRef& q,
                     Eigen::Ref<Eigen::VectorXd> deflections) {
+  requireCoordinates(model, q, "q", "tipDeflections");
+  requireSize(deflections.size(), model.linkCount(), "deflections", "tipDeflections");
   for (int i = 0; i < model.linkCount(); ++i) {
     const LinkModel& link = model.link(i);
     deflections(i) = link.tip_shape.dot(q.segment(link.coordinate_offset + 1, link.modes));
@@ -884,6 +939,10 @@ namespace flexarm {
 
 Eigen::Vector2d tipAcceleration(const Model& model, Workspace& workspace, const ConstVectorRef& q,
                                 const ConstVectorRef& v, const ConstVectorRef& a) {
+  requireWorkspace(model, workspace, "tipAcceleration");
+  requireCoordinates(model, q, "q", "tipAcceleration");
+  requireCoordinates(model, v, "v", "tipAcceleration");
+  requireCoordinates(model, a, "a", "tipAcceleration");
   updateKinematics(model, workspace, q);
   // Point kinematics link by link in the world frame: a point at r = [x + u_a, u] of a frame
   // turning at omega (its root tangent's absolute rate) has p'' = o'' + omega' k x R r -
@@ -933,6 +992,8 @@ Eigen::Vector2d tipAcceleration(const Model& model, Workspace& workspace, const 
 }
 
 void rootMoments(const Model& model, const ConstVectorRef& q, Eigen::Ref<Eigen::VectorXd> moments) {
+  requireCoordinates(model, q, "q", "rootMoments");
+  requireSize(moments.size(), model.linkCount(), "moments", "rootMoments");
   for (int i = 0; i < model.linkCount(); ++i) {
     const LinkModel& link = model.link(i);
     moments(i) = link.parameters.flexural_rigidity *

@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "flexarm/common/error.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
@@ -15,6 +17,15 @@ namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+
+// The modal analyses' hub angles: one per joint (a wrong size would be read past its end).
+void requireHubAngles(const Model& model, Eigen::Index size, const char* entry) {
+  if (size != model.linkCount()) {
+    throw std::invalid_argument(std::string(entry) + ": hub_angles has " + std::to_string(size) +
+                                " entries, the model " + std::to_string(model.linkCount()) +
+                                " joints");
+  }
+}
 
 // The elastic coordinates d_i_j, in the order of q.
 std::vector<int> elasticCoordinates(const Model& model) {
@@ -168,6 +179,7 @@ MatrixXd modalDamping(const Model& model) {
 
 LinearizedArm linearizeAtRest(const Model& model, Workspace& ws,
                               const Eigen::Ref<const Eigen::VectorXd>& hub_angles) {
+  requireHubAngles(model, hub_angles.size(), "linearizeAtRest");
   const int n = model.coordinateCount();
   const int joints = model.linkCount();
   const JointFeedback free = pdFeedback(model, {});
@@ -223,6 +235,7 @@ ModalAnalysis closedLoopModes(const Model& model, Workspace& ws,
 ModalAnalysis feedbackModes(const Model& model, Workspace& ws,
                             const Eigen::Ref<const Eigen::VectorXd>& hub_angles,
                             const JointFeedback& feedback, bool with_vectors) {
+  requireHubAngles(model, hub_angles.size(), "feedbackModes");
   const VectorXd reference = referenceConfiguration(model, hub_angles, feedback);
   const VectorXd q = staticEquilibrium(model, ws, reference, feedback);
   MatrixXd stiffness = tangentStiffness(model, ws, q);
@@ -307,6 +320,7 @@ VectorXd prescribedElasticResidual(const Model& model, Workspace& ws, const Vect
 ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
                             const Eigen::Ref<const Eigen::VectorXd>& hub_angles, double hub_rate,
                             bool with_vectors) {
+  requireHubAngles(model, hub_angles.size(), "rotatingModes");
   if (model.gravity() != 0.0 && hub_rate != 0.0) {
     // Gravity turns with respect to a rotating arm: there is no steady state to linearise about.
     throw InputError(
@@ -367,6 +381,7 @@ ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
 
 Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& ws,
                                    const Eigen::Ref<const Eigen::VectorXd>& hub_angles) {
+  requireHubAngles(model, hub_angles.size(), "clampedFrequencies");
   const std::vector<int> elastic = elasticCoordinates(model);
   const auto count = static_cast<Eigen::Index>(elastic.size());
   if (count == 0) {

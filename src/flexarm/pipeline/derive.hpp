@@ -49,9 +49,6 @@ struct RunDescription {
   double settling_tolerance = 1e-3;
 };
 
-/// Whether a Result keeps its rows or only its figures.
-enum class RowStorage { kKeep, kFiguresOnly };
-
 /// The fraction of a link's first (cantilever) frequency above which a run without geometric
 /// stiffening is warned about.
 inline constexpr double kStiffeningWarningFraction = 0.3;

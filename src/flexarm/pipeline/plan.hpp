@@ -19,6 +19,7 @@
 #include "flexarm/model/model.hpp"
 #include "flexarm/pipeline/derive.hpp"
 #include "flexarm/pipeline/result.hpp"
+#include "flexarm/pipeline/run.hpp"
 
 namespace flexarm {
 
@@ -36,11 +37,6 @@ struct StartAnalysis {
   [[nodiscard]] bool analysed() const { return arm != nullptr; }
   [[nodiscard]] const Model& model() const { return *arm; }
 };
-
-/// A controller of one's own for a scenario's run, built on the run's model and command (both of
-/// which outlive it).
-using ControllerFactory =
-    std::function<std::unique_ptr<Controller>(const Model& model, const Command& command)>;
 
 /// Everything one run of a scenario simulates. Built in place and never moved: the controller
 /// refers to the model and the command.

@@ -5,16 +5,22 @@
 // `flexarm run`, `flexarm reproduce`, sweeps and the Python package all go through here.
 
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "flexarm/control/controller.hpp"
 #include "flexarm/io/scenario.hpp"
-#include "flexarm/pipeline/derive.hpp"
-#include "flexarm/pipeline/plan.hpp"
 #include "flexarm/pipeline/result.hpp"
 
 namespace flexarm {
+
+/// A controller of one's own for a scenario's run, built on the run's model and command (both of
+/// which outlive it).
+using ControllerFactory =
+    std::function<std::unique_ptr<Controller>(const Model& model, const Command& command)>;
 
 /// Simulates a scenario in memory: its rows and figures (only the figures with
 /// RowStorage::kFiguresOnly, as a sweep needs). Bad input throws flexarm::InputError before
@@ -23,7 +29,8 @@ namespace flexarm {
 Result runScenario(const Scenario& scenario, RowStorage storage = RowStorage::kKeep);
 
 /// The same with a controller of one's own in place of the scenario's law (pipeline/plan.hpp's
-/// ControllerFactory; the start's equilibrium is then that law's).
+/// start's equilibrium is then that law's; the scenario's control block still describes the law an
+/// `auto` shaper and the warnings analyse).
 Result runScenario(const Scenario& scenario, const ControllerFactory& controller,
                    RowStorage storage = RowStorage::kKeep);
 

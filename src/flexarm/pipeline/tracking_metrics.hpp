@@ -10,30 +10,10 @@
 #include <optional>
 #include <vector>
 
+#include "flexarm/pipeline/result.hpp"
 #include "flexarm/trajectory/trajectory.hpp"
 
 namespace flexarm {
-
-/// Figures not measured (a segment the run never reached; the distance to the path of a joint
-/// move, which has no geometric path) are NaN: null in summary.json, empty in CSV files.
-struct SegmentTracking {
-  double max_error_time_aligned = std::numeric_limits<double>::quiet_NaN();  // m
-  double max_error_to_path = std::numeric_limits<double>::quiet_NaN();       // m
-  /// The tip against the command it was given: the rigid arm's tip at the commanded hub angles
-  /// (after shaping), at the same time. What the controller and the links leave.
-  double max_error_to_command = std::numeric_limits<double>::quiet_NaN();  // m
-  /// How far the command's own rigid tip strays from the path: what shaping the hub angles does
-  /// to the geometry (zero, to round-off, for an unshaped or path-shaped command).
-  double command_max_deviation_from_path = std::numeric_limits<double>::quiet_NaN();  // m
-};
-
-struct ResidualVibration {
-  bool measured = false;   // false when the run ends before the command comes to rest
-  double from_time = 0.0;  // s
-  Eigen::VectorXd max_abs_tip_deflection;  // per link, m
-  double max_tip_distance = 0.0;           // m, from the path's end point
-  double tip_distance_at_rest = 0.0;       // m, from the end point, when the command comes to rest
-};
 
 /// The distance from points to a trajectory's geometric path, for a point that moves along it:
 /// the closest chord of a polyline through the path, searched near the last closest one (a full

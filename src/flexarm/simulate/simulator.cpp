@@ -653,9 +653,23 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
 
 }  // namespace
 
+namespace {
+
+void requireStartState(const Model& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
+                       const char* entry) {
+  if (q0.size() != model.coordinateCount() || v0.size() != model.coordinateCount()) {
+    throw std::invalid_argument(std::string(entry) + ": q0 and v0 need " +
+                                std::to_string(model.coordinateCount()) + " entries each, got " +
+                                std::to_string(q0.size()) + " and " + std::to_string(v0.size()));
+  }
+}
+
+}  // namespace
+
 SimulationOutcome simulate(const Model& model, Controller& controller, const Eigen::VectorXd& q0,
                            const Eigen::VectorXd& v0, const SimulationSettings& settings,
                            SampleSink& sink) {
+  requireStartState(model, q0, v0, "simulate");
   ClosedLoop loop(model, controller);
   return integrate(model, loop, q0, v0, settings, sink);
 }
@@ -663,6 +677,12 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
 SimulationOutcome simulatePrescribed(const Model& model, const Command& motion,
                                      const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
                                      const SimulationSettings& settings, SampleSink& sink) {
+  requireStartState(model, q0, v0, "simulatePrescribed");
+  if (motion.jointCount() != model.linkCount()) {
+    throw std::invalid_argument("simulatePrescribed: the motion commands " +
+                                std::to_string(motion.jointCount()) + " joints, the model has " +
+                                std::to_string(model.linkCount()));
+  }
   PrescribedJoints system(model, motion);
   if (system.size() == 0) {
     // Rigid links: nothing to integrate, every row is the motion and its inverse dynamics.

@@ -21,18 +21,30 @@ target_link_libraries(_flexarm PRIVATE flexarm_sweep flexarm_pipeline flexarm_mo
                       flexarm_trajectory flexarm_warnings)
 set_target_properties(_flexarm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLEXARM_PYTHON_PACKAGE_DIR})
 
-# The pure-Python modules, copied beside the extension (re-copied when they change).
+# The pure-Python modules, copied beside the extension (re-copied when they change): the package
+# flexarm and its subpackages flexarm.figures and flexarm.report.
+set(FLEXARM_PYTHON_SUBPACKAGES figures report)
 file(GLOB FLEXARM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flexarm/*.py
      ${CMAKE_CURRENT_SOURCE_DIR}/flexarm/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/flexarm/py.typed)
 set(FLEXARM_PYTHON_COPIES)
-foreach(source ${FLEXARM_PYTHON_SOURCES})
-  get_filename_component(name ${source} NAME)
-  add_custom_command(OUTPUT ${FLEXARM_PYTHON_PACKAGE_DIR}/${name}
-                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source}
-                             ${FLEXARM_PYTHON_PACKAGE_DIR}/${name}
-                     DEPENDS ${source}
-                     COMMENT "Copying flexarm/${name}")
-  list(APPEND FLEXARM_PYTHON_COPIES ${FLEXARM_PYTHON_PACKAGE_DIR}/${name})
+foreach(subfolder "" ${FLEXARM_PYTHON_SUBPACKAGES})
+  if(subfolder STREQUAL "")
+    set(sources ${FLEXARM_PYTHON_SOURCES})
+    set(prefix "")
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flexarm/${subfolder}/*.py)
+    set(prefix "${subfolder}/")
+    install(FILES ${sources} DESTINATION ${FLEXARM_PYTHON_INSTALL_DIR}/flexarm/${subfolder})
+  endif()
+  foreach(source ${sources})
+    get_filename_component(name ${source} NAME)
+    set(copy ${FLEXARM_PYTHON_PACKAGE_DIR}/${prefix}${name})
+    add_custom_command(OUTPUT ${copy}
+                       COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${copy}
+                       DEPENDS ${source}
+                       COMMENT "Copying flexarm/${prefix}${name}")
+    list(APPEND FLEXARM_PYTHON_COPIES ${copy})
+  endforeach()
 endforeach()
 add_custom_target(flexarm_python_package ALL DEPENDS ${FLEXARM_PYTHON_COPIES})
 add_dependencies(_flexarm flexarm_python_package)

@@ -10,7 +10,7 @@ packages=(
 )
 if [[ "${FLEXARM_WITH_PYTHON:-1}" == 1 ]]; then
   packages+=(python3 python3-dev python3-numpy python3-matplotlib python3-pytest pybind11-dev
-             python3-pybind11 python3-pil python3-scipy
+             python3-pybind11 python3-pil python3-scipy python3-yaml python3-markdown
              python3-distributed python3-dask python3-pandas
              chromium)
 fi

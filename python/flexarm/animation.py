@@ -4,7 +4,8 @@ Each link is drawn from its modal coordinates (the d_i_j columns of timeseries.c
 shapes of the run's model (Model.deformed_points): the straight arm at the simulated hub angles
 plus `magnification` times the deviation of the true, bent arm from it, so that deflections of a
 few millimetres can be seen (the factor is in the title). The thin tip trace is true to scale.
-Written as a GIF with matplotlib's PillowWriter.
+Written as a GIF with matplotlib's PillowWriter, from a figure on Agg's canvas outside pyplot (no
+display needed, no backend selected for the program), under the report's figure settings.
 """
 
 from __future__ import annotations
@@ -13,15 +14,12 @@ import math
 import os
 from typing import List, Optional, Sequence, Tuple
 
-import matplotlib
+import numpy as np
+from matplotlib.animation import FuncAnimation, PillowWriter
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
-
-from .figures import DESIRED, run_colour  # noqa: E402
-from .results import Run, Study  # noqa: E402
+from .figures.draw import run_colour, subplots
+from .figures.style import DESIRED, styled
+from .results import Run, Study
 
 
 def _nice_factor(value: float) -> float:
@@ -71,6 +69,7 @@ class ArmFrames:
         return self.model.deformed_points(self.q[row], 25, magnification)
 
 
+@styled
 def animate_runs(runs: Sequence[Run], output: str, magnification: Optional[float] = None,
                  fps: int = 20, title: str = "Semicircle") -> Tuple[str, float, bool]:
     """Writes a GIF of the runs side by side; returns (path, magnification, exact shapes)."""
@@ -94,8 +93,8 @@ def animate_runs(runs: Sequence[Run], output: str, magnification: Optional[float
     low, high = low - margin, high + margin
 
     aspect = (high[1] - low[1]) / (high[0] - low[0])
-    fig, axes = plt.subplots(1, len(frames), squeeze=False,
-                             figsize=(5.6 * len(frames), min(max(4.6 * aspect + 1.3, 3.5), 7.5)))
+    fig, axes = subplots(1, len(frames), squeeze=False,
+                         figsize=(5.6 * len(frames), min(max(4.6 * aspect + 1.3, 3.5), 7.5)))
     axes = axes[0]
     artists: List[tuple] = []
     for ax, frame in zip(axes, frames):
@@ -142,7 +141,6 @@ def animate_runs(runs: Sequence[Run], output: str, magnification: Optional[float
     animation = FuncAnimation(fig, draw, frames=len(times), blit=False)
     os.makedirs(os.path.dirname(os.path.abspath(output)), exist_ok=True)
     animation.save(output, writer=PillowWriter(fps=fps), dpi=80)
-    plt.close(fig)
     return output, magnification, exact
 
 

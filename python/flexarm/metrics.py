@@ -4,6 +4,8 @@
 compute them after the fact from a Result's arrays, so that a run of one's own controller or
 command (``fa.simulate``), or a window of a run, can be judged by the same figures. Each takes
 the Result (or anything with the same array attributes) and returns numbers in SI units.
+:func:`distance_to_polyline`, the distance behind :func:`error_to_path`, is also what the
+report's figures draw (flexarm.results.Run.path_error).
 """
 
 from __future__ import annotations
@@ -48,15 +50,57 @@ def tracking_error(result: Any) -> np.ndarray:
     return np.hypot(*(np.asarray(result.tip) - np.asarray(result.tip_ref)).T)
 
 
-def _distance_to_polyline(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
-    """Distance from each point to the closest chord of the polyline through `vertices`."""
-    start, chord = vertices[:-1], np.diff(vertices, axis=0)
-    length2 = np.maximum(np.einsum("ij,ij->i", chord, chord), 1e-300)
-    out = np.empty(len(points))
-    for k, p in enumerate(points):  # chords x points would be rows^2 memory for long runs
-        s = np.clip(np.einsum("ij,ij->i", p - start, chord) / length2, 0.0, 1.0)
-        gap = start + s[:, None] * chord - p
-        out[k] = np.sqrt(np.einsum("ij,ij->i", gap, gap).min())
+def distance_to_polyline(points: np.ndarray, vertices: np.ndarray, block: int = 32,
+                         chunk: int = 2048) -> np.ndarray:
+    """Distance from each point (rows, 2) to the polyline through `vertices` (m, 2), exactly.
+
+    The chords are grouped in blocks of `block` consecutive chords, each inside a disc; a point is
+    measured against the chords of the blocks that can hold its nearest point (those whose disc
+    is no farther than the farthest reach of the nearest disc), not against every chord, so that
+    a run of 5000 rows against a path of 5000 points takes about 0.1 s rather than 1 s. A
+    point that is not finite gives NaN.
+    """
+    points = np.asarray(points, dtype=float).reshape(-1, 2)
+    vertices = np.asarray(vertices, dtype=float).reshape(-1, 2)
+    vertices = vertices[np.all(np.isfinite(vertices), axis=1)]
+    out = np.full(len(points), np.nan)
+    if len(vertices) == 0 or len(points) == 0:
+        return out
+    keep = np.ones(len(vertices), dtype=bool)
+    keep[1:] = np.any(np.diff(vertices, axis=0) != 0.0, axis=1)
+    vertices = vertices[keep]
+    finite = np.all(np.isfinite(points), axis=1)
+    if len(vertices) == 1:
+        out[finite] = np.hypot(*(points[finite] - vertices[0]).T)
+        return out
+    starts, chords = vertices[:-1], np.diff(vertices, axis=0)
+    blocks = -(-len(chords) // block)
+    padding = blocks * block - len(chords)  # repeat the last chord to fill the last block
+    starts = np.concatenate([starts, np.repeat(starts[-1:], padding, axis=0)])
+    chords = np.concatenate([chords, np.repeat(chords[-1:], padding, axis=0)])
+    starts = starts.reshape(blocks, block, 2)
+    chords = chords.reshape(blocks, block, 2)
+    lengths2 = np.einsum("bkj,bkj->bk", chords, chords)
+    ends = starts + chords
+    corners = np.concatenate([starts, ends], axis=1)  # every chord lies in their convex hull
+    centres = corners.mean(axis=1)
+    radii = np.sqrt(np.einsum("bkj,bkj->bk", corners - centres[:, None],
+                              corners - centres[:, None]).max(axis=1))
+    indices = np.flatnonzero(finite)
+    for first in range(0, len(indices), chunk):
+        rows = indices[first:first + chunk]
+        p = points[rows]
+        to_centre = np.hypot(p[:, None, 0] - centres[None, :, 0],
+                             p[:, None, 1] - centres[None, :, 1])
+        upper = (to_centre + radii[None]).min(axis=1)  # the path is no farther than this
+        pair_point, pair_block = np.nonzero(to_centre - radii[None] <= upper[:, None])
+        relative = p[pair_point][:, None, :] - starts[pair_block]
+        along = np.clip(np.einsum("pkj,pkj->pk", relative, chords[pair_block])
+                        / lengths2[pair_block], 0.0, 1.0)
+        gap = relative - along[..., None] * chords[pair_block]
+        nearest = np.full(len(rows), np.inf)
+        np.minimum.at(nearest, pair_point, np.einsum("pkj,pkj->pk", gap, gap).min(axis=1))
+        out[rows] = np.sqrt(nearest)
     return out
 
 
@@ -74,9 +118,7 @@ def error_to_path(result: Any, path: Any = None, samples: int = 4000) -> np.ndar
         vertices = np.asarray(result.tip_ref)
     else:
         raise ValueError("error_to_path: the run followed no path (no tip_ref); give path=")
-    if len(vertices) < 2:
-        return np.hypot(*(np.asarray(result.tip) - vertices[0]).T)
-    return _distance_to_polyline(np.asarray(result.tip), vertices)
+    return distance_to_polyline(np.asarray(result.tip), vertices)
 
 
 def residual_motion(result: Any, after: Optional[float] = None) -> Dict[str, Any]:

@@ -1,19 +1,21 @@
-"""Result.plot(): one figure to look at a run, hub angles, tip deflections and the tip's path."""
+"""Result.plot(): one figure to look at a run, hub angles, tip deflections and the tip's path.
+
+Drawn through pyplot in whatever backend the caller's program uses, so that the figure can be
+shown (plt.show(), a notebook); without a display pyplot itself falls back to Agg.
+"""
 
 from __future__ import annotations
 
 import os
 from typing import Optional
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
 
 def plot_result(result, path: Optional[str | os.PathLike] = None):
     """Three panels: hub angles with their command (dashed), tip deflections in mm, tip path."""
+    import matplotlib.pyplot as plt  # here: importing pyplot settles its backend
+
     figure, (angles, deflections, tip) = plt.subplots(1, 3, figsize=(13, 3.8),
                                                       layout="constrained")
     t = result.t

@@ -15,6 +15,8 @@ from typing import Any, Dict, List, Optional
 
 import numpy as np
 
+from .metrics import distance_to_polyline  # Run.path_error's distance, one for the package
+
 #: The studies of ``flexarm reproduce``, in the order the report presents them; a study not
 #: named here comes after them, except those of :data:`STUDY_LAST`, which close the report.
 STUDY_ORDER = ["free_fall", "semicircle", "payloads", "frequencies", "bsplines", "shapers",
@@ -44,60 +46,6 @@ def read_csv_columns(path: str) -> Optional[Dict[str, np.ndarray]]:
     if data.size == 0 or data.shape[1] != len(header):
         return None
     return {name: data[:, k] for k, name in enumerate(header)}
-
-
-def distance_to_polyline(points: np.ndarray, vertices: np.ndarray, block: int = 32,
-                         chunk: int = 2048) -> np.ndarray:
-    """Distance from each point (rows, 2) to the polyline through `vertices` (m, 2), exactly.
-
-    The chords are grouped in blocks of `block` consecutive chords, each inside a disc; a point is
-    measured against the chords of the blocks that can hold its nearest point (those whose disc
-    is no farther than the farthest reach of the nearest disc), not against every chord, so that
-    a run of 5000 rows against a path of 5000 points takes about 0.1 s rather than 1 s. A
-    point that is not finite gives NaN.
-    """
-    points = np.asarray(points, dtype=float).reshape(-1, 2)
-    vertices = np.asarray(vertices, dtype=float).reshape(-1, 2)
-    vertices = vertices[np.all(np.isfinite(vertices), axis=1)]
-    out = np.full(len(points), np.nan)
-    if len(vertices) == 0 or len(points) == 0:
-        return out
-    keep = np.ones(len(vertices), dtype=bool)
-    keep[1:] = np.any(np.diff(vertices, axis=0) != 0.0, axis=1)
-    vertices = vertices[keep]
-    finite = np.all(np.isfinite(points), axis=1)
-    if len(vertices) == 1:
-        out[finite] = np.hypot(*(points[finite] - vertices[0]).T)
-        return out
-    starts, chords = vertices[:-1], np.diff(vertices, axis=0)
-    blocks = -(-len(chords) // block)
-    padding = blocks * block - len(chords)  # repeat the last chord to fill the last block
-    starts = np.concatenate([starts, np.repeat(starts[-1:], padding, axis=0)])
-    chords = np.concatenate([chords, np.repeat(chords[-1:], padding, axis=0)])
-    starts = starts.reshape(blocks, block, 2)
-    chords = chords.reshape(blocks, block, 2)
-    lengths2 = np.einsum("bkj,bkj->bk", chords, chords)
-    ends = starts + chords
-    corners = np.concatenate([starts, ends], axis=1)  # every chord lies in their convex hull
-    centres = corners.mean(axis=1)
-    radii = np.sqrt(np.einsum("bkj,bkj->bk", corners - centres[:, None],
-                              corners - centres[:, None]).max(axis=1))
-    indices = np.flatnonzero(finite)
-    for first in range(0, len(indices), chunk):
-        rows = indices[first:first + chunk]
-        p = points[rows]
-        to_centre = np.hypot(p[:, None, 0] - centres[None, :, 0],
-                             p[:, None, 1] - centres[None, :, 1])
-        upper = (to_centre + radii[None]).min(axis=1)  # the path is no farther than this
-        pair_point, pair_block = np.nonzero(to_centre - radii[None] <= upper[:, None])
-        relative = p[pair_point][:, None, :] - starts[pair_block]
-        along = np.clip(np.einsum("pkj,pkj->pk", relative, chords[pair_block])
-                        / lengths2[pair_block], 0.0, 1.0)
-        gap = relative - along[..., None] * chords[pair_block]
-        nearest = np.full(len(rows), np.inf)
-        np.minimum.at(nearest, pair_point, np.einsum("pkj,pkj->pk", gap, gap).min(axis=1))
-        out[rows] = np.sqrt(nearest)
-    return out
 
 
 @dataclass

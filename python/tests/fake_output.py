@@ -136,7 +136,4 @@ def make_fake_output(root: str) -> str:
     _write_study(root, "shapers", {"name": "shapers", "title": "Shapers compared",
                                    "text": "Every shaper on the flexible semicircle.",
                                    "runs": shaper_runs, "tables": []})
-    with open(os.path.join(root, "report.md"), "w", encoding="utf-8") as stream:
-        stream.write("# flexarm reproduction\n\nA stand-in written by the tests.\n\n"
-                     "## Free fall\n\n| run | peak |\n|---|---|\n| free fall | 1.0 |\n")
     return root

@@ -1,17 +1,19 @@
 """The report's figures: the geometry and the references they draw (distance to the path, the rigid
 double pendulum, energy drift, the points of the frequencies study), and what the figures show
 (diverged runs kept off the scale, one colour per shaper, commands dashed beside their responses),
-read off the matplotlib figures before they are saved."""
+read off the matplotlib figures as they are saved."""
 
 import json
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 import flexarm
 from flexarm import figures
-from flexarm.results import Run, Study, distance_to_polyline, load_study
+from flexarm.results import Run, Study, distance_to_polyline, load_study, read_csv_columns
 
 from fake_output import SEMICIRCLE
 
@@ -66,21 +68,49 @@ def _write_study(root, name, runs, **extra):
         json.dump({"name": name, "title": name, "text": "", "runs": runs, **extra}, stream)
 
 
+class Captured(dict):
+    """The figures as they are saved, file stem -> matplotlib figure (no file is written), and a
+    folder to give the figure functions."""
+
+    folder = ""
+
+
 @pytest.fixture
-def captured(monkeypatch):
-    """The figures as drawn (not closed): name -> matplotlib figure."""
-    drawn = {}
+def captured(monkeypatch, tmp_path):
+    from matplotlib.figure import Figure
 
-    def save(fig, folder, study, name, title, caption):
-        drawn[name] = fig
-        return figures.FigureRecord(study, name, title, caption, "", "")
+    drawn = Captured()
+    drawn.folder = str(tmp_path / "figures")
 
-    monkeypatch.setattr(figures, "_save", save)
-    yield drawn
-    import matplotlib.pyplot as plt
+    def savefig(fig, path, **_):
+        drawn[os.path.splitext(os.path.basename(path))[0]] = fig
 
-    for fig in drawn.values():
-        plt.close(fig)
+    monkeypatch.setattr(Figure, "savefig", savefig)
+    return drawn
+
+
+def test_importing_the_figures_selects_no_backend_and_changes_no_setting():
+    # Raw rcParams (dict's own view: reading "backend" through RcParams would resolve it).
+    code = ("import matplotlib\n"
+            "before = dict.copy(matplotlib.rcParams)\n"
+            "import flexarm.figures, flexarm.animation, flexarm.quicklook\n"
+            "after = dict.copy(matplotlib.rcParams)\n"
+            "print(sorted(key for key in before.keys() | after.keys()\n"
+            "             if before.get(key) != after.get(key)))\n")
+    env = {key: value for key, value in os.environ.items() if key != "MPLBACKEND"}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                         check=True).stdout
+    assert out.strip() == "[]"
+
+
+def test_the_figures_style_holds_only_while_they_are_drawn(diverging_study, captured):
+    import matplotlib
+
+    grid = matplotlib.rcParams["axes.grid"]
+    figures.sampling_figures(diverging_study, captured.folder)
+    assert matplotlib.rcParams["axes.grid"] == grid
+    ax = captured["sampling_tip_deflections"].axes[0]
+    assert ax.xaxis.get_gridlines()[0].get_visible()  # drawn with the style's grid
 
 
 def test_path_error_of_a_run_is_the_distance_to_its_desired_polyline(tmp_path):
@@ -128,7 +158,7 @@ def diverging_study(tmp_path):
 
 
 def test_a_diverged_run_does_not_set_the_scale(diverging_study, captured):
-    records = figures.sampling_figures(diverging_study, "unused")
+    records = figures.sampling_figures(diverging_study, captured.folder)
     assert {r.name for r in records} == {"sampling_tip_deflections", "sampling_tip_path",
                                          "sampling_torques"}
     fig = captured["sampling_tip_deflections"]
@@ -165,16 +195,35 @@ def test_free_fall_follows_the_rigid_pendulum_and_keeps_its_energy(fake_output):
     error = figures.energy_error(run)
     assert error["scale"] > 1e-3  # J exchanged between kinetic and potential
     assert np.abs(error["relative"]).max() < 1e-5
+    assert error["source"] == "timeseries.csv"  # the rates dtheta_i and dd_i_j, not a re-run
+
+
+def test_the_velocities_are_the_rate_columns_of_the_timeseries(fake_output):
+    run = load_study(fake_output, "free_fall").runs[0]
+    model = flexarm.Model.from_scenario(run.scenario_path())
+    v, source = figures.run_velocities(run, model)
+    assert v.shape == (len(run.column("t")), model.coordinate_count)
+    assert np.array_equal(v[:, 1], run.column("dd_1_1"))
+    run.timeseries.pop("dd_2_2")
+    v, source = figures.run_velocities(run, model)
+    assert v is None and "dd_2_2" in source
 
 
 def test_the_rigid_chain_is_flexarms_rigid_arm_and_conserves_energy():
     # An independent check of the rigid equations: flexarm with rigid links (no modes), hub
-    # inertias and a payload, against RigidChain's own Lagrange equations.
-    links = [flexarm.LinkParameters(0.7, 1.3, modes=0, hub_inertia=0.02),
+    # inertias, a load at the elbow and a payload, against RigidChain's own Lagrange equations,
+    # and the chain flexarm's Model describes.
+    links = [flexarm.LinkParameters(0.7, 1.3, modes=0, hub_inertia=0.02, tip_mass=0.3,
+                                    tip_inertia=0.004),
              flexarm.LinkParameters(0.5, 0.8, modes=0, hub_inertia=0.01)]
     model = flexarm.Model(links, payload_mass=0.2, payload_inertia=0.003, gravity=9.81)
     chain = figures.RigidChain(np.array([0.7, 0.5]), np.array([1.3, 0.8]),
-                               np.array([0.02, 0.01]), 0.2, 0.003, 9.81)
+                               np.array([0.02, 0.01]), 0.2, 0.003, 9.81,
+                               tip_mass=np.array([0.3, 0.0]), tip_inertia=np.array([0.004, 0.0]))
+    from_model = figures.RigidChain.from_model(model)
+    for name in ("lengths", "mass_per_length", "hub_inertia", "payload_mass", "payload_inertia",
+                 "gravity", "tip_mass", "tip_inertia"):
+        assert np.array_equal(getattr(from_model, name), getattr(chain, name)), name
     theta0, dtheta0 = np.array([0.3, 1.1]), np.array([0.5, -1.0])
     result = flexarm.simulate(model, q0=theta0, v0=dtheta0, duration=2.0, output_step=0.01,
                               rtol=1e-11, atol=1e-12)
@@ -202,16 +251,44 @@ def test_points_of_the_path_are_timed_where_the_tip_passes_them():
     assert times == pytest.approx({"P1": 0.0, "P2": 0.71, "P3": 2.0, "P4": 2.5}, abs=0.006)
 
 
-def test_the_frequency_figure_marks_the_points_and_the_junction(fake_output, captured):
+def _semicircle_and_line(step):
+    """The paper's path (the arc in 2 s, the line back in 1 s) sampled every `step` s."""
+    trajectory = flexarm.Trajectory(start=[0.9, 0.0], segments=SEMICIRCLE["segments"] + [
+        {"type": "line", "to": [0.9, 0.0], "duration": 1.0, "timing": "bang_bang"}])
+    t = np.arange(0.0, 3.5 + 1e-9, step)  # and half a second at rest at the end
+    return t, trajectory.evaluate(t)["position"]
+
+
+def test_the_segments_end_where_the_desired_tip_comes_to_rest_between_motions():
+    for step in (0.01, 0.1, 0.03):
+        t, position = _semicircle_and_line(step)
+        data = {"t": t, "x_ref": position[:, 0], "y_ref": position[:, 1]}
+        ends = figures.segment_ends(data)
+        assert len(ends) == 1 and abs(ends[0] - 2.0) <= step + 1e-12
+    assert figures.segment_ends({"t": t[t <= 2.0], "x_ref": position[t <= 2.0, 0],
+                                 "y_ref": position[t <= 2.0, 1]}) == []  # the arc alone
+
+
+def test_the_frequency_figure_marks_the_points_and_the_junction(fake_output, tmp_path, captured):
+    # The fake study's modes, along the arc and the line back (a row every 0.1 s).
+    t, position = _semicircle_and_line(0.1)
     study = load_study(fake_output, "frequencies")
-    figures.frequencies_figures(study, "unused")
+    fake = read_csv_columns(os.path.join(study.folder, "frequency_along_path.csv"))
+    frequency = np.interp(t, fake["t"], fake["frequency_hz"])
+    os.makedirs(tmp_path / "frequencies")
+    np.savetxt(tmp_path / "frequencies" / "frequency_along_path.csv",
+               np.column_stack([0 * t, t, position, frequency, 0.02 + 0 * t]), delimiter=",",
+               header="payload_kg,t,x_ref,y_ref,frequency_hz,damping_ratio", comments="")
+    _write_study(str(tmp_path), "frequencies", [], tables=study.tables)
+    figures.frequencies_figures(load_study(str(tmp_path), "frequencies"), captured.folder)
     ax = captured["frequencies_along_path"].axes[0]
     names = [text.get_text() for text in ax.texts]
-    assert {"P1", "P2", "P3"} <= set(names)
-    assert "arc | line" in names  # from the study's scenario: the arc ends at 2 s
+    assert {"P1", "P2", "P3", "P4"} <= set(names)  # the points of the shipped study file
+    junction = next(text for text in ax.texts if text.get_text() == "arc | line")
+    assert junction.xy[0] == pytest.approx(2.0)  # the arc ends at 2 s
     vertical = {round(float(line.get_xdata()[0]), 2) for line in ax.get_lines()
                 if len(set(line.get_xdata())) == 1}
-    assert {0.0, 0.7, 2.0} <= vertical  # the fake CSV has a row every 0.1 s
+    assert {0.0, 0.7, 2.0, 2.5} <= vertical
 
 
 def test_every_shaper_has_its_own_colour(tmp_path, captured):
@@ -228,7 +305,7 @@ def test_every_shaper_has_its_own_colour(tmp_path, captured):
         entries.append({"name": name, "label": name.upper(),
                         "shaper": None if name == "unshaped" else name})
     _write_study(root, "shapers", entries)
-    figures.shaper_tip_deflections_figure(load_study(root, "shapers"), "unused")
+    figures.shaper_tip_deflections_figure(load_study(root, "shapers"), captured.folder)
     fig = captured["shapers_tip_deflections"]
     colours = {}
     for ax in fig.axes:
@@ -246,7 +323,7 @@ def test_every_shaper_has_its_own_colour(tmp_path, captured):
 
 
 def test_hub_angle_commands_are_dashed_in_their_runs_colour(fake_output, captured):
-    figures.semicircle_figures(load_study(fake_output, "semicircle"), "unused")
+    figures.semicircle_figures(load_study(fake_output, "semicircle"), captured.folder)
     ax = captured["semicircle_hub_angles"].axes[0]
     responses = {line.get_color() for line in ax.get_lines()
                  if line.get_linestyle() == "-" and len(line.get_xdata()) > 1}
@@ -260,7 +337,7 @@ def test_hub_angle_commands_are_dashed_in_their_runs_colour(fake_output, capture
 
 
 def test_tracking_figures_lead_with_the_error_to_the_path(fake_output, captured):
-    figures.semicircle_figures(load_study(fake_output, "semicircle"), "unused")
+    figures.semicircle_figures(load_study(fake_output, "semicircle"), captured.folder)
     titles = [ax.get_title() for ax in captured["semicircle_tip_path"].axes]
     assert titles.index(figures.PATH_ERROR_TITLE) < titles.index(figures.TIME_ALIGNED_TITLE)
     assert "includes the shaper's delay" in figures.TIME_ALIGNED_TITLE
@@ -293,7 +370,7 @@ def test_a_study_figures_does_not_know_is_drawn_per_path_in_distinct_colours(tmp
     study = load_study(root, "path_shaping")
     groups = figures.path_groups(study.runs)
     assert [name for name, _ in groups] == ["semicircle", "BS1"]
-    records = figures.study_figures(study, "unused")
+    records = figures.study_figures(study, captured.folder)
     assert {r.name for r in records} == {f"path_shaping_{g}_{kind}" for g in ("semicircle", "bs1")
                                          for kind in ("hub_angles", "tip_deflections",
                                                       "tip_path")}

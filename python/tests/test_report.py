@@ -1,5 +1,7 @@
-"""The report: figures, animation and a self-contained report.html that a browser renders."""
+"""The report: figures, animation, and report.md and report.html from one renderer (the same
+tables with the same numbers and glyphs), the page self-contained and rendered by a browser."""
 
+import html
 import os
 import re
 import shutil
@@ -67,11 +69,25 @@ def test_html_is_self_contained(written_report):
 
 
 def test_report_copes_with_an_empty_folder(tmp_path):
-    (tmp_path / "report.md").write_text("# Nothing yet\n\n| a | b |\n|---|---|\n| 1 | 2 |\n")
     assert report.main([str(tmp_path), "-q"]) == 0
     page = (tmp_path / "report.html").read_text()
-    assert "<td>1</td>" in page
+    assert "No studies were found" in page
+    assert (tmp_path / "report.md").read_text().startswith("# flexarm:")
     assert report.main([str(tmp_path / "absent"), "-q"]) == 2
+
+
+def test_markdown_and_html_show_the_same_cells(written_report):
+    markdown = open(os.path.join(written_report, "report.md"), encoding="utf-8").read()
+    page = open(os.path.join(written_report, "report.html"), encoding="utf-8").read()
+    text = html.unescape(page)
+    rows = [line for line in markdown.splitlines() if line.startswith("| ") and "---" not in line]
+    assert rows
+    for row in rows:
+        for cell in [c.strip().replace("\\|", "|") for c in row.strip("|").split(" | ")]:
+            assert f">{cell}<" in text, cell
+    # One glyph for a figure not measured, in both.
+    assert report.format_cell(None) == report.format_cell(float("nan")) == "—"
+    assert report.format_cell(3.19) == "3.19" and report.format_cell(132.583) == "132.58"
 
 
 def _chromium(args, tmp_path, timeout=120):
@@ -122,9 +138,9 @@ def test_table_notes_and_comparison_studies_render(fake_output, tmp_path):
     description = json.loads(semicircle.read_text())
     description["tables"][0]["note"] = "Peaks in mm; `delay` is the shaper's centroid delay <s>."
     semicircle.write_text(json.dumps(description))
-    for name, title in (("paper_comparison", "Against the paper"), ("path_shaping", "Paths"),
-                        ("calibrated", "Calibrated"), ("paper_shaper", "Paper's shaper"),
-                        ("controllers", "Controllers"), ("zz_extra", "Extra")):
+    for name, title in (("path_shaping", "Paths"), ("calibrated", "Calibrated"),
+                        ("paper_shaper", "Paper's shaper"), ("controllers", "Controllers"),
+                        ("zz_extra", "Against the paper")):
         (root / name).mkdir()
         (root / name / "study.json").write_text(json.dumps({
             "name": name, "title": title, "kind": "comparison",
@@ -132,23 +148,23 @@ def test_table_notes_and_comparison_studies_render(fake_output, tmp_path):
             "tables": [{"title": f"{title} table", "columns": ["quantity", "paper", "flexarm"],
                         "rows": [["peak [mm]", 3.1, 3.2], ["delay [s]", None, 0.4]],
                         "note": f"Read off the paper's figure for `{name}`."}]}))
-    names = [study.name for study in load_studies(str(root))]
-    assert names[-1] == "paper_comparison"
+    names = [study.name for study in load_studies(str(root)) if study.name != "paper_comparison"]
     assert names.index("controllers") < names.index("paper_shaper") < names.index("calibrated") \
         < names.index("path_shaping") < names.index("zz_extra")
     assert report.write_report(str(root), animation=False, verbose=False) == 0
     page = (root / "report.html").read_text()
     nav = re.search(r"<nav>.*?</nav>", page, re.S).group(0)
-    assert re.findall(r'href="#([^"]+)"', nav) == names
+    # The studies, then the section on the paper (computed from them, always last).
+    assert re.findall(r'href="#([^"]+)"', nav) == names + ["paper_comparison"]
     assert ('</table></div><p class="table-note">Peaks in mm; <code>delay</code> is the '
-            "shaper&#x27;s centroid delay &lt;s&gt;.</p>") in page
-    section = page[page.index('<section id="paper_comparison">'):]
+            "shaper's centroid delay &lt;s&gt;.</p>") in page
+    section = page[page.index('<section id="zz_extra">'):]
     section = section[:section.index("</section>")]
     assert "<p>Against the paper: first paragraph.</p>" in section
     assert "<p>Second, with <code>code</code>.</p>" in section
     assert "<caption>Against the paper table</caption>" in section
-    assert ('<p class="table-note">Read off the paper&#x27;s figure for '
-            "<code>paper_comparison</code>.</p>") in section
+    assert ('<p class="table-note">Read off the paper\'s figure for '
+            "<code>zz_extra</code>.</p>") in section
     assert "<figure" not in section and "Runs of this study" not in section
 
 

@@ -18,17 +18,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The figures and the HTML report are matplotlib's work, in the Python package (python/flexarm),
-// run by the interpreter that imports it. Returns an empty string on success, else why it was
-// skipped or failed.
-std::string writeFigures(const fs::path& output) {
+// report.md, report.html and the figures are the Python package's work (python/flexarm/report:
+// one renderer of the studies' study.json), run by the interpreter that imports it. Returns an
+// empty string on success, else why it could not run or failed.
+std::string writeReport(const fs::path& output, bool figures) {
   const PythonForFigures python = findPythonForFigures();
   if (python.interpreter.empty()) {
     std::string tried;
     for (const std::string& interpreter : python.tried) {
       tried += (tried.empty() ? "" : ", ") + interpreter;
     }
-    return "skipped: no Python 3 here imports the flexarm package with numpy and matplotlib" +
+    return "needs Python: no Python 3 here imports the flexarm package with numpy and matplotlib" +
            (tried.empty() ? std::string(" (no python3 on PATH)") : " (tried " + tried + ")") +
            "; set FLEXARM_PYTHON to an interpreter that does, and FLEXARM_PYTHONPATH to the "
            "package's folder if it is not installed beside this program";
@@ -38,6 +38,9 @@ std::string writeFigures(const fs::path& output) {
     command = "PYTHONPATH=" + shellQuoted(python.package_root.string()) + " ";
   }
   command += shellQuoted(python.interpreter) + " -m flexarm.report " + shellQuoted(output.string());
+  if (!figures) {
+    command += " --no-figures";
+  }
   const int status = std::system(command.c_str());  // NOLINT(cert-env33-c): quoted, no user shell
   if (status != 0) {
     return "failed: `" + command + "` exited with status " + std::to_string(status);
@@ -62,7 +65,8 @@ void registerReproduceCommand(CLI::App& app) {
   command->add_option("--data", *data,
                       "The data folder holding scenarios/studies/ (default: $FLEXARM_DATA_DIR, "
                       "else share/flexarm beside this program)");
-  command->add_flag("--no-figures", *no_figures, "Skip the figures and report.html");
+  command->add_flag("--no-figures", *no_figures,
+                    "Write report.md and report.html with the tables alone (no figures)");
   command->callback([=]() {
     options->output = *output;
     options->only = *only;
@@ -84,18 +88,15 @@ void registerReproduceCommand(CLI::App& app) {
               << (options->data / "scenarios" / "studies").string() << "\n";
     const ReproduceResult result = reproduce(*options, std::cout);
     std::cout << "flexarm reproduce: " << result.runs << " runs in " << std::setprecision(3)
-              << result.seconds << " s; tables in " << result.report.string() << "\n";
-    if (!*no_figures) {
-      const std::string figures = writeFigures(options->output);
-      if (figures.empty()) {
-        std::cout << "flexarm reproduce: figures and report in "
-                  << (options->output / "report.html").string() << "\n";
-      } else if (figures.rfind("skipped", 0) == 0) {
-        std::cout << "flexarm reproduce: report.html " << figures << "\n";
-      } else {
-        throw InputError("report.html " + figures);
-      }
+              << result.seconds << " s; each study's numbers in DIR/<study>/study.json\n";
+    const std::string report = writeReport(options->output, !*no_figures);
+    if (!report.empty()) {
+      throw InputError("the report (report.md, report.html) " + report + "; the runs are in " +
+                       options->output.string());
     }
+    std::cout << "flexarm reproduce: " << (*no_figures ? "tables" : "figures and report")
+              << " in " << (options->output / "report.html").string() << " and "
+              << (options->output / "report.md").string() << "\n";
     if (result.failed > 0) {
       throw InputError(std::to_string(result.failed) + " of the runs failed (see the lines above)");
     }

@@ -21,8 +21,6 @@
 #include "flexarm/pipeline/figures.hpp"
 #include "flexarm/pipeline/run.hpp"
 #include "flexarm/studies/modal_tables.hpp"
-#include "flexarm/studies/paper_comparison.hpp"
-#include "flexarm/studies/paper_values.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
 
 namespace flexarm {
@@ -191,40 +189,6 @@ ordered_json cellFor(const Column& column, const Summary& summary) {
   return std::isfinite(value) ? ordered_json(value * column.scale) : ordered_json(nullptr);
 }
 
-std::string formatCell(const ordered_json& value) {
-  if (value.is_null()) {
-    return "—";
-  }
-  if (value.is_number()) {
-    std::ostringstream out;
-    const double x = value.get<double>();
-    out << std::setprecision(std::abs(x) >= 100 ? 5 : 4) << x;
-    return out.str();
-  }
-  return value.is_string() ? value.get<std::string>() : value.dump();
-}
-
-std::string markdownTable(const ordered_json& table) {
-  std::ostringstream out;
-  out << "|";
-  for (const auto& column : table["columns"]) {
-    out << " " << column.get<std::string>() << " |";
-  }
-  out << "\n|";
-  for (std::size_t k = 0; k < table["columns"].size(); ++k) {
-    out << "---|";
-  }
-  out << "\n";
-  for (const auto& row : table["rows"]) {
-    out << "|";
-    for (const auto& cell : row) {
-      out << " " << formatCell(cell) << " |";
-    }
-    out << "\n";
-  }
-  return out.str();
-}
-
 // ---- Running -----------------------------------------------------------------------------------
 
 struct Job {
@@ -257,12 +221,7 @@ void runJob(Job& job) {
   }
 }
 
-ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder,
-                            const PaperValues& paper, ComparisonInputs& comparison) {
-  comparison.points.clear();
-  for (const FrequencyPoint& point : study.points) {
-    comparison.points.push_back(point.name);
-  }
+ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder) {
   fs::create_directories(folder);
   ordered_json frequency_table;
   frequency_table["title"] =
@@ -271,22 +230,11 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder,
   ordered_json damping_table;
   damping_table["title"] = "Damping ratio of the first closed-loop mode at P1–P4";
   damping_table["columns"] = {"payload [g]"};
-  // The paper's Table 1 beside each figure, when it has the same points.
-  bool with_paper = !paper.frequencies.empty() && paper.points.size() == study.points.size();
-  for (std::size_t k = 0; with_paper && k < study.points.size(); ++k) {
-    with_paper = paper.points[k] == study.points[k].name;
-  }
   for (std::size_t k = 0; k < study.points.size(); ++k) {
     const FrequencyPoint& point = study.points[k];
     frequency_table["columns"].push_back(point.name + " [Hz]");
-    if (with_paper) {
-      frequency_table["columns"].push_back("paper");
-    }
     if (k > 0) {
       frequency_table["columns"].push_back(point.name + " vs " + study.points[0].name + " [%]");
-      if (with_paper) {
-        frequency_table["columns"].push_back("paper");
-      }
     }
     damping_table["columns"].push_back(point.name);
   }
@@ -313,11 +261,6 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder,
     const trajectory::RigidArm kinematics(lengths);
     ordered_json frequency_row = {payload * 1e3};
     ordered_json damping_row = {payload * 1e3};
-    const PaperFrequencies* table1 = with_paper ? paper.frequenciesFor(payload * 1e3) : nullptr;
-    const auto paperCellAt = [&](const std::vector<std::string>* values, std::size_t k) {
-      return values != nullptr && k < values->size() ? ordered_json((*values)[k])
-                                                     : ordered_json(nullptr);
-    };
     double first = 0.0;
     for (std::size_t k = 0; k < study.points.size(); ++k) {
       Eigen::VectorXd theta(model.linkCount());
@@ -331,19 +274,11 @@ ordered_json frequencyStudy(const StudySpec& study, const fs::path& folder,
         throw InputError(study.file.string() + ": no oscillatory mode at " + study.points[k].name);
       }
       const double f = analysis.modes.front().frequency_hz;
-      comparison.frequencies_hz[payload * 1e3].push_back(f);
       frequency_row.push_back(f);
-      if (with_paper) {
-        frequency_row.push_back(paperCellAt(table1 != nullptr ? &table1->hz_text : nullptr, k));
-      }
       if (k == 0) {
         first = f;
       } else {
         frequency_row.push_back(100.0 * (f - first) / first);
-        if (with_paper) {
-          frequency_row.push_back(
-              paperCellAt(table1 != nullptr ? &table1->change_text : nullptr, k - 1));
-        }
       }
       damping_row.push_back(analysis.modes.front().damping_ratio);
     }
@@ -429,22 +364,17 @@ void runJobs(std::vector<Job>& jobs, unsigned threads, std::ostream& log) {
   });
 }
 
-// Phase 3, for a study of runs: its runs and its table, from the jobs' summaries.
-// The paper's figure as printed (its own digits), or null.
-ordered_json paperCell(const PaperFigure* figure) {
-  return figure == nullptr ? ordered_json(nullptr) : ordered_json(figure->text);
-}
-
+// Phase 3, for a study of runs: its runs and its table of figures (each column a results.csv
+// figure by name, in the report's display units), from the jobs' summaries.
 ordered_json runsStudy(const StudySpec& study, const std::vector<Job>& jobs, const fs::path& data,
-                       const PaperValues& paper, ReproduceResult& result) {
+                       ReproduceResult& result) {
   ordered_json out = ordered_json::object();
   out["runs"] = ordered_json::array();
   ordered_json table;
   table["title"] = study.title;
   table["columns"] = {"run"};
+  table["figures"] = {nullptr};
   std::vector<Column> columns;
-  // Each column the paper gives a figure for, for any run of the study, has the paper's beside it.
-  std::vector<bool> with_paper;
   for (const std::string& name : study.columns) {
     std::optional<Column> column = columnFor(name);
     if (!column) {
@@ -452,13 +382,7 @@ ordered_json runsStudy(const StudySpec& study, const std::vector<Job>& jobs, con
     }
     columns.push_back(*column);
     table["columns"].push_back(column->header);
-    const bool given = std::any_of(study.runs.begin(), study.runs.end(), [&](const StudyRun& run) {
-      return paper.figure(study.name, run.name, name) != nullptr;
-    });
-    with_paper.push_back(given);
-    if (given) {
-      table["columns"].push_back("paper");
-    }
+    table["figures"].push_back(name);
   }
   table["rows"] = ordered_json::array();
   for (const Job& job : jobs) {
@@ -482,35 +406,13 @@ ordered_json runsStudy(const StudySpec& study, const std::vector<Job>& jobs, con
     }
     out["runs"].push_back(run);
     ordered_json row = {job.run->label};
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      row.push_back(job.summary.is_null() ? ordered_json(nullptr)
-                                          : cellFor(columns[c], job.figures));
-      if (with_paper[c]) {
-        row.push_back(paperCell(paper.figure(study.name, job.run->name, study.columns[c])));
-      }
+    for (const Column& column : columns) {
+      row.push_back(job.summary.is_null() ? ordered_json(nullptr) : cellFor(column, job.figures));
     }
     table["rows"].push_back(row);
   }
   out["tables"] = ordered_json::array({table});
   return out;
-}
-
-// report.md's section for one study.
-void reportSection(const StudySpec& study, const ordered_json& tables, std::ostream& report) {
-  report << "\n## " << study.title << "\n\n";
-  if (!study.text.empty()) {
-    report << study.text << "\n\n";
-  }
-  for (const auto& table : tables) {
-    if (study.kind != "runs" || &table != &tables.front()) {
-      report << "**" << table["title"].get<std::string>() << "**\n\n";
-    }
-    report << markdownTable(table) << "\n";
-    if (table.contains("note")) {
-      report << table["note"].get<std::string>() << "\n\n";
-    }
-  }
-  report << "Outputs: `" << study.name << "/`\n";
 }
 
 }  // namespace
@@ -535,21 +437,12 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
   fs::create_directories(options.output);
   runJobs(jobs, options.threads, log);
 
-  const PaperValues paper = loadPaperValues(options.data / "scenarios" / "paper_values.yaml");
-  ComparisonInputs comparison;
-  for (const Job& job : jobs) {
-    comparison.summaries[job.study->name + "/" + job.run->name] = job.summary;
-  }
   ReproduceResult result;
-  std::ostringstream report;
-  report
-      << "# flexarm: the paper's studies, reproduced\n\n"
-      << "Produced by `flexarm reproduce`. Every figure below is measured from the simulations in "
-         "the folders named; the scenario files are in scenarios/ and the study manifests in "
-         "scenarios/studies/.\n";
-  for (const StudySpec& study : studies) {
+  for (std::size_t order = 0; order < studies.size(); ++order) {
+    const StudySpec& study = studies[order];
     ordered_json out;
     out["name"] = study.name;
+    out["order"] = order;  // the manifests' order (their leading numbers), which the report keeps
     out["title"] = study.title;
     out["text"] = study.text;
     out["kind"] = study.kind;
@@ -557,14 +450,14 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
     out["tables"] = ordered_json::array();
     if (study.kind == "frequencies") {
       try {
-        out["tables"] = frequencyStudy(study, options.output / study.name, paper, comparison);
+        out["tables"] = frequencyStudy(study, options.output / study.name);
         log << "  " << study.name << ": ok\n";
       } catch (const std::exception& error) {
         ++result.failed;
         log << "  " << study.name << ": FAILED: " << error.what() << "\n";
       }
     } else {
-      const ordered_json runs = runsStudy(study, jobs, options.data, paper, result);
+      const ordered_json runs = runsStudy(study, jobs, options.data, result);
       out["runs"] = runs["runs"];
       out["tables"] = runs["tables"];
     }
@@ -573,22 +466,7 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
     }
     fs::create_directories(options.output / study.name);
     io::writeFileAtomically(options.output / study.name / "study.json", out.dump(2) + "\n");
-    reportSection(study, out["tables"], report);
   }
-  // The paper beside flexarm, last: it reads the studies above.
-  if (!paper.frequencies.empty() || !paper.runs.empty()) {
-    const ordered_json section = paperComparison(comparison, paper);
-    StudySpec spec;
-    spec.name = section["name"].get<std::string>();
-    spec.title = section["title"].get<std::string>();
-    spec.text = section["text"].get<std::string>();
-    spec.kind = "comparison";
-    fs::create_directories(options.output / spec.name);
-    io::writeFileAtomically(options.output / spec.name / "study.json", section.dump(2) + "\n");
-    reportSection(spec, section["tables"], report);
-  }
-  result.report = options.output / "report.md";
-  io::writeFileAtomically(result.report, report.str());
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

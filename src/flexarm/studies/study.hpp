@@ -1,7 +1,9 @@
 #pragma once
 // The paper's studies (and ours beyond it) as manifests in scenarios/studies/: each names the
 // scenario files it runs, what it changes in them, and the figures it tabulates. `flexarm
-// reproduce` runs them all and writes DIR/<study>/ for each and DIR/report.md (docs/studies.md).
+// reproduce` runs them all and writes DIR/<study>/ for each, its runs' outputs and study.json: the
+// study's numbers and tables as data, which python/flexarm/report renders into report.md and
+// report.html (docs/studies.md).
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -95,14 +97,13 @@ struct ReproduceResult {
   int runs = 0;
   int failed = 0;
   double seconds = 0.0;
-  std::filesystem::path report;  // DIR/report.md
 };
 
 /// The names of the studies in a folder of manifests, in the order loadStudies reads them.
 std::vector<std::string> studyNames(const std::filesystem::path& folder);
 
 /// Runs the studies into options.output (DIR/<study>/<run>/, DIR/<study>/study.json,
-/// DIR/report.md), several runs at a time, logging one line per run to `log`.
+/// their tables as data), several runs at a time, logging one line per run to `log`.
 ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log);
 
 }  // namespace flexarm

@@ -1,0 +1,7 @@
+"""``python3 -m flexarm.report DIR``: see flexarm.report."""
+
+import sys
+
+from . import main
+
+sys.exit(main())

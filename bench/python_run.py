@@ -6,7 +6,9 @@ table) and parses summary.json's text (a few kB) into a dict.
 
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python_run.py [BENCH_BINARY]
 
-Prints the medians of interleaved rounds and their ratio.
+Prints the medians of interleaved rounds and their ratio. Both sides run pinned to the same CPU
+(the last one this process may use): on a virtual machine one vCPU can be markedly slower than the
+other for minutes (here the first ran 40 % slower), and a comparison across CPUs would measure that.
 """
 
 import json
@@ -32,8 +34,12 @@ def python_round(path):
     return statistics.median(times)
 
 
+def pinned_cpu():
+    return max(os.sched_getaffinity(0))
+
+
 def cpp_round(binary):
-    done = subprocess.run([binary, "--benchmark_filter=BM_Study2InMemory/0$",
+    done = subprocess.run(["taskset", "-c", str(pinned_cpu()), binary, "--benchmark_filter=BM_Study2InMemory/0$",
                            "--benchmark_format=json", "--benchmark_min_time=0.3"],
                           capture_output=True, text=True, check=True)
     benchmark = json.loads(done.stdout)["benchmarks"][0]
@@ -46,6 +52,7 @@ def main():
     binary = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         here, os.pardir, "build", "release", "bench", "flexarm_bench")
     path = os.path.join(flexarm.data_dir(), "scenarios", "semicircle_flexible.yaml")
+    os.sched_setaffinity(0, {pinned_cpu()})
     for _ in range(5):  # warm the caches and the allocator
         flexarm.run(path, {"simulation.duration": 3.0})
     python, cpp = [], []

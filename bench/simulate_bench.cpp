@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "arms.hpp"
-#include "flexarm/control/controller.hpp"
 #include "flexarm/control/command.hpp"
+#include "flexarm/control/controller.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/simulate/simulator.hpp"
 

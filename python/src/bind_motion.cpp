@@ -13,10 +13,10 @@
 
 #include "bindings.hpp"
 #include "flexarm/common/error.hpp"
-#include "flexarm/shaping/shaper.hpp"
+#include "flexarm/shaping/designs.hpp"
 #include "flexarm/shaping/residual_vibration.hpp"
 #include "flexarm/shaping/shape_samples.hpp"
-#include "flexarm/shaping/designs.hpp"
+#include "flexarm/shaping/shaper.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
 #include "flexarm/trajectory/path_inverse_kinematics.hpp"
 #include "flexarm/trajectory/spec.hpp"
@@ -85,15 +85,15 @@ trajectory::SegmentSpec segmentFromDict(const py::dict& segment, const std::stri
   if (!segment.contains("type")) {
     throw InputError(key + ".type: expected line, arc or bspline");
   }
-  spec.type =
-      parseName(trajectory::kSegmentTypeNames, py::str(segment["type"]).cast<std::string>(), key + ".type");
+  spec.type = parseName(trajectory::kSegmentTypeNames, py::str(segment["type"]).cast<std::string>(),
+                        key + ".type");
   if (!segment.contains("duration")) {
     throw InputError(key + ".duration: expected a duration in s");
   }
   spec.duration = number(segment, "duration", key);
   if (segment.contains("timing")) {
-    spec.timing =
-        parseName(trajectory::kTimingLawNames, py::str(segment["timing"]).cast<std::string>(), key + ".timing");
+    spec.timing = parseName(trajectory::kTimingLawNames,
+                            py::str(segment["timing"]).cast<std::string>(), key + ".timing");
   }
   if (segment.contains("acceleration_fraction")) {
     spec.acceleration_fraction = number(segment, "acceleration_fraction", key);
@@ -223,8 +223,7 @@ py::dict evaluatePathInverseKinematics(const trajectory::PathInverseKinematics& 
   return result;
 }
 
-Shaper sequenceFrom(const std::vector<double>& amplitudes,
-                             const std::vector<double>& times) {
+Shaper sequenceFrom(const std::vector<double>& amplitudes, const std::vector<double>& times) {
   Shaper sequence{amplitudes, times};
   shaping::validate(sequence);
   return sequence;
@@ -235,8 +234,8 @@ Shaper sequenceFrom(const std::vector<double>& amplitudes,
 void bindMotion(py::module_& m) {
   // ---- Shaping -------------------------------------------------------------------------------
   py::class_<Shaper>(m, "Shaper",
-                              "An input shaper: impulses of `amplitudes` at `times` [s, from 0]. "
-                              "Shaping a command r(t) gives sum_i A_i r(t - t_i).")
+                     "An input shaper: impulses of `amplitudes` at `times` [s, from 0]. "
+                     "Shaping a command r(t) gives sum_i A_i r(t - t_i).")
       .def(py::init(&sequenceFrom), py::arg("amplitudes"), py::arg("times"))
       .def_property_readonly("amplitudes",
                              [](const Shaper& s) {
@@ -305,8 +304,8 @@ void bindMotion(py::module_& m) {
       "or an array) and damping_ratio, relative to an unshaped step; 0 means none is left.");
   m.def(
       "sensitivity_curve",
-      [](const Shaper& shaper, double design_frequency_hz, double damping_ratio,
-         double ratio_low, double ratio_high, std::size_t points) {
+      [](const Shaper& shaper, double design_frequency_hz, double damping_ratio, double ratio_low,
+         double ratio_high, std::size_t points) {
         if (points < 2)
           throw py::value_error("points: expected at least 2");
         const auto curve = shaping::sensitivityCurve(shaper, kTwoPi * design_frequency_hz,
@@ -326,8 +325,8 @@ void bindMotion(py::module_& m) {
       "ratio_low to ratio_high, damping held at damping_ratio.");
   m.def(
       "insensitivity_band",
-      [](const Shaper& shaper, double design_frequency_hz, double damping_ratio,
-         double tolerance, double max_ratio) {
+      [](const Shaper& shaper, double design_frequency_hz, double damping_ratio, double tolerance,
+         double max_ratio) {
         const shaping::InsensitivityBand band = shaping::insensitivityBand(
             shaper, kTwoPi * design_frequency_hz, damping_ratio, tolerance, max_ratio);
         return py::make_tuple(band.low_ratio, band.high_ratio);
@@ -338,8 +337,9 @@ void bindMotion(py::module_& m) {
       "shaper's insensitivity.");
   m.def(
       "shape_samples",
-      [](const std::vector<double>& samples, double dt, const Shaper& shaper,
-         bool extend) { return shaping::shapeSamples(samples, dt, shaper, extend); },
+      [](const std::vector<double>& samples, double dt, const Shaper& shaper, bool extend) {
+        return shaping::shapeSamples(samples, dt, shaper, extend);
+      },
       py::arg("samples"), py::arg("dt"), py::arg("shaper"), py::arg("extend") = true,
       "Shapes a signal sampled every dt [s] (linear interpolation between samples); with extend "
       "the result is longer by ceil(length / dt) samples so every delayed copy completes.");
@@ -400,7 +400,8 @@ void bindMotion(py::module_& m) {
              const std::string& elbow) {
             Eigen::VectorXd theta =
                 Eigen::VectorXd::Zero(static_cast<Eigen::Index>(arm.linkCount()));
-            if (!arm.initialConfiguration(tip, parseName(trajectory::kElbowNames, elbow, "elbow"), theta)) {
+            if (!arm.initialConfiguration(tip, parseName(trajectory::kElbowNames, elbow, "elbow"),
+                                          theta)) {
               throw py::value_error("tip (" + std::to_string(tip.x()) + ", " +
                                     std::to_string(tip.y()) + ") m is out of reach");
             }

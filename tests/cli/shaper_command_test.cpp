@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "flexarm/shaping/residual_vibration.hpp"
 #include "flexarm/shaping/designs.hpp"
+#include "flexarm/shaping/residual_vibration.hpp"
 
 namespace {
 

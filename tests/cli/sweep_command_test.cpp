@@ -105,14 +105,15 @@ TEST_F(SweepCommandTest, WritesOneRowPerRunInIndexOrder) {
   const auto rows = lines(readText(scratch() / "whole" / "results.csv"));
   ASSERT_EQ(rows.size(), 7U);
   // The columns of the earlier rounds first, in their order; later ones follow.
-  EXPECT_EQ(rows[0].rfind(
-                "index,arm.payload.mass,control.kp[0],complete,time_reached,max_abs_tip_deflection_1,"
-                "max_abs_tip_deflection_2,max_error_time_aligned_1,max_error_time_aligned_2,"
-                "max_error_to_path_1,max_error_to_path_2,residual_max_tip_distance,"
-                "residual_max_abs_tip_deflection_1,residual_max_abs_tip_deflection_2,shaper_delay,"
-                "compute_seconds,message,shaper_frequency,shaper_damping,warnings,",
-                0),
-            0U)
+  EXPECT_EQ(
+      rows[0].rfind(
+          "index,arm.payload.mass,control.kp[0],complete,time_reached,max_abs_tip_deflection_1,"
+          "max_abs_tip_deflection_2,max_error_time_aligned_1,max_error_time_aligned_2,"
+          "max_error_to_path_1,max_error_to_path_2,residual_max_tip_distance,"
+          "residual_max_abs_tip_deflection_1,residual_max_abs_tip_deflection_2,shaper_delay,"
+          "compute_seconds,message,shaper_frequency,shaper_damping,warnings,",
+          0),
+      0U)
       << rows[0];
   for (const char* later : {"settling_time", "max_abs_root_moment_2", "max_abs_torque_1",
                             "added_motion_time", "motion_time"}) {
@@ -122,8 +123,7 @@ TEST_F(SweepCommandTest, WritesOneRowPerRunInIndexOrder) {
   EXPECT_EQ(rows[6].rfind("5,0.03,250,1,0.5,", 0), 0U) << rows[6];
   const std::vector<std::string> header = split(rows[0]);
   const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
-                                    header.begin());
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const std::vector<std::string> fields = split(rows[k]);

@@ -28,7 +28,7 @@ TEST(PDDeflection, IsPdMinusTheTipDeflectionAndItsRateTimesTheirGains) {
   const Model model = Model::build(testing::paperArm(2));
   const HoldCommand command(kP1);
   PDDeflection controller(model, Eigen::Vector2d(200, 150), Eigen::Vector2d(10, 7),
-                                    Eigen::Vector2d(30, -20), Eigen::Vector2d(8, 5), command);
+                          Eigen::Vector2d(30, -20), Eigen::Vector2d(8, 5), command);
   Eigen::VectorXd q(6), v(6), torques(2);
   q << 0.4, 0.003, -0.001, -0.8, 0.002, 0.0004;
   v << 0.4, 0.05, 0.01, 0.1, -0.02, 0.03;

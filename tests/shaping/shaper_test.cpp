@@ -5,8 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "flexarm/shaping/residual_vibration.hpp"
 #include "flexarm/shaping/designs.hpp"
+#include "flexarm/shaping/residual_vibration.hpp"
 
 namespace flexarm::shaping {
 namespace {

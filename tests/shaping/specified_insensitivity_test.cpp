@@ -2,8 +2,8 @@
 
 #include <numbers>
 
-#include "flexarm/shaping/residual_vibration.hpp"
 #include "flexarm/shaping/designs.hpp"
+#include "flexarm/shaping/residual_vibration.hpp"
 
 namespace flexarm::shaping {
 namespace {
@@ -14,8 +14,8 @@ double omegaOf(double frequency_hz) {
 
 // V at or below the tolerance everywhere in the band (checked far more finely than the design
 // samples it).
-void expectBandMet(const Shaper& sequence, double omega, double zeta, double low,
-                   double high, double tolerance) {
+void expectBandMet(const Shaper& sequence, double omega, double zeta, double low, double high,
+                   double tolerance) {
   double worst = 0.0;
   for (const SensitivityPoint& point : sensitivityCurve(sequence, omega, zeta, low, high, 20001)) {
     worst = std::max(worst, point.residual_vibration);

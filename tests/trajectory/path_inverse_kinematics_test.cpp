@@ -94,8 +94,7 @@ void expectReferenceFollowsTrajectory(const PathInverseKinematics& reference, do
 
 TEST(PathInverseKinematics, PaperTrajectoryOnTwoLinks) {
   for (const Elbow elbow : {Elbow::kUp, Elbow::kDown}) {
-    const PathInverseKinematics reference(Trajectory(paperTrajectory(elbow)),
-                                   RigidArm({0.5, 0.5}));
+    const PathInverseKinematics reference(Trajectory(paperTrajectory(elbow)), RigidArm({0.5, 0.5}));
     expectReferenceFollowsTrajectory(reference, 1e-8);
     // The arm starts at the inverse kinematics of (0.9, 0) on the branch asked for …
     const Eigen::VectorXd start = reference.initialConfiguration();

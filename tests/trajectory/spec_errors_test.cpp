@@ -129,7 +129,8 @@ TEST(TrajectorySpecErrors, UnknownNames) {
     FAIL();
   } catch (const InputError& error) {
     EXPECT_STREQ(error.what(),
-                 "scene.yaml: trajectory.segments[2].type: expected line, arc, bspline, joint or spin_up, got "
+                 "scene.yaml: trajectory.segments[2].type: expected line, arc, bspline, joint or "
+                 "spin_up, got "
                  "'spiral'");
   }
   EXPECT_THROW((void)parseName(kTimingLawNames, "linear", "k"), InputError);

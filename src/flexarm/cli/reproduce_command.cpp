@@ -94,8 +94,8 @@ void registerReproduceCommand(CLI::App& app) {
       throw InputError("the report (report.md, report.html) " + report + "; the runs are in " +
                        options->output.string());
     }
-    std::cout << "flexarm reproduce: " << (*no_figures ? "tables" : "figures and report")
-              << " in " << (options->output / "report.html").string() << " and "
+    std::cout << "flexarm reproduce: " << (*no_figures ? "tables" : "figures and report") << " in "
+              << (options->output / "report.html").string() << " and "
               << (options->output / "report.md").string() << "\n";
     if (result.failed > 0) {
       throw InputError(std::to_string(result.failed) + " of the runs failed (see the lines above)");

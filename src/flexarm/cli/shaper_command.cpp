@@ -17,8 +17,8 @@
 #include "flexarm/cli/commands.hpp"
 #include "flexarm/common/error.hpp"
 #include "flexarm/io/atomic_file.hpp"
-#include "flexarm/shaping/residual_vibration.hpp"
 #include "flexarm/shaping/designs.hpp"
+#include "flexarm/shaping/residual_vibration.hpp"
 
 namespace flexarm::cli {
 namespace {

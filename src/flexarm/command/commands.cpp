@@ -8,7 +8,7 @@
 namespace flexarm {
 
 JointCommand::JointCommand(std::vector<double> times, Eigen::MatrixXd angles,
-                                         const std::string& key)
+                           const std::string& key)
     : times_(std::move(times)), angles_(std::move(angles)) {
   const auto samples = static_cast<Eigen::Index>(times_.size());
   if (samples < 2 || angles_.rows() != samples || angles_.cols() < 1) {
@@ -50,8 +50,8 @@ JointCommand::JointCommand(std::vector<double> times, Eigen::MatrixXd angles,
 }
 
 void JointCommand::evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
-                                   Eigen::Ref<Eigen::VectorXd> rates,
-                                   Eigen::Ref<Eigen::VectorXd> accelerations) const {
+                            Eigen::Ref<Eigen::VectorXd> rates,
+                            Eigen::Ref<Eigen::VectorXd> accelerations) const {
   if (!(t > times_.front()) || t >= times_.back()) {
     angles = t >= times_.back() ? angles_.row(angles_.rows() - 1).transpose()
                                 : angles_.row(0).transpose();
@@ -61,7 +61,8 @@ void JointCommand::evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
   }
   const auto upper = std::upper_bound(times_.begin(), times_.end(), t);
   const auto k = static_cast<Eigen::Index>(upper - times_.begin());
-  const double width = times_[static_cast<std::size_t>(k)] - times_[static_cast<std::size_t>(k - 1)];
+  const double width =
+      times_[static_cast<std::size_t>(k)] - times_[static_cast<std::size_t>(k - 1)];
   const double a = (times_[static_cast<std::size_t>(k)] - t) / width;
   const double b = 1.0 - a;
   for (Eigen::Index j = 0; j < angles_.cols(); ++j) {

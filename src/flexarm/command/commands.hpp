@@ -71,7 +71,7 @@ class JointCommand final : public Command {
   /// `times` (K >= 2, strictly ascending, finite), `angles` K x N. Throws flexarm::InputError
   /// naming `key` otherwise.
   JointCommand(std::vector<double> times, Eigen::MatrixXd angles,
-                      const std::string& key = "command");
+               const std::string& key = "command");
   [[nodiscard]] int jointCount() const override { return static_cast<int>(angles_.cols()); }
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles, Eigen::Ref<Eigen::VectorXd> rates,
                 Eigen::Ref<Eigen::VectorXd> accelerations) const override;

@@ -13,8 +13,7 @@ using JointScratch = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLinks, 1>;
 
 }  // namespace
 
-ShapedCommand::ShapedCommand(std::shared_ptr<const Command> base,
-                                       std::vector<ShapingPiece> pieces)
+ShapedCommand::ShapedCommand(std::shared_ptr<const Command> base, std::vector<ShapingPiece> pieces)
     : base_(std::move(base)), pieces_(std::move(pieces)) {
   if (pieces_.empty()) {
     throw InputError("shaper: expected at least one piece of the command to shape");
@@ -25,8 +24,8 @@ ShapedCommand::ShapedCommand(std::shared_ptr<const Command> base,
 }
 
 void ShapedCommand::evaluate(double t, Eigen::Ref<Eigen::VectorXd> angles,
-                                  Eigen::Ref<Eigen::VectorXd> rates,
-                                  Eigen::Ref<Eigen::VectorXd> accelerations) const {
+                             Eigen::Ref<Eigen::VectorXd> rates,
+                             Eigen::Ref<Eigen::VectorXd> accelerations) const {
   const auto joints = static_cast<Eigen::Index>(angles.size());
   JointScratch copy_angles(joints), copy_rates(joints), copy_accelerations(joints);
   JointScratch piece_now(joints), sum_angles(joints), sum_rates(joints), sum_accelerations(joints);
@@ -98,15 +97,15 @@ std::vector<double> ShapedCommand::partTimes() const {
 }
 
 std::unique_ptr<ShapedCommand> shapeWhole(std::shared_ptr<const Command> base,
-                                               const shaping::Shaper& sequence) {
+                                          const shaping::Shaper& sequence) {
   const double end = base->restTime();
   return std::make_unique<ShapedCommand>(std::move(base),
-                                              std::vector<ShapingPiece>{{0.0, end, sequence, 0.0}});
+                                         std::vector<ShapingPiece>{{0.0, end, sequence, 0.0}});
 }
 
-std::unique_ptr<ShapedCommand> shapeParts(
-    std::shared_ptr<const Command> base,
-    const std::vector<shaping::Shaper>& sequences, ShaperScheme scheme) {
+std::unique_ptr<ShapedCommand> shapeParts(std::shared_ptr<const Command> base,
+                                          const std::vector<shaping::Shaper>& sequences,
+                                          ShaperScheme scheme) {
   const std::vector<double> parts = base->partTimes();
   if (sequences.size() + 1 != parts.size()) {
     throw InputError("shaper: expected one shaper per part of the command (" +
@@ -125,8 +124,8 @@ std::unique_ptr<ShapedCommand> shapeParts(
   return std::make_unique<ShapedCommand>(std::move(base), std::move(pieces));
 }
 
-std::unique_ptr<PathCommand> shapePathTiming(
-    const PathCommand& base, const std::vector<shaping::Shaper>& sequences) {
+std::unique_ptr<PathCommand> shapePathTiming(const PathCommand& base,
+                                             const std::vector<shaping::Shaper>& sequences) {
   const trajectory::PathInverseKinematics& unshaped = base.inverseKinematics();
   std::vector<trajectory::TimingShaper> shapers;
   for (const shaping::Shaper& sequence : sequences) {

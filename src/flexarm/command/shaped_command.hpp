@@ -62,19 +62,19 @@ class ShapedCommand final : public Command {
 
 /// A shaped command with one sequence for the whole of `base`.
 std::unique_ptr<ShapedCommand> shapeWhole(std::shared_ptr<const Command> base,
-                                               const shaping::Shaper& sequence);
+                                          const shaping::Shaper& sequence);
 
 /// A shaped command with one sequence per part of `base` (its partTimes()), overlapped or
 /// sequential. `sequences` has one per part.
-std::unique_ptr<ShapedCommand> shapeParts(
-    std::shared_ptr<const Command> base,
-    const std::vector<shaping::Shaper>& sequences, ShaperScheme scheme);
+std::unique_ptr<ShapedCommand> shapeParts(std::shared_ptr<const Command> base,
+                                          const std::vector<shaping::Shaper>& sequences,
+                                          ShaperScheme scheme);
 
 /// Path-space shaping: the tip path's command with each segment's timing law s_k(t) convolved with
 /// its sequence (one per segment), the segments in turn (trajectory::Trajectory::withShapedTiming),
 /// and its rigid inverse kinematics as the hub-angle command. The command's tip stays on the
 /// geometric path; the joints see the shaper through the nonlinear map from s to θ.
-std::unique_ptr<PathCommand> shapePathTiming(
-    const PathCommand& base, const std::vector<shaping::Shaper>& sequences);
+std::unique_ptr<PathCommand> shapePathTiming(const PathCommand& base,
+                                             const std::vector<shaping::Shaper>& sequences);
 
 }  // namespace flexarm

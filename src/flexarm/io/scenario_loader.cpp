@@ -788,9 +788,9 @@ ScenarioText::ScenarioText(const std::string& text, const std::string& source) {
   try {
     const Scenario base = readScenario(YAML::Clone(parsed->root), source, {}, nullptr);
     if (base.trajectory) {
-      parsed->checked = CheckedTrajectory{io::flowText(parsed->root["trajectory"]),
-                                          linkLengths(base.arm), base.checked_reference,
-                                          base.checked_joint_trajectory};
+      parsed->checked =
+          CheckedTrajectory{io::flowText(parsed->root["trajectory"]), linkLengths(base.arm),
+                            base.checked_reference, base.checked_joint_trajectory};
     }
   } catch (const InputError&) {
     parsed->checked.reset();

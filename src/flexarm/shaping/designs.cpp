@@ -79,8 +79,7 @@ Shaper normalisedMzv(double zeta) {
   const double decay = std::exp(-zeta * spacing);
   const double outer = 1.0 - 1.0 / std::numbers::sqrt2;
   const double middle = std::numbers::sqrt2 - 1.0;
-  Shaper sequence{{outer, middle * decay, outer * decay * decay},
-                           {0.0, spacing, 2.0 * spacing}};
+  Shaper sequence{{outer, middle * decay, outer * decay * decay}, {0.0, spacing, 2.0 * spacing}};
   return sequence.normalised();
 }
 
@@ -302,7 +301,8 @@ Shaper normalisedExtraInsensitive(unsigned humps, double zeta, double tolerance)
   if (!ok || !equations.admissible(x)) {
     const std::string name = humps == 1 ? "ei" : "ei" + std::to_string(humps);
     throw InputError("shaper damping: no " + name + " design found for damping ratio " +
-                     formatSignificant(zeta, 10) + " at tolerance " + formatSignificant(tolerance, 10) +
+                     formatSignificant(zeta, 10) + " at tolerance " +
+                     formatSignificant(tolerance, 10) +
                      " (the EI family stops existing at heavy damping)");
   }
   return equations.sequence(x);
@@ -419,7 +419,7 @@ class SpecifiedInsensitivityDesign {
 };
 
 Shaper normalisedSpecifiedInsensitivity(double zeta, double band_low, double band_high,
-                                                 double tolerance) {
+                                        double tolerance) {
   const SpecifiedInsensitivityDesign design(zeta, band_low, band_high, tolerance);
   Shaper best;
   double infeasible = 0.0;  // a single impulse (length 0) leaves V = 1 > tolerance
@@ -499,7 +499,7 @@ Shaper designMzv(double frequency_hz, double damping_ratio) {
 }
 
 Shaper designExtraInsensitive(unsigned humps, double frequency_hz, double damping_ratio,
-                                       double tolerance) {
+                              double tolerance) {
   ShaperSpec spec;
   spec.type = humps == 1 ? "ei" : "ei" + std::to_string(humps);
   spec.frequency_hz = frequency_hz;
@@ -508,8 +508,8 @@ Shaper designExtraInsensitive(unsigned humps, double frequency_hz, double dampin
   return designShaper(spec);
 }
 
-Shaper designSpecifiedInsensitivity(double frequency_hz, double damping_ratio,
-                                             double band_low, double band_high, double tolerance) {
+Shaper designSpecifiedInsensitivity(double frequency_hz, double damping_ratio, double band_low,
+                                    double band_high, double tolerance) {
   ShaperSpec spec;
   spec.type = "si";
   spec.frequency_hz = frequency_hz;
@@ -538,7 +538,8 @@ Shaper normalisedDesign(const ShaperSpec& spec) {
   if (type == "si" &&
       !(spec.band_low > 0.0 && spec.band_high > spec.band_low && std::isfinite(spec.band_high))) {
     throw InputError("shaper band: expected frequency ratios 0 < low < high, got " +
-                     formatSignificant(spec.band_low, 10) + " .. " + formatSignificant(spec.band_high, 10));
+                     formatSignificant(spec.band_low, 10) + " .. " +
+                     formatSignificant(spec.band_high, 10));
   }
   // The numerical designs are memoised: a time-varying shaper redesigns at every instant, mostly
   // for a damping ratio it has seen already. One cache per thread keeps this free of locks.
@@ -568,7 +569,7 @@ Shaper designShaper(const ShaperSpec& spec) {
 }
 
 Shaper designShaper(std::string_view type, double frequency_hz, double damping_ratio,
-                             double tolerance) {
+                    double tolerance) {
   ShaperSpec spec;
   spec.type = std::string(type);
   spec.frequency_hz = frequency_hz;
@@ -595,7 +596,7 @@ bool isKnownShaperType(std::string_view type) {
 }
 
 Shaper designMultiMode(std::string_view type, std::span<const double> frequencies_hz,
-                                std::span<const double> damping_ratios, double tolerance) {
+                       std::span<const double> damping_ratios, double tolerance) {
   if (frequencies_hz.empty() || frequencies_hz.size() != damping_ratios.size()) {
     throw InputError("shaper modes: expected one damping ratio per frequency, at least one mode");
   }

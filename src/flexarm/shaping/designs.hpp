@@ -20,7 +20,7 @@ namespace flexarm::shaping {
 /// impulses half a damped period apart with binomial amplitudes C(k+1, i) M^i, M =
 /// exp(-zeta pi / sqrt(1 - zeta^2)): V and its first k derivatives in w vanish at the mode.
 [[nodiscard]] Shaper designZvdk(unsigned derivative_order, double frequency_hz,
-                                         double damping_ratio);
+                                double damping_ratio);
 
 /// MZV (Singhose, Seering & Singer 1994, vector diagrams): three impulses 3/8 of a damped period
 /// apart, amplitudes (1 - 1/sqrt 2, sqrt 2 - 1, 1 - 1/sqrt 2) weighted by exp(-zeta w t_i):
@@ -36,16 +36,16 @@ namespace flexarm::shaping {
 /// heavy damping: at a 5 % tolerance beyond zeta ~ 0.69 for EI,
 /// 0.44 for two-hump and 0.27 for three-hump EI).
 [[nodiscard]] Shaper designExtraInsensitive(unsigned humps, double frequency_hz,
-                                                     double damping_ratio, double tolerance);
+                                            double damping_ratio, double tolerance);
 
 /// Specified insensitivity (after Singhose, Derezinski & Singer 1996): the shortest sequence of
 /// positive impulses whose residual vibration stays at or below `tolerance` for every frequency
 /// ratio w / w_m in [band_low, band_high], the damping held at `damping_ratio`. Found by
 /// bisection on the length; each length is a linear programme on a uniform grid of candidate
 /// impulse times, so the length is optimal to a grid step (1/120 of the length).
-[[nodiscard]] Shaper designSpecifiedInsensitivity(double frequency_hz,
-                                                           double damping_ratio, double band_low,
-                                                           double band_high, double tolerance);
+[[nodiscard]] Shaper designSpecifiedInsensitivity(double frequency_hz, double damping_ratio,
+                                                  double band_low, double band_high,
+                                                  double tolerance);
 
 /// The frequencies a design accepts: 2 pi f and the times 1 / (2 pi f) stay finite and normal.
 inline constexpr double kMinFrequencyHz = 1e-300;
@@ -65,8 +65,8 @@ struct ShaperSpec {
 /// zvdd), mzv, ei, ei2, ei3, si. Throws flexarm::InputError with a one-line message on an unknown
 /// type or a value out of range.
 [[nodiscard]] Shaper designShaper(const ShaperSpec& spec);
-[[nodiscard]] Shaper designShaper(std::string_view type, double frequency_hz,
-                                           double damping_ratio, double tolerance = 0.05);
+[[nodiscard]] Shaper designShaper(std::string_view type, double frequency_hz, double damping_ratio,
+                                  double tolerance = 0.05);
 
 /// The type names designShaper accepts ("zvd<k>" stands for zvd1, zvd2, ...).
 [[nodiscard]] std::vector<std::string> knownShaperTypes();
@@ -77,10 +77,9 @@ struct ShaperSpec {
 [[nodiscard]] std::string canonicalShaperType(std::string_view type);
 
 /// A shaper for several modes: the convolution of one design of `type` per (frequency, damping).
-[[nodiscard]] Shaper designMultiMode(std::string_view type,
-                                              std::span<const double> frequencies_hz,
-                                              std::span<const double> damping_ratios,
-                                              double tolerance = 0.05);
+[[nodiscard]] Shaper designMultiMode(std::string_view type, std::span<const double> frequencies_hz,
+                                     std::span<const double> damping_ratios,
+                                     double tolerance = 0.05);
 
 /// The design in normalised units (w = 1 rad/s) for a damping ratio: designShaper(spec) equals
 /// normalisedDesign(spec).timeScaled(1 / (2 pi f)). Used by the time-varying shaper, which

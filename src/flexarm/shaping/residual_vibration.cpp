@@ -90,8 +90,8 @@ double bandEdge(const Shaper& sequence, double design_omega, double zeta, double
 
 }  // namespace
 
-InsensitivityBand insensitivityBand(const Shaper& sequence, double design_omega,
-                                    double zeta, double tolerance, double max_ratio) {
+InsensitivityBand insensitivityBand(const Shaper& sequence, double design_omega, double zeta,
+                                    double tolerance, double max_ratio) {
   const double threshold = tolerance * (1.0 + 1e-9);
   InsensitivityBand band;
   if (residualVibration(sequence, design_omega, zeta) > threshold) {

@@ -47,8 +47,8 @@ struct InsensitivityBand {
 /// tolerance (as EI's do by design) counts as inside: the test is V <= tolerance (1 + 1e-9).
 /// The search stops at ratio 1e-6 below and `max_ratio` above (damped sequences can stay below a
 /// tolerance for every higher frequency, since eq. 13 decays with exp(-zeta w t_N)).
-[[nodiscard]] InsensitivityBand insensitivityBand(const Shaper& sequence,
-                                                  double design_omega, double zeta,
-                                                  double tolerance, double max_ratio = 4.0);
+[[nodiscard]] InsensitivityBand insensitivityBand(const Shaper& sequence, double design_omega,
+                                                  double zeta, double tolerance,
+                                                  double max_ratio = 4.0);
 
 }  // namespace flexarm::shaping

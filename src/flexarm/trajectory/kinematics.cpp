@@ -31,8 +31,7 @@ constexpr double kSingleLinkTolerance = 1e-9;
 
 }  // namespace
 
-RigidArm::RigidArm(std::vector<double> link_lengths)
-    : lengths_(std::move(link_lengths)) {
+RigidArm::RigidArm(std::vector<double> link_lengths) : lengths_(std::move(link_lengths)) {
   if (lengths_.empty()) {
     throw std::invalid_argument("the arm needs at least one link");
   }
@@ -67,8 +66,7 @@ RigidArm::RigidArm(std::vector<double> link_lengths)
   singularity_normaliser_ = std::sqrt(bound_squared);
 }
 
-Eigen::Vector2d RigidArm::tipPosition(
-    const Eigen::Ref<const Eigen::VectorXd>& theta) const {
+Eigen::Vector2d RigidArm::tipPosition(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
   Eigen::Vector2d tip = Eigen::Vector2d::Zero();
   double angle = 0.0;
   for (std::size_t k = 0; k < lengths_.size(); ++k) {
@@ -79,7 +77,7 @@ Eigen::Vector2d RigidArm::tipPosition(
 }
 
 void RigidArm::jointPositions(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                                        Eigen::Ref<Eigen::Matrix2Xd> points) const {
+                              Eigen::Ref<Eigen::Matrix2Xd> points) const {
   points.col(0).setZero();
   double angle = 0.0;
   for (std::size_t k = 0; k < lengths_.size(); ++k) {
@@ -90,7 +88,7 @@ void RigidArm::jointPositions(const Eigen::Ref<const Eigen::VectorXd>& theta,
 }
 
 void RigidArm::jacobian(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                                  Eigen::Ref<Eigen::Matrix2Xd> jacobian) const {
+                        Eigen::Ref<Eigen::Matrix2Xd> jacobian) const {
   const Eigen::Vector2d tip = tipPosition(theta);
   Eigen::Vector2d joint = Eigen::Vector2d::Zero();
   double angle = 0.0;
@@ -102,16 +100,14 @@ void RigidArm::jacobian(const Eigen::Ref<const Eigen::VectorXd>& theta,
   }
 }
 
-Eigen::Matrix2Xd RigidArm::jacobian(
-    const Eigen::Ref<const Eigen::VectorXd>& theta) const {
+Eigen::Matrix2Xd RigidArm::jacobian(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
   Eigen::Matrix2Xd result(2, static_cast<Eigen::Index>(lengths_.size()));
   jacobian(theta, result);
   return result;
 }
 
-Eigen::Vector2d RigidArm::tipVelocity(
-    const Eigen::Ref<const Eigen::VectorXd>& theta,
-    const Eigen::Ref<const Eigen::VectorXd>& theta_rate) const {
+Eigen::Vector2d RigidArm::tipVelocity(const Eigen::Ref<const Eigen::VectorXd>& theta,
+                                      const Eigen::Ref<const Eigen::VectorXd>& theta_rate) const {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
   double angle = 0.0;
   double angle_rate = 0.0;
@@ -139,7 +135,7 @@ Eigen::Vector2d RigidArm::jacobianRateProduct(
 }
 
 Eigen::Matrix2d RigidArm::jacobianGram(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                                                 const Eigen::Vector2d& tip) const {
+                                       const Eigen::Vector2d& tip) const {
   Eigen::Matrix2d gram = Eigen::Matrix2d::Zero();
   Eigen::Vector2d joint = Eigen::Vector2d::Zero();
   double angle = 0.0;
@@ -152,8 +148,7 @@ Eigen::Matrix2d RigidArm::jacobianGram(const Eigen::Ref<const Eigen::VectorXd>& 
   return gram;
 }
 
-double RigidArm::singularityMeasure(
-    const Eigen::Ref<const Eigen::VectorXd>& theta) const {
+double RigidArm::singularityMeasure(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
   if (lengths_.size() == 1) {
     return 1.0;
   }
@@ -188,8 +183,7 @@ double RigidArm::singularityMeasure(
 }
 
 void RigidArm::applyPseudoInverse(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                                            const Eigen::Vector2d& v,
-                                            Eigen::Ref<Eigen::VectorXd> out) const {
+                                  const Eigen::Vector2d& v, Eigen::Ref<Eigen::VectorXd> out) const {
   const Eigen::Vector2d tip = tipPosition(theta);
   if (lengths_.size() == 1) {
     // J has full column rank: J⁺ = (Jᵀ J)⁻¹ Jᵀ.
@@ -210,24 +204,24 @@ void RigidArm::applyPseudoInverse(const Eigen::Ref<const Eigen::VectorXd>& theta
 }
 
 void RigidArm::jointRates(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                                    const Eigen::Vector2d& tip_velocity,
-                                    Eigen::Ref<Eigen::VectorXd> theta_rate) const {
+                          const Eigen::Vector2d& tip_velocity,
+                          Eigen::Ref<Eigen::VectorXd> theta_rate) const {
   applyPseudoInverse(theta, tip_velocity, theta_rate);
 }
 
 void RigidArm::jointAccelerations(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                                            const Eigen::Ref<const Eigen::VectorXd>& theta_rate,
-                                            const Eigen::Vector2d& tip_acceleration,
-                                            Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
+                                  const Eigen::Ref<const Eigen::VectorXd>& theta_rate,
+                                  const Eigen::Vector2d& tip_acceleration,
+                                  Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
   applyPseudoInverse(theta, tip_acceleration - jacobianRateProduct(theta, theta_rate),
                      theta_acceleration);
 }
 
 void RigidArm::minimumNormMotion(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                                           const Eigen::Vector2d& tip_velocity,
-                                           const Eigen::Vector2d& tip_acceleration,
-                                           Eigen::Ref<Eigen::VectorXd> theta_rate,
-                                           Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
+                                 const Eigen::Vector2d& tip_velocity,
+                                 const Eigen::Vector2d& tip_acceleration,
+                                 Eigen::Ref<Eigen::VectorXd> theta_rate,
+                                 Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
   if (lengths_.size() == 2) {
     // Two links: J is square, so the closed form of twoLinkMotion, from the two link vectors.
     twoLinkMotion(lengths_[0] * direction(theta(0)), lengths_[1] * direction(theta(0) + theta(1)),
@@ -275,7 +269,7 @@ void RigidArm::minimumNormMotion(const Eigen::Ref<const Eigen::VectorXd>& theta,
 }
 
 bool RigidArm::twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
-                                        Eigen::Ref<Eigen::VectorXd> theta) const {
+                              Eigen::Ref<Eigen::VectorXd> theta) const {
   TwoLinkPose pose;
   if (!twoLinkPose(tip, elbow, pose)) {
     return false;
@@ -285,8 +279,7 @@ bool RigidArm::twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
   return true;
 }
 
-bool RigidArm::twoLinkPose(const Eigen::Vector2d& tip, Elbow elbow,
-                                     TwoLinkPose& pose) const {
+bool RigidArm::twoLinkPose(const Eigen::Vector2d& tip, Elbow elbow, TwoLinkPose& pose) const {
   const double l1 = lengths_.at(0);
   const double l2 = lengths_.at(1);
   double cosine = (tip.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
@@ -316,12 +309,11 @@ bool RigidArm::twoLinkPose(const Eigen::Vector2d& tip, Elbow elbow,
   return true;
 }
 
-void RigidArm::twoLinkMotion(const Eigen::Vector2d& first_link,
-                                       const Eigen::Vector2d& second_link,
-                                       const Eigen::Vector2d& tip_velocity,
-                                       const Eigen::Vector2d& tip_acceleration,
-                                       Eigen::Ref<Eigen::VectorXd> theta_rate,
-                                       Eigen::Ref<Eigen::VectorXd> theta_acceleration) {
+void RigidArm::twoLinkMotion(const Eigen::Vector2d& first_link, const Eigen::Vector2d& second_link,
+                             const Eigen::Vector2d& tip_velocity,
+                             const Eigen::Vector2d& tip_acceleration,
+                             Eigen::Ref<Eigen::VectorXd> theta_rate,
+                             Eigen::Ref<Eigen::VectorXd> theta_acceleration) {
   const Eigen::Vector2d& a = first_link;
   const Eigen::Vector2d& b = second_link;
   const double determinant = a.x() * b.y() - a.y() * b.x();
@@ -336,9 +328,8 @@ void RigidArm::twoLinkMotion(const Eigen::Vector2d& first_link,
   inverseTimes(tip_acceleration + rate_1 * rate_1 * a + rate_12 * rate_12 * b, theta_acceleration);
 }
 
-DlsResult RigidArm::solveFromSeed(const Eigen::Vector2d& tip,
-                                            Eigen::Ref<Eigen::VectorXd> theta,
-                                            const DlsOptions& options) const {
+DlsResult RigidArm::solveFromSeed(const Eigen::Vector2d& tip, Eigen::Ref<Eigen::VectorXd> theta,
+                                  const DlsOptions& options) const {
   const double tolerance = options.tolerance * reach_;
   double residual = 0.0;
   for (int iteration = 0;; ++iteration) {
@@ -383,7 +374,7 @@ DlsResult RigidArm::solveFromSeed(const Eigen::Vector2d& tip,
 }
 
 bool RigidArm::initialConfiguration(const Eigen::Vector2d& tip, Elbow elbow,
-                                              Eigen::Ref<Eigen::VectorXd> theta) const {
+                                    Eigen::Ref<Eigen::VectorXd> theta) const {
   const std::size_t count = lengths_.size();
   const double distance = tip.norm();
   if (count == 1) {

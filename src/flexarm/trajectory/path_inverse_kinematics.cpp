@@ -41,7 +41,7 @@ std::vector<double> sampleTimesOf(const Trajectory& trajectory, double step) {
 }  // namespace
 
 PathInverseKinematics::PathInverseKinematics(Trajectory trajectory, RigidArm arm,
-                               const ReachCheckOptions& options)
+                                             const ReachCheckOptions& options)
     : trajectory_(std::move(trajectory)), arm_(std::move(arm)) {
   if (!(options.sample_step > 0.0)) {
     throw InputError(trajectory_.keyPath() + ": the reach check needs a positive sample step");
@@ -125,8 +125,8 @@ PathInverseKinematics::PathInverseKinematics(Trajectory trajectory, RigidArm arm
 }
 
 bool PathInverseKinematics::configurationAt(const Eigen::Vector2d& tip, std::size_t sample_index,
-                                     Eigen::Ref<Eigen::VectorXd> theta,
-                                     RigidArm::TwoLinkPose* pose) const {
+                                            Eigen::Ref<Eigen::VectorXd> theta,
+                                            RigidArm::TwoLinkPose* pose) const {
   const auto column = static_cast<Eigen::Index>(sample_index);
   switch (arm_.linkCount()) {
     case 1:
@@ -155,8 +155,8 @@ bool PathInverseKinematics::configurationAt(const Eigen::Vector2d& tip, std::siz
 }
 
 void PathInverseKinematics::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta,
-                              Eigen::Ref<Eigen::VectorXd> theta_rate,
-                              Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
+                                     Eigen::Ref<Eigen::VectorXd> theta_rate,
+                                     Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
   const TipSample tip = trajectory_.at(t);
   const auto after = std::upper_bound(sample_times_.begin(), sample_times_.end(), t);
   const std::size_t sample_index =
@@ -166,8 +166,8 @@ void PathInverseKinematics::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta
   if (configurationAt(tip.position, sample_index, theta, &pose)) {
     // The two-link closed form gave the link vectors with the angles: no trigonometry for the
     // rates.
-    RigidArm::twoLinkMotion(pose.first_link, pose.second_link, tip.velocity,
-                                      tip.acceleration, theta_rate, theta_acceleration);
+    RigidArm::twoLinkMotion(pose.first_link, pose.second_link, tip.velocity, tip.acceleration,
+                            theta_rate, theta_acceleration);
     return;
   }
   arm_.minimumNormMotion(theta, tip.velocity, tip.acceleration, theta_rate, theta_acceleration);

@@ -50,8 +50,7 @@ class PathInverseKinematics {
   /// flexarm::InputError at the first sample that is out of reach, too close to a singular
   /// configuration or not reachable continuously, e.g. "FILE: trajectory.segments[1]: the tip at
   /// t = 1.234 s, (0.95, 0.1) m, is out of reach (the arm reaches 1 m)".
-  PathInverseKinematics(Trajectory trajectory, RigidArm arm,
-                 const ReachCheckOptions& options = {});
+  PathInverseKinematics(Trajectory trajectory, RigidArm arm, const ReachCheckOptions& options = {});
 
   /// θ_ref, θ̇_ref and θ̈_ref at time t (s) into vectors of jointCount() entries. Before 0 and
   /// after the end the configuration rests (zero rates). Does not allocate.
@@ -92,8 +91,8 @@ class PathInverseKinematics {
                        RigidArm::TwoLinkPose* pose = nullptr) const;
 };
 
-/// Throws flexarm::InputError if the arm cannot follow `trajectory` (see PathInverseKinematics); returns
-/// quietly otherwise.
+/// Throws flexarm::InputError if the arm cannot follow `trajectory` (see PathInverseKinematics);
+/// returns quietly otherwise.
 void checkReachable(const Trajectory& trajectory, const RigidArm& arm,
                     const ReachCheckOptions& options = {});
 

@@ -17,6 +17,19 @@ endfunction()
 add_library(flexarm_literal_denoc STATIC support/literal_denoc.cpp)
 target_link_libraries(flexarm_literal_denoc PUBLIC flexarm_model PRIVATE flexarm_warnings)
 
+# Counting replacements of the global allocation functions (tests/support/counting_allocator.hpp),
+# for the executables that check that code allocates nothing: an object library, so that its
+# replacements are always linked in.
+add_library(flexarm_counting_allocator OBJECT support/counting_allocator.cpp)
+target_link_libraries(flexarm_counting_allocator PRIVATE flexarm_warnings)
+target_include_directories(flexarm_counting_allocator PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+
+# The exact frequencies of the held arm as a frame of Euler–Bernoulli members
+# (tests/support/exact_frame.hpp): the reference of flexarm's held-arm frequencies.
+add_library(flexarm_exact_frame STATIC support/exact_frame.cpp)
+target_link_libraries(flexarm_exact_frame PUBLIC flexarm_model PRIVATE flexarm_warnings)
+target_include_directories(flexarm_exact_frame PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+
 foreach(concern common model dynamics outputs modal shaping trajectory control command simulate io pipeline
                 sweep studies cli)
   add_subdirectory(${concern})

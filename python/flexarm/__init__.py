@@ -10,7 +10,9 @@ Main entry points:
   with :func:`mass_matrix`, :func:`forward_dynamics`, :func:`inverse_dynamics`,
   :func:`energies`, :func:`tip_position`, :meth:`Model.mode_shapes`, :meth:`Model.deformed_points`.
 - :func:`run` (a scenario file or YAML text, as ``flexarm run``) and :func:`simulate` (an arm in
-  code, with any controller, command or prescribed motion), both returning a :class:`Result`.
+  code, with any controller, command or prescribed motion), both returning a :class:`Result`,
+  raising :class:`SimulationError` when a run does not complete and issuing its warnings as
+  :class:`FlexarmWarning`.
 - Controllers :class:`PD`, :class:`PDDeflection`, :class:`StateFeedback` (with :func:`lqr` and
   :func:`linearize`), or any callable ``controller(t, q, v) -> tau``.
 - Commands :class:`PathCommand`, :class:`JointMoves`, :class:`JointCommand` (arrays),
@@ -87,6 +89,8 @@ from ._flexarm import (  # noqa: F401  (controllers and commands)
     lqr_weights,
 )
 from ._api import (  # noqa: F401
+    FlexarmWarning,
+    SimulationError,
     coordinates_from_timeseries,
     data_dir,
     energy_history,
@@ -111,7 +115,7 @@ __all__ = [
     "PathCommand", "ShapedCommand", "linearize", "lqr", "lqr_weights", "shape",
     "error_to_path", "peak_tip_deflection", "peak_torque", "residual_motion", "settling_time",
     "tracking_error",
-    "InputError", "LinkParameters", "Model", "PathInverseKinematics", "Result",
+    "FlexarmWarning", "InputError", "SimulationError", "LinkParameters", "Model", "PathInverseKinematics", "Result",
     "RigidArm", "Scenario", "Shaper", "Trajectory", "clamped_frequencies", "closed_loop_modes",
     "convolve", "coordinates_from_timeseries", "data_dir", "design_multi_mode", "design_shaper",
     "elastic_forces", "energies", "energy_history", "forward_dynamics", "gravity_forces",

@@ -4,12 +4,40 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from typing import Any, Dict, Mapping, Optional
 
 import numpy as np
 
 from . import _flexarm
 from ._result import Result
+
+
+class FlexarmWarning(UserWarning):
+    """A finding about a run that is probably not what was meant, or a result outside the model's
+    range (summary.json "warnings"; ``flexarm run`` prints the same sentences on stderr)."""
+
+
+class SimulationError(RuntimeError):
+    """A run that did not complete (it diverged, or the integrator gave up): its message is the
+    summary's, and ``result`` (a :class:`Result`) holds the rows up to where it stopped."""
+
+    def __init__(self, message: str, result: Result):
+        super().__init__(message)
+        self.result = result
+
+
+def _checked(result: Result, raise_on_failure: bool) -> Result:
+    """Issues the run's warnings as FlexarmWarning and raises SimulationError when it did not
+    complete (unless ``raise_on_failure`` is false)."""
+    summary = result.summary
+    for text in summary.get("warnings", []):
+        warnings.warn(text, FlexarmWarning, stacklevel=3)
+    if raise_on_failure and not summary["complete"]:
+        raise SimulationError(
+            f"{summary.get('message', 'the run did not complete')} (t = "
+            f"{summary['time_reached']:.6g} s; the rows so far are in the error's result)", result)
+    return result
 
 
 def data_dir() -> str:
@@ -43,13 +71,17 @@ def _yaml_value(value: Any) -> str:
 
 
 def run(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]] = None,
-        output_dir: Optional[str | os.PathLike] = None) -> Result:
+        output_dir: Optional[str | os.PathLike] = None, *,
+        raise_on_failure: bool = True) -> Result:
     """Runs a scenario in memory, as ``flexarm run`` does, and returns its :class:`Result`.
 
     ``scenario`` is a path to a scenario file or the YAML text of one. ``overrides`` changes keys
     before the scenario is read, by key path: ``{"arm.payload.mass": 0.1, "control.kp[0]": 300,
     "shaper.type": "zvdd"}``. With ``output_dir`` the outputs are also written there (as
-    ``result.save(output_dir)``). Bad input raises :class:`InputError` naming the key.
+    ``result.save(output_dir)``, before any error is raised). Bad input raises
+    :class:`InputError` naming the key. A run that does not complete raises
+    :class:`SimulationError` (its ``result`` the rows so far) unless ``raise_on_failure`` is false;
+    each of the run's warnings is issued as a :class:`FlexarmWarning`.
     """
     pairs = [(key, _yaml_value(value)) for key, value in (overrides or {}).items()]
     if isinstance(scenario, os.PathLike) or (isinstance(scenario, str) and
@@ -62,13 +94,14 @@ def run(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]] = No
     result = Result(native)
     if output_dir is not None:
         result.save(output_dir)
-    return result
+    return _checked(result, raise_on_failure)
 
 
 def simulate(model: _flexarm.Model, *, q0=None, v0=None, duration: float = 1.0,
              output_step: float = 1e-3, controller=None, command=None, prescribed=None,
              rtol: float = 1e-8, atol: float = 1e-10, sample_rate: float = 0.0,
-             method: str = "bdf", max_steps: int = 500000) -> Result:
+             method: str = "bdf", max_steps: int = 500000,
+             raise_on_failure: bool = True) -> Result:
     """Integrates ``model`` from (q0, v0) (zero by default) for ``duration`` s; a :class:`Result`.
 
     - ``controller``: None (free joints), a built-in law (:class:`PD`, :class:`PDDeflection`,
@@ -86,6 +119,9 @@ def simulate(model: _flexarm.Model, *, q0=None, v0=None, duration: float = 1.0,
       ddtheta)`` or a command; the modal coordinates integrate and the result's torques are those
       that drive the joints so. Not with a controller.
     - ``sample_rate`` [Hz]: the controller sampled with a zero-order hold (0: continuous).
+    - A run that does not complete (it diverged, or the integrator gave up) raises
+      :class:`SimulationError`, its ``result`` the rows so far, unless ``raise_on_failure`` is
+      false; the run's warnings are issued as :class:`FlexarmWarning`.
     """
     try:
         native = _flexarm._simulate(model, q0=q0, v0=v0, duration=duration,
@@ -97,7 +133,7 @@ def simulate(model: _flexarm.Model, *, q0=None, v0=None, duration: float = 1.0,
         if isinstance(getattr(error, "result", None), _flexarm.NativeResult):
             error.result = Result(error.result)
         raise
-    return Result(native)
+    return _checked(Result(native), raise_on_failure)
 
 
 def shape(command, shaper, scheme: Optional[str] = None):

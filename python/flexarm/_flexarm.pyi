@@ -40,6 +40,7 @@ class _Energies(TypedDict):
 class _Modes(TypedDict):
     frequency_hz: _Array
     damping_ratio: _Array
+    elastic_energy_fraction: _Array
     real_eigenvalues: _Array
     equilibrium: _Array
 
@@ -186,9 +187,11 @@ class Model:
     def reach(self) -> float:
         """Sum of the link lengths, m."""
     def natural_frequencies(self, link: int, *, unit: str = "Hz") -> _Array:
-        """Frequencies of one link's own cantilever modes (link from 0), Hz or unit='rad/s'."""
+        """Frequencies of one link as a cantilever carrying everything outboard of it (link from
+        0), from its own modes (Rayleigh-Ritz for loaded clamped-free ones), Hz or unit='rad/s'."""
     def mode_shapes(self, link: int, x: ArrayLike, derivative: int = 0) -> _Array:
-        """phi_ij(x) of a link at x [m], an array (modes, len(x)); derivative 1: phi', 2: phi''."""
+        """phi_ij(x) of a link at x [m], an array (modes, len(x)); derivative 1: phi', 2: phi''.
+        Clamped-free shapes have |phi_ij(L)| = 2; clamped-mass shapes are not normalised."""
     def deformed_points(self, q: ArrayLike, points_per_link: int = 21,
                         magnification: float = 1.0) -> _Array:
         """Points along every link for state q, (links, points_per_link, 2) m, deflection scaled."""

@@ -10,9 +10,12 @@ report's figures draw (flexarm.results.Run.path_error).
 
 from __future__ import annotations
 
+import warnings
 from typing import Any, Dict, Optional
 
 import numpy as np
+
+from ._api import FlexarmWarning
 
 
 def _rows_from(result: Any, start: Optional[float], end: Optional[float]) -> np.ndarray:
@@ -147,10 +150,11 @@ def residual_motion(result: Any, after: Optional[float] = None) -> Dict[str, Any
             "max_tip_distance": float(np.hypot(*(tip - target).T).max())}
 
 
-def settling_time(result: Any, tolerance: float, link: Optional[int] = None) -> float:
+def settling_time(result: Any, tolerance: float, link: Optional[int] = None) -> Optional[float]:
     """The first time from which every later row's |u_i(L_i)| stays within ``tolerance`` m (of
-    link ``link``, counted from 0 as everywhere in the Python API, or of every link); NaN if the
-    last row is still outside it."""
+    link ``link``, counted from 0 as everywhere in the Python API, or of every link). None when
+    the last row is still outside it (the deflection never settles within the run), and the
+    reason is issued as a :class:`FlexarmWarning`."""
     deflection = np.abs(np.asarray(result.tip_deflection))
     if link is not None:
         if not 0 <= link < deflection.shape[1]:
@@ -163,5 +167,8 @@ def settling_time(result: Any, tolerance: float, link: Optional[int] = None) -> 
     if len(outside) == 0:
         return float(t[0])
     if outside[-1] == len(t) - 1:
-        return float("nan")
+        warnings.warn(f"settling_time: the tip deflection is still beyond {tolerance:.6g} m at the "
+                      f"last row (t = {float(t[-1]):.6g} s): it does not settle within the run",
+                      FlexarmWarning, stacklevel=2)
+        return None
     return float(t[outside[-1] + 1])

@@ -182,13 +182,16 @@ py::dict energies(ArmModel& arm, const Eigen::VectorXd& q, const Eigen::VectorXd
 py::dict modesToDict(const ModalAnalysis& analysis) {
   Eigen::VectorXd frequencies(static_cast<Eigen::Index>(analysis.modes.size()));
   Eigen::VectorXd damping(frequencies.size());
+  Eigen::VectorXd elastic(frequencies.size());
   for (std::size_t k = 0; k < analysis.modes.size(); ++k) {
     frequencies(static_cast<Eigen::Index>(k)) = analysis.modes[k].frequency_hz;
     damping(static_cast<Eigen::Index>(k)) = analysis.modes[k].damping_ratio;
+    elastic(static_cast<Eigen::Index>(k)) = analysis.modes[k].elastic_energy_fraction;
   }
   py::dict result;
   result["frequency_hz"] = frequencies;
   result["damping_ratio"] = damping;
+  result["elastic_energy_fraction"] = elastic;
   result["real_eigenvalues"] = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
       analysis.real_eigenvalues.data(),
       static_cast<Eigen::Index>(analysis.real_eigenvalues.size())));
@@ -392,12 +395,17 @@ void bindArm(py::module_& m) {
                                    frequencyUnitScale(unit));
           },
           py::arg("link"), py::kw_only(), py::arg("unit") = "Hz",
-          "Natural frequencies of one link's own cantilever modes (clamped-free, or clamped-mass "
-          "with its distal load), lowest first, in Hz (unit='rad/s' for angular frequencies); "
-          "link counts from 0.")
+          "Natural frequencies of one link as a cantilever carrying everything outboard of it "
+          "(its tip mass, the later links and the payload, as rigid loads at its tip), from its "
+          "own modes, lowest first, in Hz (unit='rad/s' for angular frequencies); link counts "
+          "from 0. For clamped-mass modes these are the shapes' own frequencies; for "
+          "clamped-free modes under a load, the Rayleigh-Ritz frequencies of the loaded link "
+          "(without a load, the shapes' own). modal_damping gives each of these modes its ratio.")
       .def("mode_shapes", &modeShapes, py::arg("link"), py::arg("x"), py::arg("derivative") = 0,
            "phi_ij(x) of link `link` (0-based) at positions x [m] along it: an array (modes, "
-           "len(x)); derivative 1 gives phi', 2 phi''. Normalised so that |phi_ij(L)| = 2.")
+           "len(x)); derivative 1 gives phi', 2 phi''. Clamped-free shapes are normalised so that "
+           "|phi_ij(L)| = 2; clamped-mass shapes are not normalised (the coefficient of "
+           "cosh(beta x) - cos(beta x) is 1; docs/model.md, \"Clamped-mass modes\").")
       .def("deformed_points", &deformedPoints, py::arg("q"), py::arg("points_per_link") = 21,
            py::arg("magnification") = 1.0,
            "Points of every link in the world frame for the state q: an array (links, "
@@ -514,8 +522,10 @@ void bindArm(py::module_& m) {
       },
       py::arg("model"), py::arg("theta"), py::arg("kp") = py::none(), py::arg("kd") = py::none(),
       "Modes of the arm linearised at rest at hub angles theta [rad] with PD gains as joint "
-      "stiffness and damping (none: free joints): a dict with frequency_hz and damping_ratio "
-      "(arrays, lowest first), real_eigenvalues [1/s] and the equilibrium q.");
+      "stiffness and damping (none: free joints): a dict with frequency_hz, damping_ratio and "
+      "elastic_energy_fraction (arrays, lowest first; the last the share of each mode's energy "
+      "in the links' bending, at least 0.5 for a link mode), real_eigenvalues [1/s] and the "
+      "equilibrium q.");
   m.def(
       "rotating_modes",
       [](ArmModel& a, const Eigen::VectorXd& theta, double hub_rate) {

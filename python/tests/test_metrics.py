@@ -37,7 +37,9 @@ def test_settling_time_of_a_decaying_deflection():
     exact = math.log(amplitude / tolerance) / sigma
     assert abs(flexarm.settling_time(run, tolerance) - exact) <= step
     assert flexarm.settling_time(run, tolerance, link=1) == 0.0
-    assert math.isnan(flexarm.settling_time(run, 1e-9))
+    # Still outside at the last row: None, and the reason as a FlexarmWarning.
+    with pytest.warns(flexarm.FlexarmWarning, match="does not settle within the run"):
+        assert flexarm.settling_time(run, 1e-9) is None
 
 
 def test_the_figures_agree_with_the_pipelines(shaped_run):

@@ -98,6 +98,28 @@ simulation: {duration: 20, output_step: 0.01}
   EXPECT_GT(summary["rows"].get<long>(), 1);
 }
 
+TEST_F(RunCommand, ATipDeflectionPastTheLinksLengthIsAFailureNotACompletion) {
+  // The first afternoon's slip: 90 under a radian key (warned) moves an aluminium link by 14
+  // turns in 1.5 s. The run stops where its tip deflection passes the 0.8 m link's length.
+  const auto scenario = scratch() / "turns.yaml";
+  std::ofstream(scenario) << "arm:\n  payload: {mass: 0.2, inertia: 1.0e-4}\n  links:\n"
+                             "    - {length: 0.8, density: 2700, youngs_modulus: 70.0e9, section: "
+                             "{width: 0.04, thickness: 0.003}, modes: 3, hub_inertia: 0.02}\n"
+                             "control: {kp: [2], kd: [0.5]}\n"
+                             "trajectory:\n  start_theta: [0]\n  segments:\n"
+                             "    - {type: joint, to: [90], duration: 1.5, timing: quintic}\n";
+  const auto out = scratch() / "turns";
+  const auto result = flexarm("run '" + scenario.string() + "' -o '" + out.string() + "' -q");
+  EXPECT_EQ(result.status, 1);
+  EXPECT_NE(result.err.find("diverged (a link's tip deflection exceeded its length)"),
+            std::string::npos)
+      << result.err;
+  const auto summary = nlohmann::json::parse(testing::readText(out / "summary.json"));
+  EXPECT_EQ(summary["complete"], false);
+  EXPECT_EQ(summary["within_model"], false);
+  EXPECT_LT(summary["time_reached"].get<double>(), 1.5);
+}
+
 class ModesCommand : public CommandTest {};
 
 TEST_F(ModesCommand, PrintsTheClosedLoopModesLowestFirst) {
@@ -148,6 +170,74 @@ TEST_F(ModesCommand, AnalysesTheScenariosOwnFeedbackLaw) {
   EXPECT_NEAR(zero["damping_ratio"].get<double>() / pd["damping_ratio"].get<double>(), 1.0, 1e-10);
   const auto damped = withLaw("damped.yaml", "  deflection_rate_gain: [8, 8]\n");
   EXPECT_GT(damped["damping_ratio"].get<double>(), 3.0 * pd["damping_ratio"].get<double>());
+}
+
+TEST_F(ModesCommand, SaysWhichJointConditionItAnalysedAndEachModesCharacter) {
+  // Under the scenario's PD the closed loop; both of the paper's first modes are the links'.
+  const auto pd = nlohmann::json::parse(
+      flexarm("modes '" + source("scenarios/paper_arm.yaml").string() + "'").out);
+  EXPECT_EQ(pd["joints"], "closed_loop");
+  for (const auto& mode : pd["modes"]) {
+    EXPECT_EQ(mode["character"], "link") << mode["frequency_hz"];
+    EXPECT_GE(mode["elastic_energy_fraction"].get<double>(), 0.5);
+    EXPECT_LE(mode["elastic_energy_fraction"].get<double>(), 1.0);
+  }
+  // Without a controller the joints are held: one uniform cantilever (L = rho A = EI = 1), whose
+  // clamped-free shapes are its exact modes, beta_j^2 = 3.5160, 22.034, 61.697 rad/s.
+  const auto scenario = scratch() / "cantilever.yaml";
+  std::ofstream(scenario) << "arm:\n  links:\n    - {length: 1.0, mass_per_length: 1.0, "
+                             "flexural_rigidity: 1.0, modes: 3}\n";
+  const auto held = nlohmann::json::parse(flexarm("modes '" + scenario.string() + "'").out);
+  EXPECT_EQ(held["joints"], "held");
+  ASSERT_EQ(held["modes"].size(), 3U);
+  const double exact[] = {3.516015, 22.034492, 61.697214};
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(2 * M_PI * held["modes"][k]["frequency_hz"].get<double>() / exact[k], 1.0, 1e-6);
+    EXPECT_EQ(held["modes"][k]["character"], "link");
+  }
+  // A soft PD on a heavy payload: the servo mode, the arm swinging on the controller, is a joint
+  // mode (the aluminium link of docs/model.md under Kp = 2).
+  const auto soft = scratch() / "soft.yaml";
+  std::ofstream(soft) << "arm:\n  payload: {mass: 0.2, inertia: 1.0e-4}\n  links:\n"
+                         "    - {length: 0.8, density: 2700, youngs_modulus: 70.0e9, section: "
+                         "{width: 0.04, thickness: 0.003}, modes: 3, hub_inertia: 0.02}\n"
+                         "control: {kp: [2], kd: [0.5]}\n";
+  const auto servo = nlohmann::json::parse(flexarm("modes '" + soft.string() + "'").out);
+  EXPECT_EQ(servo["joints"], "closed_loop");
+  EXPECT_EQ(servo["modes"][0]["character"], "joint");
+  EXPECT_LT(servo["modes"][0]["elastic_energy_fraction"].get<double>(), 0.1);
+  EXPECT_EQ(servo["modes"][1]["character"], "link");
+}
+
+TEST_F(ModesCommand, ConvergenceTabulatesBothFamiliesFromOneToEightModesAndBoundsFromAbove) {
+  const auto result =
+      flexarm("modes '" + source("scenarios/paper_arm.yaml").string() + "' --convergence");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const auto rows = nlohmann::json::parse(result.out)["convergence"];
+  ASSERT_EQ(rows.size(), 16U);
+  for (const char* family : {"clamped_free", "clamped_mass"}) {
+    double previous = 1e300;
+    int count = 0;
+    for (const auto& row : rows) {
+      if (row["mode_shapes"] != family) {
+        continue;
+      }
+      ++count;
+      EXPECT_EQ(row["modes_per_link"], count);
+      ASSERT_EQ(row["held_hz"].size(), 2U * static_cast<std::size_t>(count));
+      // The held arm is a Rayleigh-Ritz approximation in nested bases: adding modes can only
+      // lower its first frequency.
+      const double first = row["held_hz"][0].get<double>();
+      EXPECT_LE(first, previous * (1 + 1e-12)) << family << ", " << count << " modes";
+      previous = first;
+      EXPECT_FALSE(row["closed_loop"].empty());
+    }
+    EXPECT_EQ(count, 8);
+  }
+  // --convergence is about the arm at rest, not turning.
+  const auto both = flexarm("modes '" + source("scenarios/paper_arm.yaml").string() +
+                            "' --convergence --hub-rate 1");
+  EXPECT_EQ(both.status, 2) << both.err;
 }
 
 TEST_F(ModesCommand, WrongNumberOfAnglesIsAUsageError) {

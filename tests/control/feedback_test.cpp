@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -141,8 +142,11 @@ TEST(DeflectionFeedback, RaisesTheFirstModesDampingAllAlongThePapersPath) {
   with_deflection.law = ControlLaw::kPdDeflection;
   with_deflection.deflection_gain = Eigen::Vector2d::Zero();
   with_deflection.deflection_rate_gain = Eigen::Vector2d(8, 8);
-  double smallest_gain = 1e9;
-  for (double t = 0.0; t <= 3.0; t += 0.1) {
+  // docs/control.md: K_v = 8 multiplies the first mode's damping by 5.7 to 6.2 along the whole
+  // path, every 10 ms of its 3 s.
+  double smallest_gain = 1e9, largest_gain = 0.0;
+  for (int step = 0; step <= 300; ++step) {
+    const double t = 0.01 * step;
     const Eigen::VectorXd theta = path.at(t).theta;
     const ModalAnalysis plain =
         feedbackModes(model, workspace, theta, linearFeedback(model, pd, theta));
@@ -157,10 +161,42 @@ TEST(DeflectionFeedback, RaisesTheFirstModesDampingAllAlongThePapersPath) {
     for (const Mode& mode : damped.modes) {
       EXPECT_GT(mode.damping_ratio, 0.0) << "t = " << t;
     }
-    smallest_gain = std::min(
-        smallest_gain, damped.modes.front().damping_ratio / plain.modes.front().damping_ratio);
+    const double gain = damped.modes.front().damping_ratio / plain.modes.front().damping_ratio;
+    smallest_gain = std::min(smallest_gain, gain);
+    largest_gain = std::max(largest_gain, gain);
   }
-  EXPECT_GT(smallest_gain, 3.0);
+  // 5.7 and 6.2 to the two digits the documentation prints.
+  EXPECT_GE(smallest_gain, 5.65);
+  EXPECT_LT(smallest_gain, 5.75);
+  EXPECT_GE(largest_gain, 6.15);
+  EXPECT_LT(largest_gain, 6.25);
+}
+
+TEST(DeflectionFeedback, IsStableAtTheStartOfThePathWithARateGainOf12AndUnstableWith20) {
+  // Neither gain is collocated with its torque, so the damping it adds has a limit
+  // (docs/control.md): past it a closed-loop eigenvalue crosses into the right half-plane.
+  const Model model = Model::build(testing::paperArm(2));
+  Workspace workspace(model);
+  const auto largestRealPart = [&](double rate_gain) {
+    ControllerSettings settings;
+    settings.law = ControlLaw::kPdDeflection;
+    settings.kp = Eigen::Vector2d(200, 200);
+    settings.kd = Eigen::Vector2d(10, 10);
+    settings.deflection_gain = Eigen::Vector2d::Zero();
+    settings.deflection_rate_gain = Eigen::Vector2d::Constant(rate_gain);
+    const ModalAnalysis analysis =
+        feedbackModes(model, workspace, kP1, linearFeedback(model, settings, kP1));
+    double largest = -INFINITY;
+    for (const Mode& mode : analysis.modes) {
+      largest = std::max(largest, mode.eigenvalue.real());
+    }
+    for (const double eigenvalue : analysis.real_eigenvalues) {
+      largest = std::max(largest, eigenvalue);
+    }
+    return largest;
+  };
+  EXPECT_LT(largestRealPart(12.0), 0.0);
+  EXPECT_GT(largestRealPart(20.0), 0.0);
 }
 
 // Keeps q of every row.

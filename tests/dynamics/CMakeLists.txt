@@ -5,4 +5,5 @@ target_include_directories(flexarm_dynamics_tests PRIVATE ${PROJECT_SOURCE_DIR}/
 
 # The allocation test replaces the global operator new and delete, which affects every test in its
 # executable: it has one of its own.
-flexarm_add_tests(dynamics_allocation SOURCES no_allocation_test.cpp DEPENDS flexarm_dynamics)
+flexarm_add_tests(dynamics_allocation SOURCES no_allocation_test.cpp DEPENDS flexarm_dynamics
+                  flexarm_counting_allocator)

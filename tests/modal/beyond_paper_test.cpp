@@ -228,18 +228,20 @@ TEST(DeLucaSiciliano, TheHeldArmReachesItsExactFrequenciesWithTwoClampedMassMode
   const Model model = Model::build(deLucaArm(2, ModeShapes::kClampedMass));
   Workspace ws(model);
   const Eigen::VectorXd hz = clampedFrequencies(model, ws, Eigen::VectorXd::Zero(2)) / kTwoPi;
+  // Two clamped-mass modes per link: within 7.2e-5 (f4 is 7.1e-5 above, f1 to f3 under 6.5e-6;
+  // docs/studies.md).
   for (std::size_t k = 0; k < 4; ++k) {
     const auto e = static_cast<Eigen::Index>(k);
-    EXPECT_NEAR(hz(e), exact[k], 0.02 * exact[k]) << "clamped-mass, frequency " << k + 1;
+    EXPECT_NEAR(hz(e), exact[k], 7.2e-5 * exact[k]) << "clamped-mass, frequency " << k + 1;
     EXPECT_GE(hz(e), exact[k] * (1 - 1e-9)) << "a Ritz model bounds from above";
   }
-  // Clamped-mass modes converge: with six per link the held arm is exact to far better than 2 %.
+  // Clamped-mass modes converge: with six per link the four are within 1e-7 (6.4e-8 reached).
   const Model fine = Model::build(deLucaArm(6, ModeShapes::kClampedMass));
   Workspace fine_ws(fine);
   const Eigen::VectorXd fine_hz =
       clampedFrequencies(fine, fine_ws, Eigen::VectorXd::Zero(2)) / kTwoPi;
   for (std::size_t k = 0; k < 4; ++k) {
-    EXPECT_NEAR(fine_hz(static_cast<Eigen::Index>(k)), exact[k], 2e-3 * exact[k])
+    EXPECT_NEAR(fine_hz(static_cast<Eigen::Index>(k)), exact[k], 1e-7 * exact[k])
         << "six modes, frequency " << k + 1;
   }
 }
@@ -276,7 +278,9 @@ TEST(RotatingBeam, InPlaneFrequenciesRiseWithTheRateAsTheClassicalStiffenedValue
     ASSERT_FALSE(analysis.modes.empty());
     EXPECT_TRUE(analysis.real_eigenvalues.empty()) << "gamma " << gamma;
     const double first = kTwoPi * analysis.modes[0].frequency_hz;
-    EXPECT_NEAR(first, classical, 0.01 * classical) << "gamma " << gamma;
+    // Within 6e-5 (4.9e-5 at gamma = 5, the largest): the published values' four decimals allow
+    // up to 2e-5 of it, six modes the rest.
+    EXPECT_NEAR(first, classical, 6e-5 * classical) << "gamma " << gamma;
     const Eigen::VectorXd ritz = rotatingBeamRitz(gamma, 9);
     EXPECT_NEAR(first, ritz(0), 1e-4 * ritz(0)) << "gamma " << gamma;
     const double second = kTwoPi * analysis.modes[1].frequency_hz;

@@ -9,10 +9,12 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include "flexarm/dynamics/dynamics.hpp"
 #include "flexarm/io/scenario.hpp"
+#include "flexarm/modal/modal.hpp"
 #include "flexarm/pipeline/run.hpp"
 #include "support/polynomial_ritz.hpp"
 
@@ -55,14 +57,17 @@ void spinUp(double rate, double t, double& speed, double& acceleration) {
 // The reference: w(x, t) = sum_k c_k(t) (x/L)^(k+1), k = 1..terms, linear in w with the
 // centrifugal stiffening (the first-order model of Kane et al. that keeps the foreshortening),
 //   M c'' + (K + theta'^2 (K_G - M)) c = -theta'' b,
-// M = int rho p p^T, K = int EI p'' p''^T, K_G = int rho (L^2 - x^2)/2 p' p'^T, b = int rho x p.
-// Returns the tip deflection w(L, t) at every output step.
-Eigen::VectorXd referenceTipDeflection(double rate, int terms) {
+// M = int rho p p^T, K = int EI p'' p''^T, K_G = int rho (L^2 - x^2)/2 p' p'^T, b = int rho x p;
+// without the stiffening (K_G left out) it is the paper's model, whose elastic rows are exactly
+// linear when the hub is prescribed: M d'' + (K - theta'^2 M) d = -theta'' int rho x phi.
+// Returns the coefficients c(t) at every output step (one row each).
+Eigen::MatrixXd referenceCoefficients(double rate, int terms, bool stiffening) {
   const testing::PolynomialCantilever beam =
       testing::polynomialCantilever(terms, kLength, kDensity, kStiffness);
   const Eigen::MatrixXd& mass = beam.mass;
   const Eigen::MatrixXd& stiffness = beam.stiffness;
-  const Eigen::MatrixXd& geometric = beam.geometric;
+  const Eigen::MatrixXd geometric =
+      stiffening ? beam.geometric : Eigen::MatrixXd::Zero(terms, terms).eval();
   const Eigen::VectorXd& load = beam.load;
   const Eigen::LLT<Eigen::MatrixXd> factor(mass);
   const auto derivative = [&](double t, const Eigen::VectorXd& state) {
@@ -78,10 +83,10 @@ Eigen::VectorXd referenceTipDeflection(double rate, int terms) {
   const int substeps = 10;
   const double h = kOutputStep / substeps;
   const auto rows = static_cast<Eigen::Index>(std::lround(kDuration / kOutputStep)) + 1;
-  Eigen::VectorXd tip(rows);
+  Eigen::MatrixXd coefficients(rows, terms);
   Eigen::VectorXd state = Eigen::VectorXd::Zero(2 * Eigen::Index{terms});
   for (Eigen::Index row = 0; row < rows; ++row) {
-    tip(row) = state.head(terms).sum();  // every (x/L)^(k+1) is 1 at the tip
+    coefficients.row(row) = state.head(terms).transpose();
     for (int s = 0; s < substeps; ++s) {
       const double t = static_cast<double>(row) * kOutputStep + s * h;
       const Eigen::VectorXd k1 = derivative(t, state);
@@ -91,7 +96,12 @@ Eigen::VectorXd referenceTipDeflection(double rate, int terms) {
       state += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
     }
   }
-  return tip;
+  return coefficients;
+}
+
+// The reference's tip deflection w(L, t): every (x/L)^(k+1) is 1 at the tip.
+Eigen::VectorXd referenceTipDeflection(double rate, int terms, bool stiffening = true) {
+  return referenceCoefficients(rate, terms, stiffening).rowwise().sum();
 }
 
 class SpinUp : public ::testing::TestWithParam<double> {};
@@ -153,6 +163,101 @@ TEST_P(SpinUp, WithoutStiffeningTheBeamIsNotHeldAboveItsFirstFrequency) {
 }
 
 INSTANTIATE_TEST_SUITE_P(KaneRyanBanerjee, SpinUp, ::testing::Values(4.0, 10.0));
+
+TEST(SpinUpWithoutStiffening, TheHubRatePassesTheFirstFrequencyAfterAbout12sAtOmega4) {
+  // docs/model.md: the first frequency of the beam is 3.80 rad/s, and at Omega_s = 4 the hub
+  // rate passes it after about 12 s (from when on the paper's model diverges).
+  const Scenario scenario = parseScenario(spinUpScenario(4.0, false), "spin_up.yaml");
+  const Model model = Model::build(scenario.arm);
+  Workspace ws(model);
+  const double first = clampedFrequencies(model, ws, Eigen::VectorXd::Zero(1))(0);
+  EXPECT_NEAR(first, 3.80, 0.005);
+  double low = 0.0, high = kSpinUpTime;
+  for (int k = 0; k < 60; ++k) {
+    double speed = 0, acceleration = 0;
+    spinUp(4.0, 0.5 * (low + high), speed, acceleration);
+    (speed < first ? low : high) = 0.5 * (low + high);
+  }
+  EXPECT_NEAR(low, 12.0, 0.5);
+}
+
+struct Divergence {
+  double rate;          // Omega_s, rad/s
+  double documented_s;  // when docs/model.md and docs/studies.md say the run stops
+};
+
+class SpinUpWithoutStiffening : public ::testing::TestWithParam<Divergence> {};
+
+TEST_P(SpinUpWithoutStiffening, StopsWhenTheLinearTheorysTipDeflectionPassesTheLinksLength) {
+  // The run stops as diverged at the first output row where the tip deflection phi(L)^T d
+  // exceeds the link's length (docs/model.md, "Validity"): the row where the reference's tip
+  // does, and the time the documentation gives.
+  const auto [rate, documented] = GetParam();
+  const Result result = runScenario(parseScenario(spinUpScenario(rate, false), "spin_up.yaml"));
+  ASSERT_FALSE(result.summary.complete);
+  EXPECT_FALSE(result.summary.within_model);
+  const Eigen::VectorXd tip = referenceTipDeflection(rate, 8, false);
+  Eigen::Index row = 0;
+  while (row < tip.size() && std::abs(tip(row)) <= kLength) {
+    ++row;
+  }
+  ASSERT_LT(row, tip.size()) << "the reference does not diverge";
+  const double predicted = static_cast<double>(row) * kOutputStep;
+  EXPECT_NEAR(result.summary.time_reached, predicted, 1.5 * kOutputStep);
+  // To the tenth of a second the documentation prints.
+  EXPECT_NEAR(result.summary.time_reached, documented, 0.05) << result.summary.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(KaneRyanBanerjee, SpinUpWithoutStiffening,
+                         ::testing::Values(Divergence{4.0, 13.4}, Divergence{6.0, 9.2},
+                                           Divergence{10.0, 7.1}));
+
+// The study's runs (scenarios/spin_up.yaml, study 12) at a hub rate Omega_s.
+Result studyRun(double rate, bool stiffening) {
+  std::ostringstream rates;
+  rates << "[" << rate << "]";
+  return runScenario(loadScenario(std::string(FLEXARM_SOURCE_DIR) + "/scenarios/spin_up.yaml",
+                                  {{"trajectory.segments[0].rate", rates.str()},
+                                   {"arm.geometric_stiffening", stiffening ? "true" : "false"}}));
+}
+
+struct Peak {
+  double rate;           // Omega_s, rad/s
+  double documented_mm;  // docs/studies.md (and docs/model.md: 0.40 m at 4, 0.87 m at 10)
+};
+
+class SpinUpPeak : public ::testing::TestWithParam<Peak> {};
+
+TEST_P(SpinUpPeak, TheStiffenedTipDeflectionPeaksWhereTheDocumentationSays) {
+  // The reference comparison above is what makes the figure right; this holds the figure printed.
+  const auto [rate, documented] = GetParam();
+  const Result result = studyRun(rate, true);
+  ASSERT_TRUE(result.summary.complete);
+  const double peak = result.columnValues("tip_deflection_1").cwiseAbs().maxCoeff();
+  EXPECT_NEAR(1000 * peak, documented, 0.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(KaneRyanBanerjee, SpinUpPeak,
+                         ::testing::Values(Peak{2.0, 207}, Peak{4.0, 401}, Peak{6.0, 576},
+                                           Peak{10.0, 866}));
+
+TEST(SpinUpBelowTheFirstFrequency, ThePapersModelPeaks11PercentAboveTheStiffenedBeam) {
+  // docs/studies.md: at 2 rad/s, below the first frequency, the paper's model stays bounded but
+  // its peak is 11 % high, the centrifugal softening without the stiffening; the linear
+  // references with and without the stiffening differ alike.
+  const double stiffened =
+      studyRun(2.0, true).columnValues("tip_deflection_1").cwiseAbs().maxCoeff();
+  const Result paper = studyRun(2.0, false);
+  ASSERT_TRUE(paper.summary.complete);
+  const double unstiffened = paper.columnValues("tip_deflection_1").cwiseAbs().maxCoeff();
+  const double excess = unstiffened / stiffened - 1;
+  EXPECT_GE(excess, 0.105);
+  EXPECT_LT(excess, 0.115);
+  const double reference_excess = referenceTipDeflection(2.0, 8, false).cwiseAbs().maxCoeff() /
+                                      referenceTipDeflection(2.0, 8, true).cwiseAbs().maxCoeff() -
+                                  1;
+  EXPECT_NEAR(reference_excess, excess, 0.01);
+}
 
 }  // namespace
 }  // namespace flexarm

@@ -1,36 +1,35 @@
-// The evaluation functions run inside the simulator's right-hand side and must not allocate.
-// This test binary counts every call of the global operator new while they run.
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+// The evaluation functions run inside the simulator's right-hand side and must not allocate. This
+// executable links the counting allocator of tests/support/counting_allocator.hpp, which counts
+// operator new and, on glibc, malloc, calloc and realloc (Eigen's dynamic matrices take their
+// memory from malloc directly), while the evaluations run.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "flexarm/trajectory/path_inverse_kinematics.hpp"
-
-namespace {
-std::atomic<long> allocation_count{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++allocation_count;
-  if (void* memory = std::malloc(size == 0 ? 1 : size)) {
-    return memory;
-  }
-  throw std::bad_alloc();
-}
-void operator delete(void* memory) noexcept {
-  std::free(memory);
-}
-void operator delete(void* memory, std::size_t) noexcept {
-  std::free(memory);
-}
+#include "support/counting_allocator.hpp"
 
 namespace flexarm::trajectory {
 namespace {
 
-TEST(Evaluation, DoesNotAllocate) {
+using flexarm::testing::allocationsOf;
+
+// Written so that the optimiser keeps the work.
+volatile double sink = 0.0;
+
+TEST(CountingAllocator, SeesEigenHeapVectors) {
+  if (!flexarm::testing::countsMalloc()) {
+    GTEST_SKIP() << "malloc is not counted here (AddressSanitizer or not glibc)";
+  }
+  EXPECT_GE(allocationsOf([] {
+              const Eigen::VectorXd x = Eigen::VectorXd::Constant(64, sink + 1.0);
+              sink = x.sum();
+            }),
+            1);
+}
+
+TEST(Evaluation, OfTheTipPathAndItsInverseKinematicsAllocatesNothing) {
   SegmentSpec arc;
   arc.type = SegmentType::kArc;
   arc.center = {0.75, 0.0};
@@ -51,14 +50,15 @@ TEST(Evaluation, DoesNotAllocate) {
     Eigen::VectorXd rate(n);
     Eigen::VectorXd acceleration(n);
     double checksum = 0.0;
-    const long before = allocation_count.load();
-    for (int j = 0; j <= 400; ++j) {
-      const double t = 4.0 * j / 400.0 - 0.2;
-      const TipSample tip = reference.trajectory().at(t);
-      reference.evaluate(t, theta, rate, acceleration);
-      checksum += tip.position.x() + theta.sum() + rate.sum() + acceleration.sum();
-    }
-    EXPECT_EQ(allocation_count.load() - before, 0);
+    const long allocations = allocationsOf([&] {
+      for (int j = 0; j <= 400; ++j) {
+        const double t = 4.0 * j / 400.0 - 0.2;  // before, along and after the path
+        const TipSample tip = reference.trajectory().at(t);
+        reference.evaluate(t, theta, rate, acceleration);
+        checksum += tip.position.x() + theta.sum() + rate.sum() + acceleration.sum();
+      }
+    });
+    EXPECT_EQ(allocations, 0) << lengths.size() << " links";
     EXPECT_TRUE(std::isfinite(checksum));
   }
 }

@@ -83,17 +83,20 @@ std::vector<ModeSchedule> modesAlongCommand(const Model& model, const Command& c
     const ModalAnalysis analysis = k == 0 && at_start != nullptr
                                        ? *at_start
                                        : feedbackModes(model, workspace, angles, feedback);
+    const std::vector<std::size_t> link_modes = analysis.linkModes();
     for (std::size_t m = 0; m < modes.size(); ++m) {
       const auto number = static_cast<std::size_t>(modes[m]);
-      if (number < 1 || number > analysis.modes.size()) {
-        throw InputError(key + ": auto found " + std::to_string(analysis.modes.size()) +
-                         " oscillatory closed-loop modes at t = " + std::to_string(t) +
-                         " s, not a mode " + std::to_string(number) +
+      if (number < 1 || number > link_modes.size()) {
+        throw InputError(key + ": auto found " + std::to_string(link_modes.size()) +
+                         " closed-loop modes dominated by the links' bending at t = " +
+                         std::to_string(t) + " s (of " + std::to_string(analysis.modes.size()) +
+                         " oscillatory modes), not a link mode " + std::to_string(number) +
                          "; give the shaper a frequency and damping");
       }
+      const Mode& mode = analysis.modes[link_modes[number - 1]];
       schedules[m].times.push_back(t);
-      schedules[m].frequency_hz.push_back(analysis.modes[number - 1].frequency_hz);
-      schedules[m].damping_ratio.push_back(analysis.modes[number - 1].damping_ratio);
+      schedules[m].frequency_hz.push_back(mode.frequency_hz);
+      schedules[m].damping_ratio.push_back(mode.damping_ratio);
     }
   }
   for (ModeSchedule& schedule : schedules) {

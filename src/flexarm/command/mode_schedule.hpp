@@ -31,11 +31,12 @@ struct ModeSchedule {
 
 /// Samples the command every `step` seconds from 0 to its rest time (and at its end), linearising
 /// `model` at rest in each configuration under the law's linear feedback (feedbackModes: PD's, a
-/// deflection feedback's or an LQR gain's alike); returns the schedule of each oscillatory mode
-/// numbered in `modes` (1 the lowest). `at_start`, when given, is the analysis of the command's
-/// first configuration already made (the run's start analysis), used instead of a new one.
-/// Throws flexarm::InputError (with `key` as prefix) if a configuration has fewer oscillatory
-/// modes.
+/// deflection feedback's or an LQR gain's alike); returns the schedule of each link mode numbered
+/// in `modes` (1 the lowest closed-loop mode dominated by the links' bending, isLinkMode: the joint
+/// modes, the arm swinging against its controller, are not counted). `at_start`, when given, is the
+/// analysis of the command's first configuration already made (the run's start analysis), used
+/// instead of a new one. Throws flexarm::InputError (with `key` as prefix) if a configuration has
+/// fewer link modes.
 std::vector<ModeSchedule> modesAlongCommand(const Model& model, const Command& command,
                                             const JointFeedback& feedback, double step,
                                             const std::vector<int>& modes, const std::string& key,

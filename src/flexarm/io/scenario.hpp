@@ -86,6 +86,10 @@ struct Scenario {
   /// keys beyond a turn, an arc of many turns), one sentence each, naming the key path; the run
   /// adds its own and lists them all in summary.json "warnings" (docs/errors.md, "Warnings").
   std::vector<std::string> warnings;
+  /// The key paths of inputs no real arm has (a density, modulus, section or stiffness out of the
+  /// range of real materials and arms, warned about in `warnings`): the findings of the run that a
+  /// gain or the stiffening would otherwise be blamed for name these first.
+  std::vector<std::string> implausible_inputs;
 };
 
 /// Reads and validates a scenario file. Throws flexarm::InputError with one line

@@ -3,10 +3,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iomanip>
 #include <mutex>
 #include <numbers>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include "flexarm/common/error.hpp"
 #include "flexarm/common/read_file.hpp"
@@ -696,6 +699,90 @@ void warnTurns(const YAML::Node& parent, const std::string& parent_key, const st
   }
 }
 
+// The ranges of real structural materials and arms that a link's inputs are checked against (the
+// units' slips they catch: g/cm^3 for kg/m^3, GPa or MPa for Pa, mm for m).
+constexpr double kLowestDensity = 100.0;       // kg/m^3, rigid foams
+constexpr double kHighestDensity = 23000.0;    // kg/m^3, osmium
+constexpr double kLowestModulus = 1e8;         // Pa, soft polymers
+constexpr double kHighestModulus = 1.2e12;     // Pa, diamond
+constexpr double kLowestFirstFrequency = 0.1;  // Hz, an unloaded link as a cantilever
+constexpr double kSlenderRatio = 0.1;          // thickness / length of an Euler-Bernoulli beam
+
+// A value outside [low, high], with the scale of a common unit slip that brings it in.
+void warnRange(const std::string& key, double value, const char* unit, double low, double high,
+               const char* range, std::initializer_list<std::pair<double, const char*>> slips,
+               std::vector<std::string>& warnings, std::vector<std::string>& implausible) {
+  if (value >= low && value <= high) {
+    return;
+  }
+  std::string text = key + ": " + formatValue(value) + " " + unit + " is outside " + range;
+  for (const auto& [scale, meant] : slips) {
+    if (value * scale >= low && value * scale <= high) {
+      text += "; if " + std::string(meant) + " were meant, give " + formatValue(value * scale);
+      break;
+    }
+  }
+  warnings.push_back(text);
+  implausible.push_back(key);
+}
+
+// Findings about a link's material and section that no real arm has: most often a unit slip, and
+// then the likelier cause of whatever else the run finds (docs/errors.md, "Warnings").
+void materialWarnings(const YAML::Node& root, const ArmParameters& arm,
+                      std::vector<std::string>& warnings, std::vector<std::string>& implausible) {
+  const YAML::Node links = root["arm"]["links"];
+  for (std::size_t i = 0; i < arm.links.size() && i < links.size(); ++i) {
+    const YAML::Node node = links[i];
+    const LinkParameters& link = arm.links[i];
+    const std::string key = indexed("arm.links", i);
+    const std::size_t before = warnings.size();
+    if (const YAML::Node density = node["density"]) {
+      warnRange(key + ".density", density.as<double>(), "kg/m^3", kLowestDensity, kHighestDensity,
+                "the densities of solid materials (about 100 to 23000 kg/m^3)",
+                {{1000.0, "g/cm^3"}}, warnings, implausible);
+    }
+    if (const YAML::Node modulus = node["youngs_modulus"]) {
+      warnRange(key + ".youngs_modulus", modulus.as<double>(), "Pa", kLowestModulus,
+                kHighestModulus, "the moduli of structural materials (about 0.1 to 1200 GPa)",
+                {{1e9, "GPa"}, {1e6, "MPa"}}, warnings, implausible);
+    }
+    if (const YAML::Node section = node["section"]) {
+      for (const char* side : {"width", "thickness"}) {
+        const double value = section[side].as<double>();
+        const std::string side_key = key + ".section." + side;
+        if (value > link.length) {
+          warnings.push_back(side_key + ": " + formatValue(value) + " m is more than the link's " +
+                             formatValue(link.length) + " m length; if mm were meant, give " +
+                             formatValue(value / 1000.0));
+          implausible.push_back(side_key);
+        } else if (std::string_view(side) == "thickness" && value > kSlenderRatio * link.length) {
+          warnings.push_back(side_key + ": " + formatValue(value) +
+                             " m is more than a tenth of the " + formatValue(link.length) +
+                             " m length: the link is not slender, and the Euler-Bernoulli beam "
+                             "(no shear, no rotary inertia) overstates its frequencies");
+          implausible.push_back(side_key);
+        }
+      }
+    }
+    // The first clamped-free frequency of the bare link, beta_1 L = 1.8751 (Meirovitch, eq. 7.75).
+    if (warnings.size() == before && link.modes > 0 && link.flexural_rigidity > 0.0) {
+      const double beta = 1.875104 / link.length;
+      const double first_hz = beta * beta *
+                              std::sqrt(link.flexural_rigidity / link.mass_per_length) /
+                              (2.0 * std::numbers::pi);
+      if (first_hz < kLowestFirstFrequency) {
+        const std::string stiffness_key =
+            node["flexural_rigidity"] ? key + ".flexural_rigidity" : key + ".youngs_modulus";
+        warnings.push_back(stiffness_key + ": the link's first frequency as a bare cantilever is " +
+                           formatValue(first_hz) +
+                           " Hz, softer than any arm (below 0.1 Hz): check its stiffness and mass "
+                           "per length");
+        implausible.push_back(stiffness_key);
+      }
+    }
+  }
+}
+
 // Findings about a well-formed file that probably does not say what was meant (the keys it used,
 // not only their values, tell).
 std::vector<std::string> meaningWarnings(const YAML::Node& root) {
@@ -889,11 +976,12 @@ Scenario readScenario(YAML::Node root, const std::string& source,
         scenario.initial.theta = scenario.checked_reference->initialConfiguration();
       }
     }
-    // Clamped-mass modes lump the distal load at the run's initial configuration.
-    if (std::any_of(scenario.arm.links.begin(), scenario.arm.links.end(),
-                    [](const LinkParameters& link) {
-                      return link.mode_shapes == ModeShapes::kClampedMass;
-                    })) {
+    // Clamped-mass modes, and the modal damping of every link, lump the distal load at the
+    // run's initial configuration.
+    if (std::any_of(
+            scenario.arm.links.begin(), scenario.arm.links.end(), [](const LinkParameters& link) {
+              return link.mode_shapes == ModeShapes::kClampedMass || link.modal_damping > 0.0;
+            })) {
       scenario.arm.load_configuration.assign(
           scenario.initial.theta.data(),
           scenario.initial.theta.data() + scenario.initial.theta.size());
@@ -911,6 +999,7 @@ Scenario readScenario(YAML::Node root, const std::string& source,
                   "no static equilibrium to start from");
     }
     scenario.warnings = meaningWarnings(root);
+    materialWarnings(root, scenario.arm, scenario.warnings, scenario.implausible_inputs);
     return scenario;
   } catch (const YAML::Exception& error) {
     // A structural surprise yaml-cpp detected while we walked the tree (e.g. a map key that is

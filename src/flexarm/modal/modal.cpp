@@ -165,14 +165,24 @@ VectorXd referenceConfiguration(const Model& model, const VectorXd& hub_angles,
 ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
                       const MatrixXd& stiffness, const MatrixXd& damping, bool with_vectors);
 
-MatrixXd modalDamping(const Model& model) {
+// A per-link modal matrix (K_e of eq. 7, or the modal damping) as a full n x n matrix on q.
+MatrixXd linkBlocks(const Model& model, const MatrixXd LinkModel::*matrix) {
   const int n = model.coordinateCount();
-  MatrixXd damping = MatrixXd::Zero(n, n);
+  MatrixXd full = MatrixXd::Zero(n, n);
   for (const LinkModel& link : model.links()) {
     const int o = link.coordinate_offset;
-    damping.block(o + 1, o + 1, link.modes, link.modes) = link.modal_damping;
+    full.block(o + 1, o + 1, link.modes, link.modes) = link.*matrix;
   }
-  return damping;
+  return full;
+}
+
+// The strain energy 1/2 q^T K_e q.
+MatrixXd modalStiffness(const Model& model) {
+  return linkBlocks(model, &LinkModel::modal_stiffness);
+}
+
+MatrixXd modalDamping(const Model& model) {
+  return linkBlocks(model, &LinkModel::modal_damping);
 }
 
 }  // namespace
@@ -251,9 +261,14 @@ ModalAnalysis feedbackModes(const Model& model, Workspace& ws,
 namespace {
 
 // The modes of M x'' + C x' + K x = 0 (M symmetric positive definite; K and C need not be
-// symmetric: about a steady rotation C carries gyroscopic terms), about `equilibrium`.
+// symmetric: about a steady rotation C carries gyroscopic terms), about `equilibrium`. Each mode's
+// share of its energy in the links' bending: with the eigenvector [x; lambda x], the strain energy
+// of its elastic part x_e^H K_e x_e (K_e the links' modal stiffness, `elastic_stiffness`) over
+// the mode's total energy, taken as |lambda|^2 x^H M x (twice its kinetic energy at its peak,
+// which equals its potential energy in an undamped mode).
 ModalAnalysis eigenModes(const MatrixXd& mass, const MatrixXd& stiffness, const MatrixXd& damping,
-                         const VectorXd& equilibrium, bool with_vectors) {
+                         const MatrixXd& elastic_stiffness, const VectorXd& equilibrium,
+                         bool with_vectors) {
   const Eigen::Index n = mass.rows();
   const Eigen::LLT<MatrixXd> factor(mass);
   MatrixXd state(2 * n, 2 * n);
@@ -262,7 +277,7 @@ ModalAnalysis eigenModes(const MatrixXd& mass, const MatrixXd& stiffness, const 
   state.bottomLeftCorner(n, n) = -factor.solve(stiffness);
   state.bottomRightCorner(n, n) = -factor.solve(damping);
   const VectorXd& q = equilibrium;
-  const Eigen::EigenSolver<MatrixXd> solver(state, with_vectors);
+  const Eigen::EigenSolver<MatrixXd> solver(state, true);
   ModalAnalysis analysis;
   analysis.equilibrium = q;
   const Eigen::VectorXcd& eigenvalues = solver.eigenvalues();
@@ -273,7 +288,14 @@ ModalAnalysis eigenModes(const MatrixXd& mass, const MatrixXd& stiffness, const 
       analysis.real_eigenvalues.push_back(lambda.real());
     } else if (lambda.imag() > 0.0) {
       const double magnitude = std::abs(lambda);
-      Mode mode{magnitude / (2.0 * std::numbers::pi), -lambda.real() / magnitude, lambda, {}};
+      Mode mode;
+      mode.frequency_hz = magnitude / (2.0 * std::numbers::pi);
+      mode.damping_ratio = -lambda.real() / magnitude;
+      mode.eigenvalue = lambda;
+      const Eigen::VectorXcd x = solver.eigenvectors().col(k).head(n);
+      const double strain = (x.adjoint() * elastic_stiffness * x)(0).real();
+      const double total = magnitude * magnitude * (x.adjoint() * mass * x)(0).real();
+      mode.elastic_energy_fraction = total > 0.0 ? std::clamp(strain / total, 0.0, 1.0) : 0.0;
       if (with_vectors) {
         mode.vector = solver.eigenvectors().col(k);
       }
@@ -290,7 +312,7 @@ ModalAnalysis eigenModes(const MatrixXd& mass, const MatrixXd& stiffness, const 
 ModalAnalysis modesOf(const Model& model, Workspace& ws, const VectorXd& q,
                       const MatrixXd& stiffness, const MatrixXd& damping, bool with_vectors) {
   massMatrix(model, ws, q);
-  return eigenModes(ws.mass_matrix, stiffness, damping, q, with_vectors);
+  return eigenModes(ws.mass_matrix, stiffness, damping, modalStiffness(model), q, with_vectors);
 }
 
 // The elastic rows of the inverse dynamics with the joints prescribed: the first hub turning at
@@ -373,8 +395,9 @@ ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
   // The residual is linear in d'': its mass is the elastic block of M there.
   const VectorXd q = configurationAt(model, angles, elastic, d);
   massMatrix(model, ws, q);
-  ModalAnalysis analysis = eigenModes(elasticBlock(ws.mass_matrix, elastic), derivative(d, 0),
-                                      derivative(d, 1), d, with_vectors);
+  ModalAnalysis analysis =
+      eigenModes(elasticBlock(ws.mass_matrix, elastic), derivative(d, 0), derivative(d, 1),
+                 elasticBlock(modalStiffness(model), elastic), d, with_vectors);
   analysis.equilibrium = q;  // as a whole configuration, like the other analyses'
   return analysis;
 }

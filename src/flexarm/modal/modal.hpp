@@ -18,10 +18,21 @@ struct Mode {
   double frequency_hz = 0.0;        // omega_n / 2 pi
   double damping_ratio = 0.0;       // zeta
   std::complex<double> eigenvalue;  // lambda, Im > 0, 1/s
+  /// The share of the mode's energy in the links' bending (0..1): the strain energy of its
+  /// deflections over its whole energy. Near 1 a link mode, near 0 a joint (servo) mode, the arm
+  /// swinging nearly rigidly against its controller or gravity.
+  double elastic_energy_fraction = 0.0;
   /// The state-space eigenvector [dq; dv] of lambda (when asked for): the free response
   /// Re(c vector e^{lambda t}) about the equilibrium.
   Eigen::VectorXcd vector;
 };
+
+/// A mode counts as the links' when at least half its energy is in their bending: what an `auto`
+/// shaper shapes (shaper.modes counts these).
+inline constexpr double kLinkModeEnergyFraction = 0.5;
+[[nodiscard]] inline bool isLinkMode(const Mode& mode) {
+  return mode.elastic_energy_fraction >= kLinkModeEnergyFraction;
+}
 
 struct ModalAnalysis {
   /// Oscillatory modes (complex pairs, 0 <= zeta < 1, and undamped ones), lowest frequency first.
@@ -32,6 +43,17 @@ struct ModalAnalysis {
   /// The configuration that was linearised: the commanded angles with the deflections (and, under
   /// gravity with PD, the hub angles) at their static equilibrium.
   Eigen::VectorXd equilibrium;
+
+  /// The positions in `modes` of the link modes (isLinkMode), lowest first.
+  [[nodiscard]] std::vector<std::size_t> linkModes() const {
+    std::vector<std::size_t> found;
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      if (isLinkMode(modes[k])) {
+        found.push_back(k);
+      }
+    }
+    return found;
+  }
 };
 
 /// Joint stiffness and damping from a PD controller (diagonal gains, one per joint); empty vectors

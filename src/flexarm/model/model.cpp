@@ -1,5 +1,6 @@
 #include "flexarm/model/model.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 
@@ -110,6 +111,48 @@ void distalLoad(const ArmParameters& arm, std::size_t i, double& mass, double& i
   }
   mass += arm.payload.mass;
   inertia += arm.payload.inertia + arm.payload.mass * point.squaredNorm();
+}
+
+// The link as a cantilever carrying everything outboard (distalLoad), as its own modes represent
+// it: the frequencies natural_frequencies reports and the modal damping that gives each of these
+// modes exactly the ratio asked for (docs/model.md, "Modal damping"). With M_c the modal mass plus
+// the load's, M_c = int rho phi phi^T + M phi(L) phi(L)^T + J phi'(L) phi'(L)^T, and K the modal
+// stiffness, the loaded modes solve K x = omega^2 M_c x; with X mass-normalised (X^T M_c X = I),
+// D = M_c X diag(2 zeta omega) X^T M_c makes X^T D X = diag(2 zeta omega). Clamped-mass modes are
+// those modes already (M_c and K diagonal, omega the frequency equation's), and so are clamped-free
+// modes without a load: D is then diagonal, 2 zeta omega_j (M_c)_jj, and the frequencies are the
+// shapes' own beta_j^2 sqrt(EI / rho A). Clamped-free modes under a load are not, and get the full
+// D of the loaded Rayleigh–Ritz modes (the paper's diagonal 2 zeta omega_j M_jj gives them less
+// than zeta: 0.00725 for zeta = 0.015 on a 0.8 m, 40 x 3 mm aluminium link carrying 0.2 kg).
+void loadedCantilever(const ArmParameters& arm, std::size_t index, LinkModel& link) {
+  const int m = link.modes;
+  const double zeta = link.parameters.modal_damping;
+  link.modal_damping = Eigen::MatrixXd::Zero(m, m);
+  if (m == 0) {
+    return;
+  }
+  double load_mass = 0.0;
+  double load_inertia = 0.0;
+  distalLoad(arm, index, load_mass, load_inertia);
+  const Eigen::MatrixXd loaded_mass = link.modal_mass +
+                                      load_mass * link.tip_shape * link.tip_shape.transpose() +
+                                      load_inertia * link.tip_slope * link.tip_slope.transpose();
+  const bool own_modes = link.parameters.mode_shapes == ModeShapes::kClampedMass ||
+                         (load_mass == 0.0 && load_inertia == 0.0);
+  if (own_modes) {
+    for (int j = 0; j < m; ++j) {
+      link.modal_damping(j, j) = 2.0 * zeta * link.natural_frequencies(j) * loaded_mass(j, j);
+    }
+    return;
+  }
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> loaded(link.modal_stiffness,
+                                                                         loaded_mass);
+  link.natural_frequencies = loaded.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  if (zeta > 0.0) {
+    const Eigen::MatrixXd mx = loaded_mass * loaded.eigenvectors();
+    link.modal_damping = mx * (2.0 * zeta * link.natural_frequencies).asDiagonal() * mx.transpose();
+    link.modal_damping = 0.5 * (link.modal_damping + link.modal_damping.transpose()).eval();
+  }
 }
 
 LinkModel buildLink(const ArmParameters& arm, std::size_t index, int offset) {
@@ -258,18 +301,7 @@ LinkModel buildLink(const ArmParameters& arm, std::size_t index, int offset) {
     }
   }
 
-  // Modal damping: each mode of the clamped link gets the ratio zeta, D_jj = 2 zeta omega_j M_jj,
-  // M_jj the mass of the mode. Clamped-mass modes are the modes of the link carrying its distal
-  // load, so their mass includes it (M_jj + M phi_j(L)^2 + J phi_j'(L)^2): the loaded cantilever
-  // then has exactly the ratio asked for. Clamped-free modes keep the paper's M_jj.
-  link.modal_damping = Eigen::MatrixXd::Zero(m, m);
-  for (int j = 0; j < m; ++j) {
-    const double modal_mass = link.modal_mass(j, j) +
-                              link.mode_load_mass * link.tip_shape(j) * link.tip_shape(j) +
-                              link.mode_load_inertia * link.tip_slope(j) * link.tip_slope(j);
-    link.modal_damping(j, j) =
-        2.0 * parameters.modal_damping * link.natural_frequencies(j) * modal_mass;
-  }
+  loadedCantilever(arm, index, link);
   return link;
 }
 

@@ -92,15 +92,20 @@ struct LinkModel {
   double first_moment = 0.0;   // rho L^2 / 2  (int rho x dx)
   double second_moment = 0.0;  // rho L^3 / 3  (int rho x^2 dx)
 
-  Eigen::VectorXd lambdas;              // beta_j L
-  Eigen::VectorXd natural_frequencies;  // the cantilever's omega_j (free or loaded tip), rad/s
-  Eigen::VectorXd shape_integral;       // int rho phi dx
-  Eigen::VectorXd shape_moment;         // int rho x phi dx
-  Eigen::MatrixXd modal_mass;           // int rho phi phi^T dx
-  Eigen::MatrixXd modal_stiffness;      // int EI phi'' phi''^T dx  (eq. 7)
-  Eigen::MatrixXd modal_damping;        // 2 zeta omega_j M_jj on the diagonal
-  Eigen::VectorXd tip_shape;            // phi(L)
-  Eigen::VectorXd tip_slope;            // phi'(L)
+  Eigen::VectorXd lambdas;  // beta_j L
+  /// The link as a cantilever carrying everything outboard of it (lumped at its tip, at the
+  /// arm's load configuration), as its modes represent it: omega_j, rad/s, ascending. For
+  /// clamped-mass modes (and clamped-free ones without a load) the shapes' own frequencies.
+  Eigen::VectorXd natural_frequencies;
+  Eigen::VectorXd shape_integral;   // int rho phi dx
+  Eigen::VectorXd shape_moment;     // int rho x phi dx
+  Eigen::MatrixXd modal_mass;       // int rho phi phi^T dx
+  Eigen::MatrixXd modal_stiffness;  // int EI phi'' phi''^T dx  (eq. 7)
+  /// Gives each mode of the loaded cantilever (natural_frequencies) exactly the ratio zeta:
+  /// diagonal 2 zeta omega_j M_jj (loaded modal mass) when the modes are its own, full otherwise.
+  Eigen::MatrixXd modal_damping;
+  Eigen::VectorXd tip_shape;  // phi(L)
+  Eigen::VectorXd tip_slope;  // phi'(L)
   /// phi''(0): the link's curvature at its root per unit of each modal coordinate, so that the
   /// root's bending moment is EI phi''(0)^T d (what a strain gauge at the root reads).
   Eigen::VectorXd root_curvature;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "flexarm/dynamics/dynamics.hpp"
+#include "flexarm/pipeline/input_checks.hpp"
 
 namespace flexarm {
 namespace {
@@ -82,6 +83,7 @@ RunRecorder::RunRecorder(const RunDescription& run, RowStorage storage)
       summary.max_abs_root_strain(i) = std::numeric_limits<double>::quiet_NaN();
     }
   }
+  max_abs_tip_slope_ = Eigen::VectorXd::Zero(links);
   summary.settling_tolerance = run.settling_tolerance;
   // Sized once for the rows the settings ask for; a run stopped early is cut in finish().
   const long rows = outputRowCount(run.settings);
@@ -116,6 +118,20 @@ void RunRecorder::record(double t, const Eigen::VectorXd& q, const Eigen::Vector
                    0.5 * link.thickness * std::abs(moments(i)) / link.flexural_rigidity);
     }
   }
+  bool pinned = false;
+  for (int i = 0; i < model.linkCount(); ++i) {
+    const LinkModel& link = model.link(i);
+    if (link.modes > 0) {
+      const double slope = link.tip_slope.dot(q.segment(link.coordinate_offset + 1, link.modes));
+      max_abs_tip_slope_(i) = std::max(max_abs_tip_slope_(i), std::abs(slope));
+    }
+    // At the limit to round-off: the controller's clamp returns the limit itself.
+    if (i < run_.torque_limit.size() &&
+        std::abs(torques(i)) >= run_.torque_limit(i) * (1.0 - 1e-9)) {
+      pinned = true;
+    }
+  }
+  pinned_rows_ += pinned ? 1 : 0;
   summary.final_tip = tip;
   tips_.push_back(tip);
   if (rows_ == 0) {
@@ -192,7 +208,8 @@ void RunRecorder::findSettlingTime(Summary& summary) const {
 }
 
 std::vector<std::string> stiffeningWarnings(const Model& model,
-                                            const Eigen::VectorXd& max_abs_link_rate) {
+                                            const Eigen::VectorXd& max_abs_link_rate,
+                                            const std::string& cause) {
   std::vector<std::string> warnings;
   if (model.geometricStiffening()) {
     return warnings;
@@ -216,8 +233,49 @@ std::vector<std::string> stiffeningWarnings(const Model& model,
                     "link under rotation (its frequencies come out low, and it buckles at 100 %%): "
                     "set arm.geometric_stiffening: true",
                     i + 1, rate, 100.0 * rate / first, first);
-      warnings.emplace_back(text);
+      warnings.emplace_back(std::string(text) + cause);
     }
+  }
+  return warnings;
+}
+
+std::vector<std::string> RunRecorder::validityWarnings(const Summary& summary) const {
+  const Model& model = *run_.model;
+  const std::string cause = likelierCause(run_.implausible_inputs);
+  std::vector<std::string> warnings;
+  char text[400];
+  for (int i = 0; i < model.linkCount(); ++i) {
+    const LinkModel& link = model.link(i);
+    if (link.modes == 0) {
+      continue;
+    }
+    const double length = link.parameters.length;
+    const double deflection = summary.max_abs_tip_deflection(i);
+    if (deflection > kMaxDeflectionFraction * length) {
+      std::snprintf(text, sizeof text,
+                    "arm.links[%d]: link %d's tip deflects up to %.4g mm, %.3g %% of its %.3g m "
+                    "length: beyond %.0f %% the small-deflection beam of the model no longer holds "
+                    "(its error passes 1 %%), and the result is outside the model",
+                    i, i + 1, 1e3 * deflection, 100.0 * deflection / length, length,
+                    100.0 * kMaxDeflectionFraction);
+      warnings.emplace_back(std::string(text) + cause);
+    } else if (max_abs_tip_slope_(i) > kMaxTipSlope) {
+      std::snprintf(text, sizeof text,
+                    "arm.links[%d]: link %d's tip turns up to %.3g rad from its chord: beyond "
+                    "%.2g rad the small-slope beam of the model no longer holds, and the result is "
+                    "outside the model",
+                    i, i + 1, max_abs_tip_slope_(i), kMaxTipSlope);
+      warnings.emplace_back(std::string(text) + cause);
+    }
+  }
+  if (rows_ > 0 &&
+      static_cast<double>(pinned_rows_) > kMaxPinnedShare * static_cast<double>(rows_)) {
+    std::snprintf(text, sizeof text,
+                  "control.torque_limit: a joint is at its torque limit on %.0f %% of the rows: "
+                  "the arm is not following its command, and the result shows the limit more "
+                  "than the arm (a move too fast for the limit, or an arm heavier than meant)",
+                  100.0 * static_cast<double>(pinned_rows_) / static_cast<double>(rows_));
+    warnings.emplace_back(std::string(text) + cause);
   }
   return warnings;
 }
@@ -252,8 +310,12 @@ Result RunRecorder::finish(const SimulationOutcome& outcome) {
   // a run that diverges), else the arm's own.
   const std::vector<std::string> rotation = stiffeningWarnings(
       *run_.model,
-      run_.commanded_link_rates.size() > 0 ? run_.commanded_link_rates : summary.max_abs_link_rate);
+      run_.commanded_link_rates.size() > 0 ? run_.commanded_link_rates : summary.max_abs_link_rate,
+      likelierCause(run_.implausible_inputs));
   summary.warnings.insert(summary.warnings.end(), rotation.begin(), rotation.end());
+  const std::vector<std::string> validity = validityWarnings(summary);
+  summary.warnings.insert(summary.warnings.end(), validity.begin(), validity.end());
+  summary.within_model = summary.complete && validity.empty();
   return std::move(result_);
 }
 

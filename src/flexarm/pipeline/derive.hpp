@@ -47,17 +47,33 @@ struct RunDescription {
   /// The band about its final point the tip must stay in to count as settled, m
   /// (`metrics.settling_tolerance`).
   double settling_tolerance = 1e-3;
+  /// Each joint's torque limit (N m; empty for none): a run pinned at it is outside the model.
+  Eigen::VectorXd torque_limit;
+  /// The scenario's inputs no real arm has (Scenario::implausible_inputs), named by the findings.
+  std::vector<std::string> implausible_inputs;
 };
 
 /// The fraction of a link's first (cantilever) frequency above which a run without geometric
 /// stiffening is warned about.
 inline constexpr double kStiffeningWarningFraction = 0.3;
 
+/// The model's range (docs/model.md, "Validity"). The links are linear Euler-Bernoulli beams whose
+/// deflections add to the rigid motion: a tip deflection within this fraction of the length (and,
+/// for a tip-loaded cantilever, the slope 1.5 times it) keeps the elastica's nonlinear terms
+/// (shortening, large slopes) under about 1 % of the result. Geometric stiffening extends the
+/// range of rotation rates, not of deflections.
+inline constexpr double kMaxDeflectionFraction = 0.1;
+inline constexpr double kMaxTipSlope = 0.15;  // rad
+/// A run with a joint at its torque limit on more than this share of its rows is not following its
+/// command: the result reflects the limit, not the arm.
+inline constexpr double kMaxPinnedShare = 0.5;
+
 /// The warnings of a run whose links turned at up to `max_abs_link_rate` (per link, rad/s): one per
 /// flexible link turning faster than kStiffeningWarningFraction of its first frequency, when the
-/// model leaves geometric stiffening out.
+/// model leaves geometric stiffening out; `cause` (likelierCause) ends each.
 std::vector<std::string> stiffeningWarnings(const Model& model,
-                                            const Eigen::VectorXd& max_abs_link_rate);
+                                            const Eigen::VectorXd& max_abs_link_rate,
+                                            const std::string& cause = {});
 
 /// The sink the simulator writes into. Each row is completed (outputs/outputs.hpp's declared
 /// outputs) and its figures gathered as it is recorded; finish() makes the Result. The model,
@@ -79,6 +95,9 @@ class RunRecorder final : public SampleSink {
  private:
   void storeRow();
   void findSettlingTime(Summary& summary) const;
+  /// The findings of a run that left the model's range (kMaxDeflectionFraction, kMaxTipSlope,
+  /// kMaxPinnedShare), one sentence each.
+  [[nodiscard]] std::vector<std::string> validityWarnings(const Summary& summary) const;
   RunDescription run_;
   const bool keep_rows_;
   RowContext context_;
@@ -88,6 +107,8 @@ class RunRecorder final : public SampleSink {
   std::optional<trajectory::RigidArm> rigid_arm_;  // the rigid tip of a command
   std::optional<TrackingMetrics> metrics_;
   std::vector<Eigen::Vector2d> tips_;  // every row's tip, for the settling time
+  Eigen::VectorXd max_abs_tip_slope_;  // per link, rad: phi'(L)^T d
+  long pinned_rows_ = 0;               // rows with a joint at its torque limit
   double first_time_ = 0.0;
   long rows_ = 0;
   double last_time_ = 0.0;

@@ -412,6 +412,15 @@ const std::vector<Figure>& figures() {
         "peak root strain {link}",
         OutputIndex::kLink},
        [](const Summary& s, std::size_t k) { return entry(s.max_abs_root_strain, k); }},
+      {{{"within_model", "",
+         "whether the run completed inside the model's range (small deflections and slopes, a "
+         "torque not pinned at its limit; docs/model.md, \"Validity\"): 1 or 0 in results.csv",
+         kBoth},
+        "within the model",
+        OutputIndex::kNone},
+       [](const Summary& s, std::size_t) { return s.within_model ? 1.0 : 0.0; },
+       nullptr,
+       [](const Summary& s, ordered_json& out) { out["within_model"] = s.within_model; }},
   };
   return kFigures;
 }

@@ -1,5 +1,6 @@
 #include "flexarm/pipeline/input_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
@@ -12,21 +13,24 @@
 namespace flexarm {
 namespace {
 
-// A shaper frequency (Hz) given for closed-loop mode `mode` (1 the lowest) against that mode at the
-// start: nothing when it is within the factor.
+// A shaper frequency (Hz) given for link mode `mode` (shaper.modes: 1 the lowest closed-loop mode
+// dominated by the links' bending) against that mode at the start: nothing when it is within the
+// factor.
 void checkShaperFrequency(double frequency, int mode, const std::string& key,
                           const ModalAnalysis& modes, std::vector<std::string>& warnings) {
-  if (mode < 1 || static_cast<std::size_t>(mode) > modes.modes.size() || frequency <= 0.0) {
+  const std::vector<std::size_t> link_modes = modes.linkModes();
+  if (mode < 1 || static_cast<std::size_t>(mode) > link_modes.size() || frequency <= 0.0) {
     return;
   }
-  const double shaped = modes.modes[static_cast<std::size_t>(mode - 1)].frequency_hz;
+  const std::size_t shaped_index = link_modes[static_cast<std::size_t>(mode - 1)];
+  const double shaped = modes.modes[shaped_index].frequency_hz;
   const double ratio = frequency > shaped ? frequency / shaped : shaped / frequency;
   if (ratio <= kShaperMismatchFactor) {
     return;
   }
   std::ostringstream text;
   text << std::setprecision(4) << key << ": " << frequency << " Hz is " << ratio << " times "
-       << (frequency > shaped ? "above" : "below") << " the closed-loop mode it shapes (mode "
+       << (frequency > shaped ? "above" : "below") << " the closed-loop mode it shapes (link mode "
        << mode << ", " << shaped << " Hz at the start)";
   // The commonest slip: an angular frequency where Hz were meant, or the other way round.
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -37,18 +41,36 @@ void checkShaperFrequency(double frequency, int mode, const std::string& key,
     text << "; 2 pi times it is the mode's " << shaped << " Hz";
   } else {
     for (std::size_t k = 0; k < modes.modes.size(); ++k) {
-      const double other = modes.modes[k].frequency_hz;
-      if (static_cast<int>(k) + 1 != mode && std::abs(frequency / other - 1.0) < 0.1) {
-        text << "; it is near mode " << k + 1 << " (" << other
-             << " Hz): to shape that mode, list it in shaper.modes";
-        break;
+      const Mode& other = modes.modes[k];
+      if (k == shaped_index || std::abs(frequency / other.frequency_hz - 1.0) >= 0.1) {
+        continue;
       }
+      text << "; it is near the closed-loop mode at " << other.frequency_hz << " Hz";
+      const auto position = std::find(link_modes.begin(), link_modes.end(), k);
+      if (position != link_modes.end()) {
+        text << " (link mode " << position - link_modes.begin() + 1
+             << "): to shape that mode, list it in shaper.modes";
+      } else {
+        text << ", a joint mode (" << std::setprecision(2) << 100.0 * other.elastic_energy_fraction
+             << " % of its energy in the links' bending: the arm swinging against its "
+                "controller), which shaper.modes does not count: to shape it, give its frequency "
+                "and damping";
+      }
+      break;
     }
   }
   warnings.push_back(text.str());
 }
 
 }  // namespace
+
+std::string likelierCause(const std::vector<std::string>& implausible_inputs) {
+  if (implausible_inputs.empty()) {
+    return {};
+  }
+  return "; but " + implausible_inputs.front() +
+         " is outside what real arms have (warned above), the likelier cause";
+}
 
 std::vector<std::string> planWarnings(const Scenario& scenario, const Model& model,
                                       const SimulationSettings& settings,
@@ -85,6 +107,47 @@ std::vector<std::string> planWarnings(const Scenario& scenario, const Model& mod
       }
     }
   }
+  // An `auto` shaper takes the link modes at the start (isLinkMode). It says so when the choice is
+  // not clear-cut: the mode it picks has little more than half its energy in the bending, or a
+  // mode of the other kind with a fair share of it lies within 15 % in frequency (the two then
+  // mix along the path, and which one rings depends on the move).
+  if (shaper.active() && !shaper.frequenciesGiven() && shaper.space == ShaperSpace::kJoint) {
+    const std::vector<std::size_t> link_modes = modes.linkModes();
+    for (const int number : shaper.modes) {
+      if (number < 1 || static_cast<std::size_t>(number) > link_modes.size()) {
+        continue;
+      }
+      const std::size_t picked_index = link_modes[static_cast<std::size_t>(number - 1)];
+      const Mode& picked = modes.modes[picked_index];
+      const Mode* rival = nullptr;
+      for (std::size_t k = 0; k < modes.modes.size(); ++k) {
+        const Mode& other = modes.modes[k];
+        if (k != picked_index && !isLinkMode(other) &&
+            other.elastic_energy_fraction >= kAmbiguousRivalEnergyFraction &&
+            std::abs(other.frequency_hz / picked.frequency_hz - 1.0) <= kAmbiguousFrequencyBand) {
+          rival = &other;
+          break;
+        }
+      }
+      if (picked.elastic_energy_fraction >= kClearLinkModeEnergyFraction && rival == nullptr) {
+        continue;
+      }
+      std::ostringstream text;
+      text << std::setprecision(3) << "shaper.frequency: auto shapes link mode " << number << " ("
+           << picked.frequency_hz << " Hz at the start, " << 100.0 * picked.elastic_energy_fraction
+           << " % of its energy in the links' bending)";
+      if (rival != nullptr) {
+        text << ", but the closed-loop mode at " << rival->frequency_hz << " Hz ("
+             << 100.0 * rival->elastic_energy_fraction
+             << " % in the bending) is as near and as mixed";
+      } else {
+        text << ", a mode that is nearly as much the joints' as the links'";
+      }
+      text << ": check `flexarm modes` and give shaper.frequency and shaper.damping if another "
+              "mode rings";
+      warnings.push_back(text.str());
+    }
+  }
   // A closed-loop mode faster than the rows can resolve and faster than anything the arm has with
   // its joints held: the controller made the loop this stiff (its motion aliases in
   // timeseries.csv), most often a gain or a small hub inertia. The arm's own fast elastic modes
@@ -101,7 +164,8 @@ std::vector<std::string> planWarnings(const Scenario& scenario, const Model& mod
            << " Hz, faster than rows every " << settings.output_step
            << " s (simulation.output_step) can show (" << nyquist
            << " Hz): the gains, or a small arm.links[i].hub_inertia, make the loop this stiff; "
-              "lower them or shorten the output step";
+              "lower them or shorten the output step"
+           << likelierCause(scenario.implausible_inputs);
       warnings.push_back(text.str());
     }
   }

@@ -1,7 +1,8 @@
 #pragma once
 // Findings about a well-formed scenario that the arm itself shows to be probably not what was
-// meant (docs/errors.md, "Warnings"): a shaper frequency far from every closed-loop mode, and a
-// closed loop faster than the output step can show. Each is one sentence naming the key path.
+// meant (docs/errors.md, "Warnings"): a shaper frequency far from every closed-loop mode, a closed
+// loop faster than the output step can show, and an `auto` shaper's pick of a mode that is not
+// clearly the links'. Each is one sentence naming the key path.
 
 #include <string>
 #include <vector>
@@ -15,7 +16,20 @@ namespace flexarm {
 /// closed-loop mode at the start.
 inline constexpr double kShaperMismatchFactor = 1.5;
 
+/// An `auto` shaper's pick is reported as ambiguous when less than this share of its energy is in
+/// the links' bending (isLinkMode takes it from 0.5: within 0.1 of that the energy is nearly
+/// evenly shared) ...
+inline constexpr double kClearLinkModeEnergyFraction = 0.6;
+/// ... or when a joint mode with at least this share lies within this relative band of it.
+inline constexpr double kAmbiguousRivalEnergyFraction = 0.3;
+inline constexpr double kAmbiguousFrequencyBand = 0.15;
+
 struct StartAnalysis;
+
+/// The clause a finding that would blame a gain or the model's options ends with when the scenario
+/// has inputs no real arm has (Scenario::implausible_inputs): names the first of them as the
+/// likelier cause. Empty when every input is plausible.
+std::string likelierCause(const std::vector<std::string>& implausible_inputs);
 
 /// The warnings of a scenario's plan: the closed-loop modes at the start (the plan's start
 /// analysis, under the scenario's feedback law) against its shaper frequencies and its output

@@ -307,6 +307,10 @@ RunPlan::RunPlan(const Scenario& scenario, const ControllerFactory& controller)
     }
   }
   warnings_ = scenario.warnings;
+  implausible_inputs_ = scenario.implausible_inputs;
+  if (scenario.control) {
+    torque_limit_ = scenario.control->torque_limit;
+  }
   const std::vector<std::string> found = planWarnings(scenario, model_, settings_, start_);
   warnings_.insert(warnings_.end(), found.begin(), found.end());
   if (has_trajectory_ && settings_.duration < command_->restTime() - 1e-9) {
@@ -344,6 +348,8 @@ RunDescription RunPlan::description() const {
   }
   run.warnings = warnings_;
   run.settling_tolerance = settling_tolerance_;
+  run.torque_limit = torque_limit_;
+  run.implausible_inputs = implausible_inputs_;
   if (has_trajectory_) {
     run.commanded_link_rates = commandedLinkRates(*command_, settings_.duration);
   }

@@ -90,6 +90,8 @@ class RunPlan {
   ShaperFigures shaper_;
   std::vector<std::string> segment_types_;  // per trajectory segment ("arc", "line", ...)
   std::vector<std::string> warnings_;
+  std::vector<std::string> implausible_inputs_;  // the scenario's (Scenario::implausible_inputs)
+  Eigen::VectorXd torque_limit_;                 // control.torque_limit; empty for none
 };
 
 }  // namespace flexarm

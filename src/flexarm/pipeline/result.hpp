@@ -95,6 +95,10 @@ struct Summary {
   long rhs_evaluations = 0;
   long jacobian_evaluations = 0;
   double compute_seconds = 0.0;  // wall time of the run in memory (the files not included)
+  /// Whether the run completed without leaving the model's range (docs/model.md, "Validity"): no
+  /// tip deflection beyond kMaxDeflectionFraction of its link, no tip slope beyond kMaxTipSlope, no
+  /// torque at its limit for most of the run. A finding says which limit was passed.
+  bool within_model = false;
   /// Findings about a well-formed run that is probably not what was meant, one sentence each
   /// (summary.json "warnings"; `flexarm run` prints them as "flexarm: warning: ..." lines).
   std::vector<std::string> warnings;

@@ -520,17 +520,20 @@ std::vector<double> restartTimes(const System& system, double end) {
   return distinct;
 }
 
-// A deflection larger than the link itself is outside the model's small-deflection theory: the
-// run has diverged, whatever the integrator says.
+// A tip deflection larger than the link itself is far outside the model's small-deflection theory
+// (docs/model.md, "Validity"): the run has diverged, whatever the integrator says. A single modal
+// coordinate past the length is caught by the same test, as phi_j(L) = +-2 for clamped-free shapes.
 bool diverged(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   if (!q.allFinite() || !v.allFinite()) {
     return true;
   }
   for (const LinkModel& link : model.links()) {
-    for (int j = 1; j <= link.modes; ++j) {
-      if (std::abs(q(link.coordinate_offset + j)) > link.parameters.length) {
-        return true;
-      }
+    if (link.modes == 0) {
+      continue;
+    }
+    const double tip = link.tip_shape.dot(q.segment(link.coordinate_offset + 1, link.modes));
+    if (std::abs(tip) > link.parameters.length) {
+      return true;
     }
   }
   return false;
@@ -618,7 +621,7 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
       break;
     }
     if (diverged(model, system.q, system.v)) {
-      fail("the simulation diverged (a deflection exceeded its link's length)",
+      fail("the simulation diverged (a link's tip deflection exceeded its length)",
            "gains too high for the links' stiffness, a motion too fast for its modes, a link "
            "turning fast without arm.geometric_stiffening, or an unstable controller");
       break;

@@ -1,4 +1,4 @@
-# warns: shaper.frequency: 0.29 Hz is 6.286 times below the closed-loop mode it shapes (mode 1, 1.823 Hz at the start); 2 pi times it is the mode's 1.823 Hz
+# warns: shaper.frequency: 0.29 Hz is 6.286 times below the closed-loop mode it shapes (link mode 1, 1.823 Hz at the start); 2 pi times it is the mode's 1.823 Hz
 # Hz divided by 2 pi once too often.
 arm:
   links:

@@ -1,4 +1,4 @@
-# warns: shaper.frequency: 11.45 Hz is 6.281 times above the closed-loop mode it shapes (mode 1, 1.823 Hz at the start); 11.45 rad/s is 1.822 Hz: if rad/s were meant, give 1.822
+# warns: shaper.frequency: 11.45 Hz is 6.281 times above the closed-loop mode it shapes (link mode 1, 1.823 Hz at the start); 11.45 rad/s is 1.822 Hz: if rad/s were meant, give 1.822
 # The issue's example: the shaper frequency in rad/s.
 arm:
   links:

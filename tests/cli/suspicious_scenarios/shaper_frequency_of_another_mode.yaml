@@ -1,4 +1,4 @@
-# warns: shaper.frequency: 9.2 Hz is 5.047 times above the closed-loop mode it shapes (mode 1, 1.823 Hz at the start); it is near mode 2 (9.072 Hz): to shape that mode, list it in shaper.modes
+# warns: shaper.frequency: 9.2 Hz is 5.047 times above the closed-loop mode it shapes (link mode 1, 1.823 Hz at the start); it is near the closed-loop mode at 9.072 Hz (link mode 2): to shape that mode, list it in shaper.modes
 arm:
   links:
     - {length: 0.5, mass_per_length: 0.4239, flexural_rigidity: 3.78, modes: 2}

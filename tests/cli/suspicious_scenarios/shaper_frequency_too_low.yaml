@@ -1,4 +1,4 @@
-# warns: shaper.frequency: 0.5 Hz is 3.646 times below the closed-loop mode it shapes (mode 1
+# warns: shaper.frequency: 0.5 Hz is 3.646 times below the closed-loop mode it shapes (link mode 1
 arm:
   links:
     - {length: 0.5, mass_per_length: 0.4239, flexural_rigidity: 3.78, modes: 2}

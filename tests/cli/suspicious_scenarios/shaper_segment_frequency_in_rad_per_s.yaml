@@ -1,4 +1,4 @@
-# warns: shaper.frequency[1] (segment 2): 11.4 Hz is 6.253 times above the closed-loop mode it shapes (mode 1
+# warns: shaper.frequency[1] (segment 2): 11.4 Hz is 6.253 times above the closed-loop mode it shapes (link mode 1
 arm:
   links:
     - {length: 0.5, mass_per_length: 0.4239, flexural_rigidity: 3.78, modes: 2}

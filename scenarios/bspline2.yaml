@@ -26,3 +26,8 @@ simulation:
   output_step: 0.001
   rtol: 1.0e-5           # against rtol 1e-11: hub 4.5e-8 rad, tip 5.5e-4 (docs/performance.md)
   atol: 1.0e-7
+# The paper's model keeps two clamped-free modes per link, with which the first closed-loop mode
+# is 2-3 % above its converged value (docs/model.md, "Convergence of the assumed modes"): the
+# paper's runs accept that, and warn only when a mode they shape or feed back moves by 5 %.
+metrics:
+  convergence_tolerance: 0.05

@@ -30,3 +30,8 @@ shaper:
   type: zvdd
   frequency: auto
   damping: auto
+# The paper's model keeps two clamped-free modes per link, with which the first closed-loop mode
+# is 2-3 % above its converged value (docs/model.md, "Convergence of the assumed modes"): the
+# paper's runs accept that, and warn only when a mode they shape or feed back moves by 5 %.
+metrics:
+  convergence_tolerance: 0.05

@@ -60,6 +60,10 @@ struct ShaperSettings {
 struct MetricsSettings {
   /// The band about its final point the tip must stay in to count as settled, m.
   double settling_tolerance = 1e-3;
+  /// How far (relative) the shaped mode, or a mode below the controller's bandwidth, may move when
+  /// every flexible link is given kConvergenceExtraModes more modes before the run warns that the
+  /// scenario's modes do not converge it.
+  double convergence_tolerance = 0.01;
 };
 
 /// Largest number of output rows a run may ask for (duration / output_step); checked before

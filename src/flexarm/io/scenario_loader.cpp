@@ -920,10 +920,14 @@ Scenario readScenario(YAML::Node root, const std::string& source,
     scenario.simulation = readSimulation(reader, root["simulation"]);
     if (const YAML::Node metrics = root["metrics"]) {
       reader.requireMap(metrics, "metrics");
-      reader.allowOnly(metrics, "metrics", {"settling_tolerance"});
+      reader.allowOnly(metrics, "metrics", {"settling_tolerance", "convergence_tolerance"});
       if (metrics["settling_tolerance"]) {
         scenario.metrics.settling_tolerance =
             reader.positive(metrics["settling_tolerance"], "metrics.settling_tolerance");
+      }
+      if (metrics["convergence_tolerance"]) {
+        scenario.metrics.convergence_tolerance =
+            reader.positive(metrics["convergence_tolerance"], "metrics.convergence_tolerance");
       }
     }
     if (root["trajectory"]) {

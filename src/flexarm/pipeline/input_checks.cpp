@@ -62,6 +62,93 @@ void checkShaperFrequency(double frequency, int mode, const std::string& key,
   warnings.push_back(text.str());
 }
 
+// The shaped link modes and the modes below the controller's bandwidth (the highest joint mode's
+// frequency, when the loop has joint modes), with the scenario's modes against every flexible link
+// given kConvergenceExtraModes more (the same family, the same law, the start analysed again):
+// the worst relative move, reported when it passes metrics.convergence_tolerance. A Rayleigh-Ritz
+// basis only lowers the held frequencies as it grows, and the closed-loop ones follow them
+// (docs/model.md, "Convergence of the assumed modes"). Not for an LQR law (below).
+void checkConvergence(const Scenario& scenario, const StartAnalysis& start,
+                      std::vector<std::string>& warnings) {
+  ArmParameters refined = scenario.arm;
+  bool grown = false;
+  for (LinkParameters& link : refined.links) {
+    if (link.modes > 0 && link.modes < kMaxModesPerLink) {
+      link.modes = std::min(link.modes + kConvergenceExtraModes, kMaxModesPerLink);
+      grown = true;
+    }
+  }
+  // An LQR gain is designed on the scenario's own modes: more modes would make another controller,
+  // and its convergence is that design's question, not the arm's.
+  if (!grown || !scenario.control || scenario.control->law == ControlLaw::kLqr) {
+    return;
+  }
+  const ModalAnalysis& coarse = start.modes;
+  const ShaperSettings& shaper = scenario.shaper;
+  const bool shaped = shaper.active() && shaper.space == ShaperSpace::kJoint;
+  double bandwidth = 0.0;
+  for (const Mode& mode : coarse.modes) {
+    if (!isLinkMode(mode)) {
+      bandwidth = std::max(bandwidth, mode.frequency_hz);
+    }
+  }
+  if (!shaped && bandwidth == 0.0) {
+    return;  // nothing shaped, and every mode the links': nothing the result hangs on
+  }
+  // Which modes matter: (position in the coarse list, position in the refined list, what it is).
+  struct Checked {
+    std::size_t coarse, fine;
+    std::string what;
+  };
+  const Model model = Model::build(refined);
+  Workspace workspace(model);
+  const ModalAnalysis fine =
+      feedbackModes(model, workspace, start.hub_angles,
+                    linearFeedback(model, *scenario.control, start.hub_angles));
+  std::vector<Checked> checked;
+  if (shaped) {
+    const std::vector<std::size_t> coarse_links = coarse.linkModes();
+    const std::vector<std::size_t> fine_links = fine.linkModes();
+    for (const int number : shaper.modes) {
+      const auto k = static_cast<std::size_t>(number - 1);
+      if (number >= 1 && k < coarse_links.size() && k < fine_links.size()) {
+        checked.push_back(
+            {coarse_links[k], fine_links[k], "the shaped link mode " + std::to_string(number)});
+      }
+    }
+  }
+  for (std::size_t k = 0; k < coarse.modes.size() && k < fine.modes.size(); ++k) {
+    if (coarse.modes[k].frequency_hz <= bandwidth) {
+      checked.push_back({k, k,
+                         "the closed-loop mode " + std::to_string(k + 1) +
+                             ", below the controller's bandwidth,"});
+    }
+  }
+  const Checked* worst = nullptr;
+  double worst_error = scenario.metrics.convergence_tolerance;
+  for (const Checked& entry : checked) {
+    const double error = std::abs(
+        coarse.modes[entry.coarse].frequency_hz / fine.modes[entry.fine].frequency_hz - 1.0);
+    if (error > worst_error) {
+      worst_error = error;
+      worst = &entry;
+    }
+  }
+  if (worst == nullptr) {
+    return;
+  }
+  std::ostringstream text;
+  text << std::setprecision(4) << "arm.links[i].modes: " << worst->what << " is at "
+       << coarse.modes[worst->coarse].frequency_hz << " Hz at the start with the scenario's modes "
+       << "and at " << fine.modes[worst->fine].frequency_hz << " Hz with " << kConvergenceExtraModes
+       << " more per link, " << std::setprecision(2) << 100.0 * worst_error
+       << " % apart: not converged to " << std::setprecision(3)
+       << 100.0 * scenario.metrics.convergence_tolerance
+       << " % (metrics.convergence_tolerance); give more modes per link or clamped-mass modes "
+          "(`flexarm modes --convergence` shows how many)";
+  warnings.push_back(text.str());
+}
+
 }  // namespace
 
 std::string likelierCause(const std::vector<std::string>& implausible_inputs) {
@@ -148,6 +235,7 @@ std::vector<std::string> planWarnings(const Scenario& scenario, const Model& mod
       warnings.push_back(text.str());
     }
   }
+  checkConvergence(scenario, start, warnings);
   // A closed-loop mode faster than the rows can resolve and faster than anything the arm has with
   // its joints held: the controller made the loop this stiff (its motion aliases in
   // timeseries.csv), most often a gain or a small hub inertia. The arm's own fast elastic modes

@@ -1,8 +1,9 @@
 #pragma once
 // Findings about a well-formed scenario that the arm itself shows to be probably not what was
 // meant (docs/errors.md, "Warnings"): a shaper frequency far from every closed-loop mode, a closed
-// loop faster than the output step can show, and an `auto` shaper's pick of a mode that is not
-// clearly the links'. Each is one sentence naming the key path.
+// loop faster than the output step can show, an `auto` shaper's pick of a mode that is not
+// clearly the links', and a shaped mode (or one below the controller's bandwidth) that the
+// scenario's number of modes does not converge. Each is one sentence naming the key path.
 
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct StartAnalysis;
 /// has inputs no real arm has (Scenario::implausible_inputs): names the first of them as the
 /// likelier cause. Empty when every input is plausible.
 std::string likelierCause(const std::vector<std::string>& implausible_inputs);
+
+/// The modes the convergence check adds to every flexible link (up to kMaxModesPerLink).
+inline constexpr int kConvergenceExtraModes = 4;
 
 /// The warnings of a scenario's plan: the closed-loop modes at the start (the plan's start
 /// analysis, under the scenario's feedback law) against its shaper frequencies and its output

@@ -1,8 +1,14 @@
 #include "flexarm/common/format.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
+
+#if defined(__EMSCRIPTEN__)
+// Emscripten's libc++ has no std::to_chars(double): the same text from Dragonbox's digits.
+#include "flexarm/common/shortest_digits.hpp"
+#else
+#include <charconv>
+#endif
 
 namespace flexarm {
 
@@ -10,9 +16,13 @@ void appendShortest(std::string& text, double value) {
   if (std::isnan(value)) {
     return;
   }
+#if defined(__EMSCRIPTEN__)
+  detail::appendShortestDigits(text, value);
+#else
   char buffer[32];  // the longest shortest form, "-2.2250738585072014e-308", has 24
   const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   text.append(buffer, result.ptr);
+#endif
 }
 
 std::string formatShortest(double value) {

@@ -51,7 +51,14 @@ export DEBIAN_FRONTEND=noninteractive
 # --- 1. Debian packages -------------------------------------------------------------------------
 # emscripten 3.1.6 brings clang-14, lld-14, llvm-14 and binaryen; it depends on nodejs, and a
 # nodejs that is already installed (Debian's 18 or another 18+) is kept.
-packages=(emscripten nodejs cmake make dpkg-dev xz-utils python3)
+# libdragonbox-dev: the shortest digits of a double for common/format.cpp, whose std::to_chars(double)
+# emscripten's libc++ 13 lacks (header-only use; src/flexarm/common/shortest_digits.hpp).
+packages=(emscripten nodejs cmake make dpkg-dev xz-utils python3 libdragonbox-dev)
+# npm installs the page's plotting library and the tests' browser driver (pinned lock files);
+# Debian's nodejs comes without it, NodeSource's has its own.
+if ! command -v npm > /dev/null; then
+  packages+=(npm)
+fi
 # FLEXARM_WEB_WITH_BROWSER=1 adds Debian's headless-capable Chromium for the page tests.
 if [[ "${FLEXARM_WEB_WITH_BROWSER:-0}" == 1 ]]; then
   packages+=(chromium chromium-driver)
@@ -105,10 +112,41 @@ sundials_done() {
      -f $prefix/lib/cmake/sundials/SUNDIALSConfig.cmake ]]
 }
 yamlcpp_done() {
-  [[ -f $yamlcpp_stamp && -f $prefix/lib/libyaml-cpp.a && -f $prefix/lib/cmake/yaml-cpp/yaml-cpp-config.cmake &&
-     -f $prefix/share/eigen3/cmake/Eigen3Config.cmake &&
-     -f $prefix/share/cmake/nlohmann_json/nlohmann_jsonConfig.cmake ]]
+  [[ -f $yamlcpp_stamp && -f $prefix/lib/libyaml-cpp.a && -f $prefix/lib/cmake/yaml-cpp/yaml-cpp-config.cmake ]]
 }
+header_only_done() {
+  [[ -f $prefix/share/eigen3/cmake/Eigen3Config.cmake &&
+     -f $prefix/share/cmake/nlohmann_json/nlohmann_jsonConfig.cmake &&
+     -f $prefix/include/dragonbox/dragonbox.h ]]
+}
+
+# Eigen, nlohmann-json and Dragonbox are header-only: point the prefix at Debian's headers and copy
+# Eigen's and nlohmann-json's (relocatable) CMake package files, so that find_package() finds them
+# under the wasm toolchain (which searches packages only below CMAKE_FIND_ROOT_PATH) and no
+# -I/usr/include, which would mix glibc's headers into the wasm build, is ever needed. Dragonbox's
+# own package names its native static library, so the wasm build finds its header by path only.
+lay_header_only() {
+  local dragonbox
+  dragonbox=$(dpkg -L libdragonbox-dev | grep '/dragonbox/dragonbox\.h$' | head -1)
+  for header in /usr/include/eigen3/Eigen/Core /usr/include/nlohmann/json.hpp "$dragonbox"; do
+    if [[ ! -f $header ]]; then
+      log "error: ${header:-dragonbox.h} is missing: run scripts/install-deps.sh" \
+          "(libeigen3-dev, nlohmann-json3-dev) and this script (libdragonbox-dev)"
+      exit 1
+    fi
+  done
+  mkdir -p "$prefix/include" "$prefix/share/eigen3" "$prefix/share/cmake"
+  ln -sfn /usr/include/eigen3 "$prefix/include/eigen3"
+  ln -sfn /usr/include/nlohmann "$prefix/include/nlohmann"
+  ln -sfn "$(dirname "$dragonbox")" "$prefix/include/dragonbox"
+  rm -rf "$prefix/share/eigen3/cmake" "$prefix/share/cmake/nlohmann_json"
+  cp -r /usr/share/eigen3/cmake "$prefix/share/eigen3/cmake"
+  cp -r /usr/share/cmake/nlohmann_json "$prefix/share/cmake/nlohmann_json"
+}
+
+if ! header_only_done; then
+  lay_header_only
+fi
 if sundials_done && yamlcpp_done; then
   exit 0
 fi
@@ -212,26 +250,6 @@ build_yamlcpp() {
      nice -n 19 emmake make install > install.log 2>&1) || { tail -40 "$b/build.log"; exit 1; }
 }
 
-# Eigen and nlohmann-json are header-only: point the prefix at Debian's headers and copy their
-# (relocatable) CMake package files, so that find_package() finds them under the wasm toolchain
-# (which searches packages only below CMAKE_FIND_ROOT_PATH) and no -I/usr/include, which would
-# mix glibc's headers into the wasm build, is ever needed.
-lay_header_only() {
-  mkdir -p "$prefix/include" "$prefix/share/eigen3" "$prefix/share/cmake"
-  ln -sfn /usr/include/eigen3 "$prefix/include/eigen3"
-  ln -sfn /usr/include/nlohmann "$prefix/include/nlohmann"
-  rm -rf "$prefix/share/eigen3/cmake" "$prefix/share/cmake/nlohmann_json"
-  cp -r /usr/share/eigen3/cmake "$prefix/share/eigen3/cmake"
-  cp -r /usr/share/cmake/nlohmann_json "$prefix/share/cmake/nlohmann_json"
-}
-
-for header in /usr/include/eigen3/Eigen/Core /usr/include/nlohmann/json.hpp; do
-  if [[ ! -f $header ]]; then
-    log "error: $header is missing: run scripts/install-deps.sh (libeigen3-dev, nlohmann-json3-dev)"
-    exit 1
-  fi
-done
-
 write_stamp() { # file what
   { echo "$2"; emcc --version | head -1; date -u +%Y-%m-%dT%H:%M:%SZ; } > "$1"
 }
@@ -245,7 +263,6 @@ fi
 if ! yamlcpp_done; then
   rm -f "$prefix"/.yaml-cpp-*.done
   build_yamlcpp
-  lay_header_only
   write_stamp "$yamlcpp_stamp" "yaml-cpp $yamlcpp_version ($eh_flag)"
 fi
 log "done after $((SECONDS - start)) s: $prefix"

@@ -27,6 +27,7 @@ from .._api import data_dir
 from ..results import Run, Study, load_studies
 from . import paper as paper_section
 from .render import Document, Figure, Section, data_uri, format_cell, render, write_atomically
+from .web import page_paragraph
 
 __all__ = ["write_report", "write_run_report", "main", "format_cell"]
 
@@ -175,6 +176,7 @@ def write_report(root: str, figures: bool = True, animation: bool = True,
     """Writes report.md and report.html (and the figures and animation) into `root`; returns the
     number of figures or animations that failed."""
     document, failures = build_document(root, figures, animation, magnification, verbose)
+    document.intro = "\n\n".join(part for part in (document.intro, page_paragraph(root)) if part)
     paths = render(document, root, _stamp())
     if verbose:
         print(f"flexarm.report: wrote {paths[0]} and {paths[1]}", file=sys.stderr)

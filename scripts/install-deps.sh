@@ -14,6 +14,10 @@ if [[ "${FLEXARM_WITH_PYTHON:-1}" == 1 ]]; then
              python3-distributed python3-dask python3-pandas
              chromium)
 fi
+# The page (docs/web.md): Debian's emscripten, and Dragonbox's header for its number text.
+if [[ "${FLEXARM_WITH_WEB:-1}" == 1 ]]; then
+  packages+=(emscripten libdragonbox-dev chromium)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

@@ -32,8 +32,15 @@ set(FLEXARM_ROOT ${CMAKE_CURRENT_LIST_DIR}/..)
 set(FLEXARM_WEB_EH_FLAG -fwasm-exceptions CACHE STRING "-fwasm-exceptions or -fexceptions")
 add_compile_options(${FLEXARM_WEB_EH_FLAG})
 add_link_options(${FLEXARM_WEB_EH_FLAG})
+# Two WebAssembly features every current browser has (Chrome 75, Firefox 79, Safari 15): memory.copy
+# and memory.fill for memcpy and memset, and float-to-int conversions without the guards that
+# keep them from trapping. Neither changes a floating-point result; on study 2 neither changed
+# the run's time measurably (within this machine's noise, a few per cent).
+add_compile_options(-mbulk-memory -mnontrapping-fptoint)
+add_link_options(-mbulk-memory -mnontrapping-fptoint)
+
 # Link-time optimisation across the concerns (as one program: inlining over the library's static
-# archives); FLEXARM_WEB_LTO=OFF for a quicker link while working on the page.
+# archives; study 2 about 4 % faster); FLEXARM_WEB_LTO=OFF for a quicker link.
 option(FLEXARM_WEB_LTO "Compile and link with -flto" ON)
 if(FLEXARM_WEB_LTO)
   add_compile_options(-flto)

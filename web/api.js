@@ -97,7 +97,7 @@
   /// options.hubRate: the modes about a steady rotation (`--hub-rate`).
   api.modes = function modes(yaml, theta, options) {
     const [source, pairs] = scenarioOptions(options);
-    const many = Array.isArray(theta) && theta.length > 0 && typeof theta[0] !== 'number';
+    const many = Array.isArray(theta) && theta.length > 0 && (Array.isArray(theta[0]) || ArrayBuffer.isView(theta[0]));
     const configurations = theta === undefined || theta === null ? [] : many ? theta.map((angles) => Array.from(angles, Number)) : [Array.from(theta, Number)];
     const hubRate = options && options.hubRate !== undefined ? Number(options.hubRate) : undefined;
     const text = unwrap(nativeModule().modes(requireText(yaml, 'scenario'), source, pairs, configurations, many, hubRate));

@@ -583,7 +583,9 @@
       add('type', s.type);
       if (s.type !== 'none') {
         add('frequency at the start (Hz)', s.frequency_hz);
-        add('along the path (Hz)', `${fmt(s.lowest_hz)} – ${fmt(s.highest_hz)}`);
+        if (Array.isArray(s.frequency_range_hz)) {
+          add('along the path (Hz)', `${fmt(s.frequency_range_hz[0])} – ${fmt(s.frequency_range_hz[1])}`);
+        }
         add('damping ratio', s.damping_ratio);
         add('impulses', s.impulses);
       }

@@ -94,5 +94,8 @@ target_link_options(flexarm_web PRIVATE
   -sALLOW_MEMORY_GROWTH=1
   -sENVIRONMENT=web,node
   -sSINGLE_FILE=1
+  # The page passes scenarios as text and reads nothing from files: no file system in the JS
+  # glue, and Emscripten's small allocator (the run allocates its buffers up front, not per step).
+  -sFILESYSTEM=0 -sMALLOC=emmalloc
   "SHELL:--extern-post-js ${CMAKE_CURRENT_LIST_DIR}/api.js")
 set_property(TARGET flexarm_web APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/api.js)

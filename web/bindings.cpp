@@ -35,6 +35,7 @@
 #include "flexarm/model/model.hpp"
 #include "flexarm/pipeline/figures.hpp"
 #include "flexarm/pipeline/result.hpp"
+#include "flexarm/pipeline/modes_report.hpp"
 #include "flexarm/pipeline/run.hpp"
 #include "flexarm/shaping/designs.hpp"
 #include "flexarm/shaping/residual_vibration.hpp"
@@ -331,30 +332,15 @@ class ArmShape {
 
 // ---- `flexarm modes` -------------------------------------------------------------------------
 
-nlohmann::ordered_json modesJson(const ModalAnalysis& analysis, const Eigen::VectorXd& angles) {
-  nlohmann::ordered_json out;
-  out["modes"] = nlohmann::json::array();
-  for (const Mode& mode : analysis.modes) {
-    out["modes"].push_back(
-        {{"frequency_hz", mode.frequency_hz}, {"damping_ratio", mode.damping_ratio}});
-  }
-  out["real_eigenvalues"] = analysis.real_eigenvalues;
-  out["theta"] = std::vector<double>(angles.data(), angles.data() + angles.size());
-  return out;
-}
-
 /// `flexarm modes SCENARIO [--theta A,B,...] [--hub-rate W]` as JSON text, at each of the
 /// configurations in `thetas` (an array of arrays of hub angles in rad; empty: the scenario's
-/// initial angles): one object, or with `many` an array of them. The feedback is chosen as the
-/// command does (cli/modes_command.cpp): the law's own linear feedback for pd_deflection and lqr
-/// (an LQR gain designed at the initial hub angles), PD's gains as joint stiffness and damping,
-/// the hub angles held without control or with prescribed joints.
+/// initial angles): one object, or with `many` an array of them, each pipeline/modes_report.hpp's
+/// (the command's own).
 val modes(const std::string& text, const std::string& source, const val& overrides,
           const val& thetas, bool many, const val& hub_rate) {
   return guarded([&] {
     const Scenario loaded = parseScenario(text, source, overridesOf(overrides));
     const Model& model = *loaded.checked_model;
-    Workspace workspace(model);
     std::vector<std::vector<double>> configurations;
     const auto count =
         thetas.isUndefined() || thetas.isNull() ? 0U : thetas["length"].as<unsigned>();
@@ -364,13 +350,11 @@ val modes(const std::string& text, const std::string& source, const val& overrid
     if (configurations.empty()) {
       configurations.emplace_back();
     }
-    const bool feedback_law = loaded.control && loaded.control->law != ControlLaw::kPd &&
-                              loaded.control->law != ControlLaw::kPrescribed;
-    std::optional<JointFeedback> feedback;
-    if (feedback_law && hub_rate.isUndefined()) {
-      feedback = linearFeedback(model, *loaded.control, loaded.initial.theta);
+    std::optional<double> rate;
+    if (!hub_rate.isUndefined()) {
+      rate = hub_rate.as<double>();
     }
-    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    std::string all;
     for (const std::vector<double>& given : configurations) {
       Eigen::VectorXd angles = loaded.initial.theta;
       if (!given.empty()) {
@@ -382,34 +366,16 @@ val modes(const std::string& text, const std::string& source, const val& overrid
           angles(static_cast<Eigen::Index>(i)) = given[i];
         }
       }
-      if (!hub_rate.isUndefined()) {
-        const auto rate = hub_rate.as<double>();
-        ModalAnalysis rotating;
-        try {
-          rotating = rotatingModes(model, workspace, angles, rate);
-        } catch (const InputError& error) {
-          throw InputError(source + ": --hub-rate: " + error.what());
+      try {
+        all += (all.empty() ? "" : ",") + modesReport(loaded, model, angles, rate, false, -1);
+      } catch (const InputError& error) {
+        if (!rate) {
+          throw;
         }
-        nlohmann::ordered_json out = modesJson(rotating, angles);
-        out["hub_rate"] = rate;
-        out["geometric_stiffening"] = model.geometricStiffening();
-        all.push_back(out);
-        continue;
+        throw InputError(source + ": --hub-rate: " + error.what());
       }
-      ModalAnalysis analysis;
-      if (feedback) {
-        analysis = feedbackModes(model, workspace, angles, *feedback);
-      } else {
-        JointImpedance impedance;
-        if (loaded.control && loaded.control->law == ControlLaw::kPd) {
-          impedance.stiffness = loaded.control->kp;
-          impedance.damping = loaded.control->kd;
-        }
-        analysis = closedLoopModes(model, workspace, angles, impedance);
-      }
-      all.push_back(modesJson(analysis, angles));
     }
-    return val(many ? all.dump() : all.front().dump());
+    return val(many ? "[" + all + "]" : all);
   });
 }
 

@@ -153,21 +153,18 @@ const ScenarioText& scenarioText(const std::string& text, const std::string& sou
   return *cached;
 }
 
-/// `flexarm run`: the summary.json text, timeseries.csv's header and its values column after
-/// column in one Float64Array (api.js makes each column a view of it: one copy out of the
-/// module's memory rather than one per column).
+/// `flexarm run`: the summary.json text, timeseries.csv's header and its values, row after row, as
+/// a view of the module's memory (`rowMajor`), valid until the next run: api.js copies it at once
+/// into one Float64Array, column after column (one pass and one allocation out of the module's
+/// memory, rather than a transposed copy here and another there).
 val run(const std::string& text, const std::string& source, const val& overrides) {
   return guarded([&] {
+    static Result last;  // what rowMajor views; replaced by the next run
     const Scenario scenario = scenarioText(text, source).load(overridesOf(overrides));
-    const Result result = runScenario(scenario);
+    last = runScenario(scenario);
+    const Result& result = last;
     const auto rows = static_cast<std::size_t>(result.values.rows());
     const auto width = static_cast<std::size_t>(result.values.cols());
-    std::vector<double> by_column(rows * width);
-    for (std::size_t r = 0; r < rows; ++r) {
-      for (std::size_t c = 0; c < width; ++c) {
-        by_column[c * rows + r] = result.values.data()[r * width + c];
-      }
-    }
     val header = val::array();
     for (const std::string& name : result.header) {
       header.call<void>("push", name);
@@ -176,7 +173,7 @@ val run(const std::string& text, const std::string& source, const val& overrides
     out.set("summary", summaryJson(result.summary));
     out.set("header", header);
     out.set("rows", static_cast<double>(rows));
-    out.set("values", float64Array(by_column.data(), by_column.size()));
+    out.set("rowMajor", val(emscripten::typed_memory_view(rows * width, result.values.data())));
     return out;
   });
 }

@@ -568,14 +568,16 @@ void bindArm(py::module_& m) {
           "(q0, v0) of the scenario.")
       .def_property_readonly("kp",
                              [](const Scenario& s) -> std::optional<Eigen::VectorXd> {
-                               if (!s.control)
+                               if (!s.control) {
                                  return std::nullopt;
+                               }
                                return s.control->kp;
                              })
       .def_property_readonly("kd",
                              [](const Scenario& s) -> std::optional<Eigen::VectorXd> {
-                               if (!s.control)
+                               if (!s.control) {
                                  return std::nullopt;
+                               }
                                return s.control->kd;
                              })
       .def_property_readonly("duration", [](const Scenario& s) { return s.simulation.duration; })

@@ -100,8 +100,9 @@ trajectory::SegmentSpec segmentFromDict(const py::dict& segment, const std::stri
   }
   switch (spec.type) {
     case trajectory::SegmentType::kLine:
-      if (!segment.contains("to"))
+      if (!segment.contains("to")) {
         throw InputError(key + ".to: expected the end point [x, y]");
+      }
       spec.to = point(segment["to"], key + ".to");
       break;
     case trajectory::SegmentType::kArc:
@@ -118,8 +119,9 @@ trajectory::SegmentSpec segmentFromDict(const py::dict& segment, const std::stri
       }
       break;
     case trajectory::SegmentType::kBspline: {
-      if (segment.contains("degree"))
+      if (segment.contains("degree")) {
         spec.degree = segment["degree"].cast<int>();
+      }
       if (!segment.contains("control_points")) {
         throw InputError(key + ".control_points: expected a list of points [x, y]");
       }
@@ -306,8 +308,9 @@ void bindMotion(py::module_& m) {
       "sensitivity_curve",
       [](const Shaper& shaper, double design_frequency_hz, double damping_ratio, double ratio_low,
          double ratio_high, std::size_t points) {
-        if (points < 2)
+        if (points < 2) {
           throw py::value_error("points: expected at least 2");
+        }
         const auto curve = shaping::sensitivityCurve(shaper, kTwoPi * design_frequency_hz,
                                                      damping_ratio, ratio_low, ratio_high, points);
         Eigen::VectorXd ratio(static_cast<Eigen::Index>(curve.size()));

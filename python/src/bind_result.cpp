@@ -23,7 +23,7 @@ namespace {
 // The rows as a read-only numpy array over the Result's own storage (no copy): `owner` is the
 // Python object of the Result, which the array keeps alive.
 py::array rowsView(const py::object& owner) {
-  const Result& result = owner.cast<const Result&>();
+  const auto& result = owner.cast<const Result&>();
   const auto rows = static_cast<py::ssize_t>(result.values.rows());
   const auto columns = static_cast<py::ssize_t>(result.values.cols());
   const auto size = static_cast<py::ssize_t>(sizeof(double));
@@ -36,6 +36,7 @@ py::array rowsView(const py::object& owner) {
 std::vector<ScenarioOverride> overridesFrom(
     const std::vector<std::pair<std::string, std::string>>& given) {
   std::vector<ScenarioOverride> overrides;
+  overrides.reserve(given.size());
   for (const auto& [key, value] : given) {
     overrides.push_back({key, value});
   }

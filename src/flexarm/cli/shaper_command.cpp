@@ -173,6 +173,7 @@ void run(const ShaperOptions& options, const CLI::App& command) {
     if (specs.size() > 1) {
       out["frequencies_hz"] = options.frequencies_hz;
       std::vector<double> dampings;
+      dampings.reserve(specs.size());
       for (const shaping::ShaperSpec& mode : specs) {
         dampings.push_back(mode.damping_ratio);
       }
@@ -232,7 +233,7 @@ void registerShaperCommand(CLI::App& app) {
       ->add_option("--insensitivity", options->insensitivity,
                    "si: width of a band centred on the design frequency (ratio)")
       ->excludes(band);
-  command->add_flag("--json", options->json, "Print {\"amplitudes\": [...], \"times\": [...]}");
+  command->add_flag("--json", options->json, R"(Print {"amplitudes": [...], "times": [...]})");
   command->add_option("--sensitivity", options->sensitivity_file,
                       "Write the sensitivity curve V(ratio) to this CSV file");
   command

@@ -128,6 +128,7 @@ std::unique_ptr<PathCommand> shapePathTiming(const PathCommand& base,
                                              const std::vector<shaping::Shaper>& sequences) {
   const trajectory::PathInverseKinematics& unshaped = base.inverseKinematics();
   std::vector<trajectory::TimingShaper> shapers;
+  shapers.reserve(sequences.size());
   for (const shaping::Shaper& sequence : sequences) {
     shapers.push_back({sequence.times, sequence.amplitudes});
   }

@@ -176,7 +176,7 @@ std::vector<Eigen::VectorXd> readModal(const YamlReader& reader, const YAML::Nod
   const YAML::Node node = initial ? initial[name] : YAML::Node();
   if (!initial || !initial[name]) {
     for (const LinkParameters& link : arm.links) {
-      values.push_back(Eigen::VectorXd::Zero(link.modes));
+      values.emplace_back(Eigen::VectorXd::Zero(link.modes));
     }
     return values;
   }
@@ -688,7 +688,7 @@ void warnTurns(const YAML::Node& parent, const std::string& parent_key, const st
     return;
   }
   for (std::size_t k = 0; k < radians.size(); ++k) {
-    const double value = radians[k].as<double>();
+    const auto value = radians[k].as<double>();
     if (std::abs(value) > 2.0 * std::numbers::pi) {
       warnings.push_back(parent_key + "." + name + ": " + formatValue(value) + " rad (" + what +
                          " " + std::to_string(k + 1) + ") is " +
@@ -748,7 +748,7 @@ void materialWarnings(const YAML::Node& root, const ArmParameters& arm,
     }
     if (const YAML::Node section = node["section"]) {
       for (const char* side : {"width", "thickness"}) {
-        const double value = section[side].as<double>();
+        const auto value = section[side].as<double>();
         const std::string side_key = key + ".section." + side;
         if (value > link.length) {
           warnings.push_back(side_key + ": " + formatValue(value) + " m is more than the link's " +
@@ -802,14 +802,14 @@ std::vector<std::string> meaningWarnings(const YAML::Node& root) {
     const std::string words = "segment " + std::to_string(k + 1);
     warnTurns(segment, key, "to", words + "'s target for joint", warnings);
     if (const YAML::Node sweep = segment["sweep"]) {
-      const double value = sweep.as<double>();
+      const auto value = sweep.as<double>();
       if (std::abs(value) > 2.0 * std::numbers::pi) {
         warnings.push_back(key + ".sweep: " + formatValue(value) + " rad (" + words +
                            "'s arc) is " + formatValue(std::abs(value) / (2.0 * std::numbers::pi)) +
                            " turns of the circle; if degrees were meant, use sweep_deg");
       }
     } else if (const YAML::Node degrees = segment["sweep_deg"]) {
-      const double value = degrees.as<double>();
+      const auto value = degrees.as<double>();
       if (std::abs(value) > 360.0) {
         warnings.push_back(key + ".sweep_deg: " + formatValue(value) + " degrees (" + words +
                            "'s arc) goes round the circle more than once");

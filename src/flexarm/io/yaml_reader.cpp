@@ -109,7 +109,7 @@ void YamlReader::allowOnly(const YAML::Node& map, const std::string& key,
   requireMap(map, key);
   const std::set<std::string> names(allowed.begin(), allowed.end());
   for (const auto& entry : map) {
-    const std::string name = entry.first.as<std::string>();
+    const auto name = entry.first.as<std::string>();
     if (names.count(name) == 0) {
       std::string list;
       for (const char* known : allowed) {

@@ -28,17 +28,18 @@ class YamlReader {
   void allowOnly(const YAML::Node& map, const std::string& key,
                  std::initializer_list<const char*> allowed) const;
 
-  double number(const YAML::Node& node, const std::string& key) const;
-  double positive(const YAML::Node& node, const std::string& key) const;
-  double nonNegative(const YAML::Node& node, const std::string& key) const;
-  int integer(const YAML::Node& node, const std::string& key, int lowest, int highest) const;
-  std::string text(const YAML::Node& node, const std::string& key) const;
-  std::vector<double> numbers(const YAML::Node& node, const std::string& key,
-                              std::size_t expected_size) const;
+  [[nodiscard]] double number(const YAML::Node& node, const std::string& key) const;
+  [[nodiscard]] double positive(const YAML::Node& node, const std::string& key) const;
+  [[nodiscard]] double nonNegative(const YAML::Node& node, const std::string& key) const;
+  [[nodiscard]] int integer(const YAML::Node& node, const std::string& key, int lowest,
+                            int highest) const;
+  [[nodiscard]] std::string text(const YAML::Node& node, const std::string& key) const;
+  [[nodiscard]] std::vector<double> numbers(const YAML::Node& node, const std::string& key,
+                                            std::size_t expected_size) const;
   /// A word of `table` (the enum's names, common/names.hpp), or fail listing them.
   template <class Enum, std::size_t Count>
-  Enum choice(const YAML::Node& node, const std::string& key,
-              const NameTable<Enum, Count>& table) const {
+  [[nodiscard]] Enum choice(const YAML::Node& node, const std::string& key,
+                            const NameTable<Enum, Count>& table) const {
     const std::string word = text(node, key);
     if (const std::optional<Enum> value = valueNamed(table, word)) {
       return *value;

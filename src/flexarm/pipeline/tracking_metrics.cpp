@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace flexarm {
 namespace {
@@ -27,9 +28,9 @@ double squaredDistanceToChord(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 
 }  // namespace
 
-TrackingMetrics::TrackingMetrics(std::vector<double> segment_times, const Eigen::Vector2d& end,
+TrackingMetrics::TrackingMetrics(std::vector<double> segment_times, Eigen::Vector2d end,
                                  double settle_time, int links)
-    : segment_times_(std::move(segment_times)), end_(end), settle_time_(settle_time) {
+    : segment_times_(std::move(segment_times)), end_(std::move(end)), settle_time_(settle_time) {
   segments_.resize(segment_times_.size() - 1);
   residual_.from_time = settle_time;
   residual_.max_abs_tip_deflection = Eigen::VectorXd::Zero(links);

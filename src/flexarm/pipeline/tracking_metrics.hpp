@@ -44,7 +44,7 @@ class TrackingMetrics {
                   bool command_follows_path_in_time = false);
   /// Without a geometric path (joint moves): the segments' times and the tip's final point; the
   /// distances to the path are not measured.
-  TrackingMetrics(std::vector<double> segment_times, const Eigen::Vector2d& end, double settle_time,
+  TrackingMetrics(std::vector<double> segment_times, Eigen::Vector2d end, double settle_time,
                   int links);
 
   /// One output row: time, tip position, tip deflections, desired tip position at t, and the

@@ -143,6 +143,7 @@ std::vector<StudySpec> loadStudies(const fs::path& folder) {
     return first != second ? first < second : a.filename() < b.filename();
   });
   std::vector<StudySpec> studies;
+  studies.reserve(files.size());
   for (const fs::path& file : files) {
     studies.push_back(loadStudy(file));
   }

@@ -205,14 +205,14 @@ void RigidArm::applyPseudoInverse(const Eigen::Ref<const Eigen::VectorXd>& theta
 
 void RigidArm::jointRates(const Eigen::Ref<const Eigen::VectorXd>& theta,
                           const Eigen::Vector2d& tip_velocity,
-                          Eigen::Ref<Eigen::VectorXd> theta_rate) const {
+                          const Eigen::Ref<Eigen::VectorXd>& theta_rate) const {
   applyPseudoInverse(theta, tip_velocity, theta_rate);
 }
 
 void RigidArm::jointAccelerations(const Eigen::Ref<const Eigen::VectorXd>& theta,
                                   const Eigen::Ref<const Eigen::VectorXd>& theta_rate,
                                   const Eigen::Vector2d& tip_acceleration,
-                                  Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
+                                  const Eigen::Ref<Eigen::VectorXd>& theta_acceleration) const {
   applyPseudoInverse(theta, tip_acceleration - jacobianRateProduct(theta, theta_rate),
                      theta_acceleration);
 }
@@ -313,7 +313,7 @@ void RigidArm::twoLinkMotion(const Eigen::Vector2d& first_link, const Eigen::Vec
                              const Eigen::Vector2d& tip_velocity,
                              const Eigen::Vector2d& tip_acceleration,
                              Eigen::Ref<Eigen::VectorXd> theta_rate,
-                             Eigen::Ref<Eigen::VectorXd> theta_acceleration) {
+                             const Eigen::Ref<Eigen::VectorXd>& theta_acceleration) {
   const Eigen::Vector2d& a = first_link;
   const Eigen::Vector2d& b = second_link;
   const double determinant = a.x() * b.y() - a.y() * b.x();

@@ -45,18 +45,18 @@ class RigidArm {
   /// std::invalid_argument.
   explicit RigidArm(std::vector<double> link_lengths);
 
-  std::size_t linkCount() const { return lengths_.size(); }
-  const std::vector<double>& linkLengths() const { return lengths_; }
+  [[nodiscard]] std::size_t linkCount() const { return lengths_.size(); }
+  [[nodiscard]] const std::vector<double>& linkLengths() const { return lengths_; }
   /// The farthest the tip gets from the base, Σ L_k, m.
-  double reach() const { return reach_; }
+  [[nodiscard]] double reach() const { return reach_; }
   /// The radius of the disc about the base that the tip cannot enter, max(0, 2 max L_k − Σ L_k),
   /// m.
-  double innerReach() const { return inner_reach_; }
+  [[nodiscard]] double innerReach() const { return inner_reach_; }
 
   // In every function below `theta` (rad) and the joint-space outputs have linkCount() entries.
 
   /// p(θ), m.
-  Eigen::Vector2d tipPosition(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
+  [[nodiscard]] Eigen::Vector2d tipPosition(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
   /// The base and every joint and the tip: column k is the root of link k + 1, the last column
   /// the tip. `points` must be 2 × (linkCount() + 1).
   void jointPositions(const Eigen::Ref<const Eigen::VectorXd>& theta,
@@ -66,31 +66,33 @@ class RigidArm {
   void jacobian(const Eigen::Ref<const Eigen::VectorXd>& theta,
                 Eigen::Ref<Eigen::Matrix2Xd> jacobian) const;
   /// J as a new matrix (allocates).
-  Eigen::Matrix2Xd jacobian(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
+  [[nodiscard]] Eigen::Matrix2Xd jacobian(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
   /// ṗ = J θ̇, m/s.
-  Eigen::Vector2d tipVelocity(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                              const Eigen::Ref<const Eigen::VectorXd>& theta_rate) const;
+  [[nodiscard]] Eigen::Vector2d tipVelocity(
+      const Eigen::Ref<const Eigen::VectorXd>& theta,
+      const Eigen::Ref<const Eigen::VectorXd>& theta_rate) const;
   /// J̇ θ̇ = −Σ L_k φ̇_k² (cos φ_k, sin φ_k), m/s², so that p̈ = J θ̈ + J̇ θ̇.
-  Eigen::Vector2d jacobianRateProduct(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                                      const Eigen::Ref<const Eigen::VectorXd>& theta_rate) const;
+  [[nodiscard]] Eigen::Vector2d jacobianRateProduct(
+      const Eigen::Ref<const Eigen::VectorXd>& theta,
+      const Eigen::Ref<const Eigen::VectorXd>& theta_rate) const;
 
   /// How far θ is from a singular configuration, in [0, 1]: sqrt(det J Jᵀ) divided by its upper
   /// bound sqrt(Σ_{i<j} (L_i + … + L_{j−1})² (L_j + … + L_N)²). For two links it is |sin θ2|.
   /// 0 when the arm is fully stretched or folded. A single link has no singular configuration
   /// (its tip moves on a circle) and gets 1.
-  double singularityMeasure(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
+  [[nodiscard]] double singularityMeasure(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
 
   /// θ̇ = J⁺ ṗ (rad/s), the minimum-norm rates; for two links J⁺ = J⁻¹. Precondition: θ is not
   /// singular (singularityMeasure(θ) > 0). One link: θ̇ = Jᵀ ṗ / (Jᵀ J), the tangential part.
   void jointRates(const Eigen::Ref<const Eigen::VectorXd>& theta,
                   const Eigen::Vector2d& tip_velocity,
-                  Eigen::Ref<Eigen::VectorXd> theta_rate) const;
+                  const Eigen::Ref<Eigen::VectorXd>& theta_rate) const;
   /// θ̈ = J⁺ (p̈ − J̇ θ̇) (rad/s²): the minimum-norm solution of J θ̈ + J̇ θ̇ = p̈, for any θ̇.
   /// Same precondition as jointRates.
   void jointAccelerations(const Eigen::Ref<const Eigen::VectorXd>& theta,
                           const Eigen::Ref<const Eigen::VectorXd>& theta_rate,
                           const Eigen::Vector2d& tip_acceleration,
-                          Eigen::Ref<Eigen::VectorXd> theta_acceleration) const;
+                          const Eigen::Ref<Eigen::VectorXd>& theta_acceleration) const;
 
   /// The motion of the minimum-norm rate flow θ̇ = J⁺(θ) ṗ: the rates and their time derivative
   /// θ̈ = d/dt (J⁺ ṗ) = J⁺ (p̈ − J̇ θ̇ − J w) + w with w = J̇ᵀ (J Jᵀ)⁻¹ ṗ. The w terms are the
@@ -107,8 +109,8 @@ class RigidArm {
   /// and θ1 = atan2(y, x) − atan2(L2 sin θ2, L1 + L2 cos θ2), evaluated as one atan2, in (−π, π].
   /// Returns false, leaving `theta` unchanged, if the point is out of reach (|c| > 1 beyond
   /// round-off); a point on the boundary gets the stretched or folded arm.
-  bool twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
-                      Eigen::Ref<Eigen::VectorXd> theta) const;
+  [[nodiscard]] bool twoLinkInverse(const Eigen::Vector2d& tip, Elbow elbow,
+                                    Eigen::Ref<Eigen::VectorXd> theta) const;
 
   /// twoLinkInverse's configuration with the two link vectors it implies: a = L1 (cos θ1, sin θ1)
   /// and b = tip − a, found without trigonometry (θ1 from a single atan2, in (−π, π]).
@@ -126,14 +128,15 @@ class RigidArm {
                             const Eigen::Vector2d& tip_velocity,
                             const Eigen::Vector2d& tip_acceleration,
                             Eigen::Ref<Eigen::VectorXd> theta_rate,
-                            Eigen::Ref<Eigen::VectorXd> theta_acceleration);
+                            const Eigen::Ref<Eigen::VectorXd>& theta_acceleration);
 
   /// Damped least squares from the configuration in `theta` (the seed) to one whose tip is at
   /// `tip`, updating `theta` in place. Each step is Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e: the smallest joint
   /// motion that reduces the error e, so the solution found is the one the seed leads to
   /// continuously. Does not allocate.
-  DlsResult solveFromSeed(const Eigen::Vector2d& tip, Eigen::Ref<Eigen::VectorXd> theta,
-                          const DlsOptions& options = {}) const;
+  [[nodiscard]] DlsResult solveFromSeed(const Eigen::Vector2d& tip,
+                                        Eigen::Ref<Eigen::VectorXd> theta,
+                                        const DlsOptions& options = {}) const;
 
   /// A configuration with the tip at `tip` on the requested branch, for any number of links.
   /// One link: θ1 = atan2(y, x) (the tip must lie on the circle of radius L1). Two links:
@@ -141,8 +144,8 @@ class RigidArm {
   /// which puts the joints on the counter-clockwise side of the line from the base to the tip,
   /// as for two links), with the smallest β ∈ [0, π] that reaches |tip|, polished by
   /// solveFromSeed. Returns false if no configuration was found (out of reach).
-  bool initialConfiguration(const Eigen::Vector2d& tip, Elbow elbow,
-                            Eigen::Ref<Eigen::VectorXd> theta) const;
+  [[nodiscard]] bool initialConfiguration(const Eigen::Vector2d& tip, Elbow elbow,
+                                          Eigen::Ref<Eigen::VectorXd> theta) const;
 
  private:
   std::vector<double> lengths_;
@@ -151,8 +154,8 @@ class RigidArm {
   double singularity_normaliser_;  // the upper bound of sqrt(det J Jᵀ)
 
   // J Jᵀ and the tip at θ, without storing J.
-  Eigen::Matrix2d jacobianGram(const Eigen::Ref<const Eigen::VectorXd>& theta,
-                               const Eigen::Vector2d& tip) const;
+  [[nodiscard]] Eigen::Matrix2d jacobianGram(const Eigen::Ref<const Eigen::VectorXd>& theta,
+                                             const Eigen::Vector2d& tip) const;
   // θ_out = J⁺ v for a non-singular θ (the solve behind jointRates and jointAccelerations).
   void applyPseudoInverse(const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Vector2d& v,
                           Eigen::Ref<Eigen::VectorXd> out) const;

@@ -35,13 +35,13 @@ class LinePath {
   /// Throws std::invalid_argument if |end − start| < kPointTolerance or a coordinate is not finite.
   LinePath(const Eigen::Vector2d& start, const Eigen::Vector2d& end);
 
-  double length() const { return length_; }
-  Eigen::Vector2d start() const { return start_; }
-  Eigen::Vector2d end() const { return end_; }
+  [[nodiscard]] double length() const { return length_; }
+  [[nodiscard]] Eigen::Vector2d start() const { return start_; }
+  [[nodiscard]] Eigen::Vector2d end() const { return end_; }
   /// s is clamped to [0, length()].
-  PathPoint at(double s) const;
+  [[nodiscard]] PathPoint at(double s) const;
   /// The distance from `point` to the segment (exact).
-  double distanceTo(const Eigen::Vector2d& point) const;
+  [[nodiscard]] double distanceTo(const Eigen::Vector2d& point) const;
 
  private:
   Eigen::Vector2d start_;
@@ -58,17 +58,17 @@ class ArcPath {
   /// anything is not finite.
   ArcPath(const Eigen::Vector2d& start, const Eigen::Vector2d& center, double sweep_rad);
 
-  double length() const { return radius_ * std::abs(sweep_rad_); }
-  double radius() const { return radius_; }
-  double sweep() const { return sweep_rad_; }  ///< rad, signed
-  Eigen::Vector2d center() const { return center_; }
-  Eigen::Vector2d start() const { return start_; }
-  Eigen::Vector2d end() const { return end_; }
+  [[nodiscard]] double length() const { return radius_ * std::abs(sweep_rad_); }
+  [[nodiscard]] double radius() const { return radius_; }
+  [[nodiscard]] double sweep() const { return sweep_rad_; }  ///< rad, signed
+  [[nodiscard]] Eigen::Vector2d center() const { return center_; }
+  [[nodiscard]] Eigen::Vector2d start() const { return start_; }
+  [[nodiscard]] Eigen::Vector2d end() const { return end_; }
   /// s is clamped to [0, length()].
-  PathPoint at(double s) const;
+  [[nodiscard]] PathPoint at(double s) const;
   /// The distance from `point` to the arc (exact): to the circle where the point's direction from
   /// the centre lies within the sweep, else to the nearer end.
-  double distanceTo(const Eigen::Vector2d& point) const;
+  [[nodiscard]] double distanceTo(const Eigen::Vector2d& point) const;
 
  private:
   Eigen::Vector2d start_;
@@ -99,22 +99,24 @@ class BSplineCurve {
   /// degree + 1 control points, all finite.
   BSplineCurve(int degree, std::vector<Eigen::Vector2d> control_points);
 
-  int degree() const { return degree_; }
-  const std::vector<Eigen::Vector2d>& controlPoints() const { return control_points_; }
+  [[nodiscard]] int degree() const { return degree_; }
+  [[nodiscard]] const std::vector<Eigen::Vector2d>& controlPoints() const {
+    return control_points_;
+  }
   /// The full knot vector, size controlPoints().size() + degree() + 1.
-  const std::vector<double>& knots() const { return knots_; }
+  [[nodiscard]] const std::vector<double>& knots() const { return knots_; }
   /// The distinct knot values 0 = u_0 < u_1 < … < u_K = 1 (the span boundaries).
-  const std::vector<double>& breakpoints() const { return breakpoints_; }
+  [[nodiscard]] const std::vector<double>& breakpoints() const { return breakpoints_; }
 
   /// C(u) by de Boor's algorithm; u is clamped to [0, 1].
-  Eigen::Vector2d position(double u) const;
+  [[nodiscard]] Eigen::Vector2d position(double u) const;
   /// dC/du alone (cheaper than evaluate()); u is clamped to [0, 1].
-  Eigen::Vector2d firstDerivative(double u) const;
+  [[nodiscard]] Eigen::Vector2d firstDerivative(double u) const;
   /// C(u) with its first and second derivatives, each by de Boor's algorithm on the derivative
   /// curve (the hodograph). At an interior knot, the span to the right of it is used.
-  CurvePoint evaluate(double u) const;
+  [[nodiscard]] CurvePoint evaluate(double u) const;
   /// The basis function N_{i,p}(u) (Cox–de Boor); 0 ≤ i < controlPoints().size().
-  double basisFunction(int i, double u) const;
+  [[nodiscard]] double basisFunction(int i, double u) const;
 
  private:
   int degree_;
@@ -138,24 +140,25 @@ class BSplinePath {
   /// e.g. at repeated control points), where the tangent is undefined.
   explicit BSplinePath(BSplineCurve curve);
 
-  const BSplineCurve& curve() const { return curve_; }
-  double length() const { return length_; }
-  Eigen::Vector2d start() const { return curve_.controlPoints().front(); }
-  Eigen::Vector2d end() const { return curve_.controlPoints().back(); }
+  [[nodiscard]] const BSplineCurve& curve() const { return curve_; }
+  [[nodiscard]] double length() const { return length_; }
+  [[nodiscard]] Eigen::Vector2d start() const { return curve_.controlPoints().front(); }
+  [[nodiscard]] Eigen::Vector2d end() const { return curve_.controlPoints().back(); }
 
   /// s(u), m; u is clamped to [0, 1].
-  double arcLengthAt(double u) const;
+  [[nodiscard]] double arcLengthAt(double u) const;
   /// u(s), the inverse of arcLengthAt; s is clamped to [0, length()].
-  double parameterAt(double s) const;
+  [[nodiscard]] double parameterAt(double s) const;
   /// p(s), p'(s) = C_u/|C_u| and p''(s) = (C_uu − (C_uu·p') p') / |C_u|² at u = u(s).
-  PathPoint at(double s) const;
+  [[nodiscard]] PathPoint at(double s) const;
   /// The arc lengths of the interior knots: where p''(s) may jump for degree 2 (and p'(s) for
   /// degree 1).
-  std::vector<double> interiorKnotArcLengths() const;
+  [[nodiscard]] std::vector<double> interiorKnotArcLengths() const;
   /// The distance from `point` to the curve at the local minimum of the distance that Newton's
   /// method reaches from arc length `s_hint`, in the curve's own parameter; nothing if it does
   /// not settle on a minimum (the point beyond a centre of curvature, say).
-  std::optional<double> localDistance(const Eigen::Vector2d& point, double s_hint) const;
+  [[nodiscard]] std::optional<double> localDistance(const Eigen::Vector2d& point,
+                                                    double s_hint) const;
 
  private:
   BSplineCurve curve_;
@@ -166,7 +169,7 @@ class BSplinePath {
   std::vector<double> table_speed_;
   double length_;
 
-  double integrateSpeed(double u_from, double u_to) const;
+  [[nodiscard]] double integrateSpeed(double u_from, double u_to) const;
 };
 
 /// Any segment's geometry.

@@ -150,13 +150,15 @@ bool PathInverseKinematics::configurationAt(const Eigen::Vector2d& tip, std::siz
       break;
   }
   theta = sample_configurations_.col(column);
-  arm_.solveFromSeed(tip, theta);
+  // The closest configuration polished towards the tip as far as it goes; the caller is told it
+  // is not a solution (false) whatever the polish reached.
+  static_cast<void>(arm_.solveFromSeed(tip, theta));
   return false;
 }
 
-void PathInverseKinematics::evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta,
-                                     Eigen::Ref<Eigen::VectorXd> theta_rate,
-                                     Eigen::Ref<Eigen::VectorXd> theta_acceleration) const {
+void PathInverseKinematics::evaluate(double t, const Eigen::Ref<Eigen::VectorXd>& theta,
+                                     const Eigen::Ref<Eigen::VectorXd>& theta_rate,
+                                     const Eigen::Ref<Eigen::VectorXd>& theta_acceleration) const {
   const TipSample tip = trajectory_.at(t);
   const auto after = std::upper_bound(sample_times_.begin(), sample_times_.end(), t);
   const std::size_t sample_index =

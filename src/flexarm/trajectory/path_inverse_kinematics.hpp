@@ -54,27 +54,34 @@ class PathInverseKinematics {
 
   /// θ_ref, θ̇_ref and θ̈_ref at time t (s) into vectors of jointCount() entries. Before 0 and
   /// after the end the configuration rests (zero rates). Does not allocate.
-  void evaluate(double t, Eigen::Ref<Eigen::VectorXd> theta, Eigen::Ref<Eigen::VectorXd> theta_rate,
-                Eigen::Ref<Eigen::VectorXd> theta_acceleration) const;
+  void evaluate(double t, const Eigen::Ref<Eigen::VectorXd>& theta,
+                const Eigen::Ref<Eigen::VectorXd>& theta_rate,
+                const Eigen::Ref<Eigen::VectorXd>& theta_acceleration) const;
   /// evaluate() into new vectors (allocates).
-  JointSample at(double t) const;
+  [[nodiscard]] JointSample at(double t) const;
 
-  std::size_t jointCount() const { return arm_.linkCount(); }
-  const Trajectory& trajectory() const { return trajectory_; }
-  const RigidArm& arm() const { return arm_; }
+  [[nodiscard]] std::size_t jointCount() const { return arm_.linkCount(); }
+  [[nodiscard]] const Trajectory& trajectory() const { return trajectory_; }
+  [[nodiscard]] const RigidArm& arm() const { return arm_; }
   /// θ_ref(0): the configuration the arm starts from, at rest.
-  Eigen::VectorXd initialConfiguration() const { return sample_configurations_.col(0); }
+  [[nodiscard]] Eigen::VectorXd initialConfiguration() const {
+    return sample_configurations_.col(0);
+  }
   /// θ_ref at the end of the trajectory, held afterwards.
-  Eigen::VectorXd finalConfiguration() const {
+  [[nodiscard]] Eigen::VectorXd finalConfiguration() const {
     return sample_configurations_.col(sample_configurations_.cols() - 1);
   }
   /// The times checked, ascending, from 0 to trajectory().duration().
-  const std::vector<double>& sampleTimes() const { return sample_times_; }
+  [[nodiscard]] const std::vector<double>& sampleTimes() const { return sample_times_; }
   /// θ_ref at sampleTimes(), one column per sample.
-  const Eigen::MatrixXd& sampleConfigurations() const { return sample_configurations_; }
+  [[nodiscard]] const Eigen::MatrixXd& sampleConfigurations() const {
+    return sample_configurations_;
+  }
   /// The smallest singularity measure over the samples, and when it occurs (s).
-  double smallestSingularityMeasure() const { return smallest_measure_; }
-  double timeOfSmallestSingularityMeasure() const { return time_of_smallest_measure_; }
+  [[nodiscard]] double smallestSingularityMeasure() const { return smallest_measure_; }
+  [[nodiscard]] double timeOfSmallestSingularityMeasure() const {
+    return time_of_smallest_measure_;
+  }
 
  private:
   Trajectory trajectory_;

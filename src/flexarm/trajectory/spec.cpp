@@ -9,9 +9,7 @@
 #include "flexarm/common/format.hpp"
 #include "flexarm/trajectory/message.hpp"
 
-namespace flexarm::trajectory {
-
-namespace detail {
+namespace flexarm::trajectory::detail {
 
 std::string formatNumber(double value, int significant) {
   if (!std::isfinite(value)) {
@@ -34,6 +32,4 @@ std::string formatPoint(const Eigen::Vector2d& point, int significant) {
   return text;
 }
 
-}  // namespace detail
-
-}  // namespace flexarm::trajectory
+}  // namespace flexarm::trajectory::detail

@@ -26,24 +26,24 @@ class SegmentTiming {
   SegmentTiming(TimingLaw law, double duration, double length,
                 double acceleration_fraction = kDefaultTrapezoidalAccelerationFraction);
 
-  TimingLaw law() const { return law_; }
-  double duration() const { return duration_; }  ///< s
-  double length() const { return length_; }      ///< m
+  [[nodiscard]] TimingLaw law() const { return law_; }
+  [[nodiscard]] double duration() const { return duration_; }  ///< s
+  [[nodiscard]] double length() const { return length_; }      ///< m
 
   /// s, ṡ and s̈ at `local_time` (s from the start of the segment). Before 0 the tip rests at
   /// s = 0, after the duration at s = L. Does not allocate.
-  ArcLengthSample at(double local_time) const;
+  [[nodiscard]] ArcLengthSample at(double local_time) const;
   /// The local time at which the tip has travelled `distance` (clamped to [0, L]); the inverse of
   /// at(t).distance, to about 1e-14 s.
-  double timeAtDistance(double distance) const;
+  [[nodiscard]] double timeAtDistance(double distance) const;
   /// The local times in [0, duration] at which s̈ jumps: 0, the switching instants and the
   /// duration for bang-bang and trapezoidal; none for quintic, whose s̈ is continuous and zero at
   /// both ends.
-  std::vector<double> accelerationDiscontinuities() const;
+  [[nodiscard]] std::vector<double> accelerationDiscontinuities() const;
   /// The largest ṡ, m/s (at mid-duration for every law).
-  double peakSpeed() const;
+  [[nodiscard]] double peakSpeed() const;
   /// The largest |s̈|, m/s².
-  double peakAcceleration() const;
+  [[nodiscard]] double peakAcceleration() const;
 
  private:
   TimingLaw law_;

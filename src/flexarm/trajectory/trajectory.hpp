@@ -52,36 +52,38 @@ class Trajectory {
 
   /// The tip at time t (s, from the start of the motion). Before 0 the tip rests at the start;
   /// from duration() on it rests at the end point. Does not allocate.
-  TipSample at(double t) const;
+  [[nodiscard]] TipSample at(double t) const;
 
   /// The end time of the last segment, s.
-  double duration() const { return segment_times_.back(); }
-  std::size_t segmentCount() const { return segments_.size(); }
+  [[nodiscard]] double duration() const { return segment_times_.back(); }
+  [[nodiscard]] std::size_t segmentCount() const { return segments_.size(); }
   /// The segment active at t: k for t in [start k, end k); 0 before the start, the last one after
   /// the end.
-  std::size_t segmentAt(double t) const;
-  double segmentStartTime(std::size_t k) const { return segment_times_.at(k); }
-  double segmentEndTime(std::size_t k) const { return segment_times_.at(k + 1); }
+  [[nodiscard]] std::size_t segmentAt(double t) const;
+  [[nodiscard]] double segmentStartTime(std::size_t k) const { return segment_times_.at(k); }
+  [[nodiscard]] double segmentEndTime(std::size_t k) const { return segment_times_.at(k + 1); }
   /// 0 = start of segment 0, end of segment 0 = start of segment 1, …, duration(); size
   /// segmentCount() + 1.
-  const std::vector<double>& segmentTimes() const { return segment_times_; }
+  [[nodiscard]] const std::vector<double>& segmentTimes() const { return segment_times_; }
   /// Every time at which the tip acceleration jumps, ascending: the ends of bang-bang and
   /// trapezoidal segments and their switching instants, and the instants a B-spline of degree 1
   /// or 2 passes an interior knot (degree 1: the velocity's direction jumps there too).
-  const std::vector<double>& accelerationDiscontinuities() const { return discontinuities_; }
+  [[nodiscard]] const std::vector<double>& accelerationDiscontinuities() const {
+    return discontinuities_;
+  }
   /// segmentTimes() and accelerationDiscontinuities() merged, ascending, without repeats: where
   /// an integrator should stop and restart.
-  const std::vector<double>& breakpoints() const { return breakpoints_; }
+  [[nodiscard]] const std::vector<double>& breakpoints() const { return breakpoints_; }
 
-  const Path& path(std::size_t k) const { return segments_.at(k).path; }
-  const SegmentTiming& timing(std::size_t k) const { return segments_.at(k).timing; }
-  Eigen::Vector2d start() const { return start_; }
-  Eigen::Vector2d end() const { return pathEnd(segments_.back().path); }
-  Elbow elbow() const { return elbow_; }
+  [[nodiscard]] const Path& path(std::size_t k) const { return segments_.at(k).path; }
+  [[nodiscard]] const SegmentTiming& timing(std::size_t k) const { return segments_.at(k).timing; }
+  [[nodiscard]] Eigen::Vector2d start() const { return start_; }
+  [[nodiscard]] Eigen::Vector2d end() const { return pathEnd(segments_.back().path); }
+  [[nodiscard]] Elbow elbow() const { return elbow_; }
   /// The key path given at construction ("FILE: trajectory").
-  const std::string& keyPath() const { return key_path_; }
+  [[nodiscard]] const std::string& keyPath() const { return key_path_; }
   /// "KEY_PATH.segments[k]", for messages about segment k.
-  std::string segmentKey(std::size_t k) const;
+  [[nodiscard]] std::string segmentKey(std::size_t k) const;
 
  private:
   struct Segment {

@@ -259,12 +259,14 @@ Shaper normalisedExtraInsensitive(unsigned humps, double zeta, double tolerance)
   constexpr double kStep = 1e-4;
   double previous = residualVibration(undamped, kStep, 0.0);
   double current = residualVibration(undamped, 2.0 * kStep, 0.0);
-  for (double w = 3.0 * kStep; w < 2.0; w += kStep) {
+  // An integer counter: w = k kStep exactly, with no drift from summing kStep 20 000 times.
+  for (int k = 3; k * kStep < 2.0; ++k) {
+    const double w = k * kStep;
     const double next = residualVibration(undamped, w, 0.0);
     if (current <= previous && current <= next && current < 1e-3) {
-      zeros.push_back(w - kStep);
+      zeros.push_back((k - 1) * kStep);
     } else if (current >= previous && current >= next && !zeros.empty()) {
-      maxima.push_back(w - kStep);
+      maxima.push_back((k - 1) * kStep);
     }
     previous = current;
     current = next;

@@ -192,7 +192,8 @@ double draw(const Parameter& parameter, std::mt19937_64& rng) {
   switch (parameter.distribution) {
     case Distribution::kValues: {
       const auto n = parameter.values.size();
-      const auto k = std::min<std::size_t>(n - 1, static_cast<std::size_t>(unit(rng) * n));
+      const auto k = std::min<std::size_t>(
+          n - 1, static_cast<std::size_t>(unit(rng) * static_cast<double>(n)));
       return parameter.values[k];
     }
     case Distribution::kUniform:

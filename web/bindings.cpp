@@ -34,9 +34,10 @@
 #include "flexarm/modal/modal.hpp"
 #include "flexarm/model/model.hpp"
 #include "flexarm/pipeline/figures.hpp"
-#include "flexarm/pipeline/result.hpp"
 #include "flexarm/pipeline/modes_report.hpp"
+#include "flexarm/pipeline/result.hpp"
 #include "flexarm/pipeline/run.hpp"
+#include "flexarm/pipeline/shaper_report.hpp"
 #include "flexarm/shaping/designs.hpp"
 #include "flexarm/shaping/residual_vibration.hpp"
 
@@ -485,33 +486,11 @@ val shaper(const std::string& given_type, const val& frequencies_given, const va
                          number(points));
       }
     }
-    shaping::Shaper sequence = shaping::designShaper(specs.front());
-    for (std::size_t k = 1; k < specs.size(); ++k) {
-      sequence = shaping::convolve(sequence, shaping::designShaper(specs[k]));
-    }
+    const shaping::Shaper sequence = designModes(specs);
     const shaping::ShaperSpec& first = specs.front();
     const double omega = 2.0 * std::numbers::pi * first.frequency_hz;
-    const shaping::InsensitivityBand width =
-        shaping::insensitivityBand(sequence, omega, first.damping_ratio, 0.05);
-    nlohmann::ordered_json out;
-    out["amplitudes"] = sequence.amplitudes;
-    out["times"] = sequence.times;
-    out["type"] = first.type;
-    out["frequency_hz"] = first.frequency_hz;
-    out["damping_ratio"] = first.damping_ratio;
-    if (specs.size() > 1) {
-      out["frequencies_hz"] = frequencies;
-      std::vector<double> ratios;
-      for (const shaping::ShaperSpec& mode : specs) {
-        ratios.push_back(mode.damping_ratio);
-      }
-      out["damping_ratios"] = ratios;
-    }
-    out["length_s"] = sequence.length();
-    out["delay_s"] = sequence.centroid();
-    out["insensitivity_5pct"] = width.width();
     val result = val::object();
-    result.set("json", out.dump());
+    result.set("json", shaperJson(sequence, specs));
     if (curve) {
       const std::vector<shaping::SensitivityPoint> samples =
           shaping::sensitivityCurve(sequence, omega, first.damping_ratio, range[0], range[1],

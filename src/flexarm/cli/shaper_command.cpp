@@ -1,7 +1,6 @@
 // `flexarm shaper`: designs a command shaper and prints its impulses, length, delay and 5 %
 // insensitivity, or the JSON the interface fixes; optionally writes its sensitivity curve.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -17,6 +16,7 @@
 #include "flexarm/cli/commands.hpp"
 #include "flexarm/common/error.hpp"
 #include "flexarm/io/atomic_file.hpp"
+#include "flexarm/pipeline/shaper_report.hpp"
 #include "flexarm/shaping/designs.hpp"
 #include "flexarm/shaping/residual_vibration.hpp"
 
@@ -146,10 +146,7 @@ void run(const ShaperOptions& options, const CLI::App& command) {
     checkSensitivityOptions(options);
   }
   // One mode: its design; several: the convolution of one design per mode.
-  shaping::Shaper sequence = shaping::designShaper(specs.front());
-  for (std::size_t k = 1; k < specs.size(); ++k) {
-    sequence = shaping::convolve(sequence, shaping::designShaper(specs[k]));
-  }
+  const shaping::Shaper sequence = designModes(specs);
   // The curve and the band are about the first mode.
   const shaping::ShaperSpec& spec = specs.front();
   const double omega = 2.0 * std::numbers::pi * spec.frequency_hz;
@@ -164,25 +161,7 @@ void run(const ShaperOptions& options, const CLI::App& command) {
   }
 
   if (options.json) {
-    nlohmann::ordered_json out;
-    out["amplitudes"] = sequence.amplitudes;
-    out["times"] = sequence.times;
-    out["type"] = spec.type;
-    out["frequency_hz"] = spec.frequency_hz;
-    out["damping_ratio"] = spec.damping_ratio;
-    if (specs.size() > 1) {
-      out["frequencies_hz"] = options.frequencies_hz;
-      std::vector<double> dampings;
-      dampings.reserve(specs.size());
-      for (const shaping::ShaperSpec& mode : specs) {
-        dampings.push_back(mode.damping_ratio);
-      }
-      out["damping_ratios"] = dampings;
-    }
-    out["length_s"] = sequence.length();
-    out["delay_s"] = sequence.centroid();
-    out["insensitivity_5pct"] = band.width();
-    std::cout << out.dump() << "\n";
+    std::cout << shaperJson(sequence, specs) << "\n";
     return;
   }
   std::string modes;

@@ -49,9 +49,10 @@ ModeShapes parseModeShapes(const std::string& name) {
 
 // Python indices count from 0, prose from 1: the message says both.
 py::index_error linkIndexError(int link, int count) {
-  return py::index_error("link: expected an index from 0 to " + std::to_string(count - 1) +
-                         " (links 1 to " + std::to_string(count) + "), got " +
-                         std::to_string(link));
+  // An explicit constructor: a braced return would not compile.
+  return py::index_error(  // NOLINT(modernize-return-braced-init-list)
+      "link: expected an index from 0 to " + std::to_string(count - 1) + " (links 1 to " +
+      std::to_string(count) + "), got " + std::to_string(link));
 }
 
 // One unit for frequencies across the Python API: Hz, or rad/s when asked for by name.

@@ -146,7 +146,9 @@ std::vector<double> perMeasurement(const py::object& given, const std::vector<st
     }
     return out;
   }
-  return std::vector<double>(names.size(), given.cast<double>());
+  // Parentheses, not braces: n copies of the value, not a list of two.
+  return std::vector<double>(names.size(),  // NOLINT(modernize-return-braced-init-list)
+                             given.cast<double>());
 }
 
 /// A Python callable motion(t) -> (theta, dtheta, ddtheta) as the prescribed command.

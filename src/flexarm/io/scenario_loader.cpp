@@ -1069,7 +1069,7 @@ trajectory::PathInverseKinematics trajectoryReference(const Scenario& scenario) 
     }
     options.initial_seed = spec.start_theta;
   }
-  return trajectory::PathInverseKinematics(trajectory::Trajectory(spec, key), arm, options);
+  return {trajectory::Trajectory(spec, key), arm, options};
 }
 
 trajectory::JointTrajectory jointTrajectory(const Scenario& scenario) {
@@ -1086,7 +1086,7 @@ trajectory::JointTrajectory jointTrajectory(const Scenario& scenario) {
       throw InputError(key + ".start: the arm cannot reach this point");
     }
   }
-  return trajectory::JointTrajectory(start, spec.segments, key);
+  return {start, spec.segments, key};
 }
 
 shaping::ShaperSpec shaperSpec(const ShaperSettings& shaper, double frequency_hz,

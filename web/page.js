@@ -210,7 +210,7 @@
       page.controls.shaperType = {input: select, initial: given};
       const frequency = get(tree, ['shaper', 'frequency']);
       const fixed = typeof frequency === 'number';
-      checkbox(sliderBox, 'auto', 'frequency auto (the first closed-loop mode along the path)', !fixed, () => {
+      checkbox(sliderBox, 'auto', 'frequency auto (the lowest link mode along the path)', !fixed, () => {
         updateShaperControls();
         scheduleRun();
       });

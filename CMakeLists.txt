@@ -89,7 +89,7 @@ foreach(concern ${FLEXARM_CONCERN_TARGETS})
   target_sources(flexarm_shared PRIVATE $<TARGET_OBJECTS:${concern}>)
 endforeach()
 target_link_libraries(flexarm_shared PUBLIC Eigen3::Eigen
-                      PRIVATE yaml-cpp SUNDIALS::cvode SUNDIALS::nvecserial
+                      PRIVATE yaml-cpp SUNDIALS::cvodes SUNDIALS::nvecserial
                               SUNDIALS::sunmatrixdense Threads::Threads flexarm_warnings)
 target_include_directories(flexarm_shared PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>

@@ -97,7 +97,7 @@ export FLEXARM_WEB_EH_FLAG='$eh_flag'
 # For a plain em++ build (a CMake build instead passes -DCMAKE_FIND_ROOT_PATH=\$FLEXARM_WEB_PREFIX
 # and finds SUNDIALS, yaml-cpp, Eigen3 and nlohmann_json with find_package):
 export FLEXARM_WEB_CXXFLAGS="-std=c++20 $eh_flag -I$prefix/include -I$prefix/include/eigen3"
-export FLEXARM_WEB_LIBS="-L$prefix/lib -lsundials_cvode -lsundials_nvecserial -lsundials_sunmatrixdense -lsundials_sunlinsoldense -lyaml-cpp"
+export FLEXARM_WEB_LIBS="-L$prefix/lib -lsundials_cvodes -lsundials_nvecserial -lsundials_sunmatrixdense -lsundials_sunlinsoldense -lyaml-cpp"
 EOF
 if cmp -s "$web/env.sh.new" "$web/env.sh"; then
   rm -f "$web/env.sh.new"

@@ -109,4 +109,24 @@ void applyOverride(YAML::Node& root, const ScenarioOverride& override, const std
   }
 }
 
+YAML::Node findNode(const YAML::Node& root, const std::string& key, const std::string& source) {
+  const std::vector<PathStep> steps = parsePath(key, source + ": " + key);
+  YAML::Node current = YAML::Clone(root);  // read-only walks of yaml-cpp nodes still insert
+  for (const PathStep& step : steps) {
+    if (!current.IsMap() || !current[step.name]) {
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    YAML::Node next = current[step.name];
+    for (std::size_t index : step.indices) {
+      if (!next.IsSequence() || index >= next.size()) {
+        return YAML::Node(YAML::NodeType::Undefined);
+      }
+      YAML::Node element = next[index];
+      next.reset(element);
+    }
+    current.reset(next);
+  }
+  return current;
+}
+
 }  // namespace flexarm::io

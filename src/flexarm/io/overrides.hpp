@@ -25,5 +25,9 @@ namespace io {
 /// or a value that is not YAML.
 void applyOverride(YAML::Node& root, const ScenarioOverride& override, const std::string& source);
 
+/// The node at `key` (the same paths as overrides) in a scenario's tree, or an undefined node when
+/// the path is not there. Throws flexarm::InputError for a malformed path.
+YAML::Node findNode(const YAML::Node& root, const std::string& key, const std::string& source);
+
 }  // namespace io
 }  // namespace flexarm

@@ -114,6 +114,12 @@ class ScenarioText {
   ScenarioText(const std::string& text, const std::string& source);
   /// As parseScenario(text, source, overrides).
   [[nodiscard]] Scenario load(const std::vector<ScenarioOverride>& overrides) const;
+  /// The number at `key` once `overrides` are applied; empty when the key is not there. Throws
+  /// flexarm::InputError naming the key when it holds something other than a number.
+  [[nodiscard]] std::optional<double> number(const std::string& key,
+                                             const std::vector<ScenarioOverride>& overrides) const;
+  /// The file (or text) it came from, for messages.
+  [[nodiscard]] const std::string& source() const;
 
  private:
   struct Parsed;

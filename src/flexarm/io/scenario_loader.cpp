@@ -895,6 +895,26 @@ Scenario ScenarioText::load(const std::vector<ScenarioOverride>& overrides) cons
                       parsed_->checked ? &*parsed_->checked : nullptr);
 }
 
+std::optional<double> ScenarioText::number(const std::string& key,
+                                           const std::vector<ScenarioOverride>& overrides) const {
+  YAML::Node root;
+  {
+    const std::lock_guard lock(parsed_->clone);
+    root = YAML::Clone(parsed_->root);
+  }
+  for (const ScenarioOverride& override : overrides) {
+    io::applyOverride(root, override, parsed_->source);
+  }
+  const YAML::Node node = io::findNode(root, key, parsed_->source);
+  if (!node.IsDefined() || node.IsNull()) {
+    return std::nullopt;
+  }
+  YamlReader reader(parsed_->source);
+  return reader.number(node, key);
+}
+
+const std::string& ScenarioText::source() const { return parsed_->source; }
+
 namespace {
 
 Scenario readScenario(YAML::Node root, const std::string& source,

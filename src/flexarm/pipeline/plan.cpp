@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 #include "flexarm/pipeline/input_checks.hpp"
 
@@ -263,6 +264,53 @@ RunPlan::RunPlan(const Scenario& scenario, const ControllerFactory& controller)
                  : Model::build(scenario.arm)),
       settings_(scenario.simulation),
       settling_tolerance_(scenario.metrics.settling_tolerance) {
+  prepare(scenario);
+  analyseStart(scenario);
+  unshaped_ = unshapedCommand(scenario);
+  command_ = shapeCommand(scenario, unshaped_, start_, shaper_);
+  buildController(scenario, controller);
+  finishStart(scenario);
+  warnings_ = scenario.warnings;
+  const std::vector<std::string> found = planWarnings(scenario, model_, settings_, start_);
+  warnings_.insert(warnings_.end(), found.begin(), found.end());
+  if (has_trajectory_ && settings_.duration < command_->restTime() - 1e-9) {
+    // The residual vibration and the tracking of the last parts are then not measured.
+    std::ostringstream text;
+    text << std::setprecision(4) << "simulation.duration: the run ends at " << settings_.duration
+         << " s, before the command comes to rest at " << command_->restTime()
+         << " s: what the motion leaves behind is not measured (give a longer duration, or none "
+            "for the command's length plus "
+         << kSettlingTime << " s)";
+    warnings_.push_back(text.str());
+  }
+}
+
+RunPlan::RunPlan(const Scenario& scenario, const RunPlan& experiment, HeldInputs held)
+    : source_(scenario.source),
+      model_(scenario.checked_model && scenario.checked_model->parameters() == scenario.arm
+                 ? *scenario.checked_model
+                 : Model::build(scenario.arm)),
+      settings_(scenario.simulation),
+      settling_tolerance_(scenario.metrics.settling_tolerance) {
+  prepare(scenario);
+  if (model_.coordinateCount() != experiment.model_.coordinateCount() ||
+      prescribed_ != experiment.prescribed_) {
+    throw std::invalid_argument("RunPlan: the experiment's arm has other coordinates or law");
+  }
+  unshaped_ = experiment.unshaped_;
+  command_ = experiment.command_;
+  shaper_ = experiment.shaper_;
+  if (held == HeldInputs::kCommandAndController) {
+    controller_ = experiment.controller_;
+    start_ = experiment.start_;
+  } else {
+    analyseStart(scenario);
+    buildController(scenario, {});
+  }
+  finishStart(scenario);
+}
+
+void RunPlan::prepare(const Scenario& scenario) {
   if (settings_.duration <= 0.0 && !scenario.trajectory) {
     throw InputError(scenario.source +
                      ": simulation.duration: expected a positive duration in s (without a "
@@ -276,6 +324,13 @@ RunPlan::RunPlan(const Scenario& scenario, const ControllerFactory& controller)
     }
   }
   prescribed_ = scenario.control && scenario.control->law == ControlLaw::kPrescribed;
+  implausible_inputs_ = scenario.implausible_inputs;
+  if (scenario.control) {
+    torque_limit_ = scenario.control->torque_limit;
+  }
+}
+
+void RunPlan::analyseStart(const Scenario& scenario) {
   if (scenario.control && !prescribed_) {
     // The start, once: the law's linear feedback (an LQR gain designed here) and its modes.
     start_.arm = &model_;
@@ -284,18 +339,23 @@ RunPlan::RunPlan(const Scenario& scenario, const ControllerFactory& controller)
     Workspace workspace(model_);
     start_.modes = feedbackModes(model_, workspace, start_.hub_angles, start_.law.feedback);
   }
-  unshaped_ = unshapedCommand(scenario);
-  command_ = shapeCommand(scenario, unshaped_, start_, shaper_);
-  if (controller) {
-    controller_ = controller(model_, *command_);
+}
+
+void RunPlan::buildController(const Scenario& scenario, const ControllerFactory& factory) {
+  if (factory) {
+    own_controller_ = factory(model_, *command_);
   } else if (!scenario.control) {
-    controller_ = std::make_unique<ZeroTorque>(model_);
+    own_controller_ = std::make_unique<ZeroTorque>(model_);
   } else if (!prescribed_) {
-    controller_ = makeController(model_, *scenario.control, *command_, start_.hub_angles,
-                                 start_.law.lqr ? &*start_.law.lqr : nullptr);
+    own_controller_ = makeController(model_, *scenario.control, *command_, start_.hub_angles,
+                                     start_.law.lqr ? &*start_.law.lqr : nullptr);
   }
+  controller_ = own_controller_.get();
+}
+
+void RunPlan::finishStart(const Scenario& scenario) {
   if (scenario.initial.equilibrium) {
-    q0_ = equilibriumStart(model_, controller_.get(), q0_, scenario.source);
+    q0_ = equilibriumStart(model_, controller_, q0_, scenario.source);
   }
   if (settings_.duration <= 0.0) {
     // No duration given: the command's length and time to see what it leaves behind.
@@ -305,23 +365,6 @@ RunPlan::RunPlan(const Scenario& scenario, const ControllerFactory& controller)
                        ": simulation.output_step: expected at most 1e8 output rows over the "
                        "command's length plus the settling time");
     }
-  }
-  warnings_ = scenario.warnings;
-  implausible_inputs_ = scenario.implausible_inputs;
-  if (scenario.control) {
-    torque_limit_ = scenario.control->torque_limit;
-  }
-  const std::vector<std::string> found = planWarnings(scenario, model_, settings_, start_);
-  warnings_.insert(warnings_.end(), found.begin(), found.end());
-  if (has_trajectory_ && settings_.duration < command_->restTime() - 1e-9) {
-    // The residual vibration and the tracking of the last parts are then not measured.
-    std::ostringstream text;
-    text << std::setprecision(4) << "simulation.duration: the run ends at " << settings_.duration
-         << " s, before the command comes to rest at " << command_->restTime()
-         << " s: what the motion leaves behind is not measured (give a longer duration, or none "
-            "for the command's length plus "
-         << kSettlingTime << " s)";
-    warnings_.push_back(text.str());
   }
 }
 
@@ -340,7 +383,7 @@ RunDescription RunPlan::description() const {
   if (has_trajectory_) {
     run.command = command_.get();
     run.unshaped = unshaped_.get();
-    run.controller = controller_.get();
+    run.controller = controller_;
     run.path = unshaped_->tipPath();  // the desired path: the unshaped command's
     run.settle_time = command_->restTime();
     run.shaper = shaper_;

@@ -38,6 +38,15 @@ struct StartAnalysis {
   [[nodiscard]] const Model& model() const { return *arm; }
 };
 
+/// What a run built beside an experiment's (a perturbed run of a sensitivity or a fit) takes from
+/// the experiment instead of building it: the inputs as they were run. A real arm whose parameters
+/// differ from the model's still received the command the model's shaper designed, from the
+/// controller the model's gains (and LQR design, and feed-forward) made.
+enum class HeldInputs {
+  kCommandAndController,  // the arm's parameters perturbed: command and law as run
+  kCommand,               // the law's gains perturbed: its own law, on the command as run
+};
+
 /// Everything one run of a scenario simulates. Built in place and never moved: the controller
 /// refers to the model and the command.
 class RunPlan {
@@ -49,6 +58,10 @@ class RunPlan {
   /// not check on its own (a shaper's `auto` frequency without an oscillatory mode, an equilibrium
   /// that cannot be found, say).
   explicit RunPlan(const Scenario& scenario, const ControllerFactory& controller = {});
+  /// The scenario's arm (its model, start and settings) with `held` taken from `experiment`
+  /// (which must outlive this plan, and whose arm has the same coordinates). No warnings: they
+  /// are the experiment's.
+  RunPlan(const Scenario& scenario, const RunPlan& experiment, HeldInputs held);
   RunPlan(const RunPlan&) = delete;
   RunPlan& operator=(const RunPlan&) = delete;
 
@@ -67,7 +80,7 @@ class RunPlan {
   /// The command the joints follow: the unshaped one, or it shaped.
   [[nodiscard]] const Command& command() const { return *command_; }
   /// The torque law (null when the joints are prescribed).
-  [[nodiscard]] Controller* controller() const { return controller_.get(); }
+  [[nodiscard]] Controller* controller() const { return controller_; }
   [[nodiscard]] bool prescribed() const { return prescribed_; }
   [[nodiscard]] const ShaperFigures& shaper() const { return shaper_; }
   [[nodiscard]] const StartAnalysis& start() const { return start_; }
@@ -76,6 +89,15 @@ class RunPlan {
   [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  // What every plan does first: the model, settings, start, segments and the kind of law.
+  void prepare(const Scenario& scenario);
+  // The start's analysis under the scenario's law (when it has one the joints do not override).
+  void analyseStart(const Scenario& scenario);
+  // The scenario's own law (or `factory`'s) on the command; then the equilibrium start and the
+  // duration when the scenario gives none.
+  void buildController(const Scenario& scenario, const ControllerFactory& factory);
+  void finishStart(const Scenario& scenario);
+
   std::string source_;
   Model model_;
   Eigen::VectorXd q0_, v0_;
@@ -84,7 +106,8 @@ class RunPlan {
   StartAnalysis start_;
   std::shared_ptr<const Command> unshaped_;
   std::shared_ptr<const Command> command_;
-  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Controller> own_controller_;  // null when the law is held from an experiment
+  Controller* controller_ = nullptr;            // the law: own_controller_'s, or the experiment's
   bool prescribed_ = false;
   bool has_trajectory_ = false;
   ShaperFigures shaper_;

@@ -21,6 +21,20 @@ Eigen::VectorXd Result::columnValues(std::string_view name) const {
   return values.col(k);
 }
 
+Eigen::VectorXd Result::sensitivity(std::string_view key, std::string_view column_name) const {
+  const Eigen::Index k = column(column_name);
+  if (k < 0) {
+    throw std::out_of_range(std::string(column_name) + ": not a column of this run");
+  }
+  for (std::size_t p = 0; p < sensitivity_keys.size(); ++p) {
+    if (sensitivity_keys[p] == key) {
+      return sensitivities[p].col(k);
+    }
+  }
+  throw std::out_of_range(std::string(key) +
+                          ": no sensitivity to this key was asked of the run (sensitivities=[...])");
+}
+
 namespace {
 
 // The columns of q's entries (theta_i, d_i_j) or of their rates (dtheta_i, dd_i_j).

@@ -114,6 +114,10 @@ struct Result {
   std::vector<std::string> coordinate_names;  // theta_1, d_1_1, ..., per entry of q
   Summary summary;
   std::string source;  // the scenario it came from, for messages
+  /// With sensitivities (calibration/sensitivities.hpp): the scenario keys differentiated and, per
+  /// key, d values / d key in the shape of `values` (a row per output time, a column per column).
+  std::vector<std::string> sensitivity_keys;
+  std::vector<Rows> sensitivities;
 
   [[nodiscard]] long rows() const { return static_cast<long>(values.rows()); }
   [[nodiscard]] int linkCount() const { return static_cast<int>(joint_indices.size()); }
@@ -121,6 +125,9 @@ struct Result {
   [[nodiscard]] Eigen::Index column(std::string_view name) const;
   /// A column's values; throws std::out_of_range naming it when the run has no such column.
   [[nodiscard]] Eigen::VectorXd columnValues(std::string_view name) const;
+  /// d column / d key at every row; throws std::out_of_range naming the key or the column the run
+  /// does not have.
+  [[nodiscard]] Eigen::VectorXd sensitivity(std::string_view key, std::string_view column) const;
   /// The generalised coordinates and rates (rows, n), gathered from the columns theta_i, d_i_j,
   /// dtheta_i and dd_i_j.
   [[nodiscard]] Rows q() const;

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -45,6 +46,8 @@ Pointer checkCreated(Pointer pointer, const char* call) {
   }
   return pointer;
 }
+
+class SensitivitySet;
 
 // The equations CVODE integrates, y = [x; x'] with x the integrated coordinates (all of q for a
 // controlled arm; the modal coordinates alone when the joints are prescribed), and the rows the
@@ -89,6 +92,7 @@ class System {
 
   std::exception_ptr failure;
   Eigen::VectorXd q, v, torques;  // the last row made
+  SensitivitySet* sensitivities = nullptr;  // the forward sensitivities integrated with it, if any
 
  protected:
   [[nodiscard]] const Model& model() const { return model_; }
@@ -299,6 +303,149 @@ class PrescribedJoints final : public System {
   Eigen::LLT<Eigen::MatrixXd> factor_;
 };
 
+// The arm under its law, or with its joints prescribed (rigid prescribed links have no state).
+std::unique_ptr<System> makeSystem(const Model& model, Controller* controller,
+                                   const Command* motion) {
+  if (controller != nullptr) {
+    return std::make_unique<ClosedLoop>(model, *controller);
+  }
+  return std::make_unique<PrescribedJoints>(model, *motion);
+}
+
+// The integrated start [x0; x0'] of a system: all of (q0, v0) for a controlled arm, the modal
+// coordinates alone with the joints prescribed.
+Eigen::VectorXd integratedStart(const Model& model, bool prescribed, const Eigen::VectorXd& q0,
+                                const Eigen::VectorXd& v0) {
+  if (!prescribed) {
+    Eigen::VectorXd y(2 * q0.size());
+    y << q0, v0;
+    return y;
+  }
+  std::vector<Eigen::Index> elastic;
+  for (const LinkModel& link : model.links()) {
+    for (int j = 1; j <= link.modes; ++j) {
+      elastic.push_back(link.coordinate_offset + j);
+    }
+  }
+  const auto m = static_cast<Eigen::Index>(elastic.size());
+  Eigen::VectorXd y(2 * m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    y(k) = q0(elastic[static_cast<std::size_t>(k)]);
+    y(m + k) = v0(elastic[static_cast<std::size_t>(k)]);
+  }
+  return y;
+}
+
+// The forward sensitivities of a run (docs/model.md, "Sensitivities"): per parameter, the arm at
+// two perturbed values, each a System of its own whose right-hand side, evaluated at the state
+// moved along the sensitivity, gives the sensitivity equations by second-order differences:
+//   s' = J s + df/dp = sum_k w_k (f_k(t, y + c_k h s) - f(t, y)) + O(h^2).
+// Everything is allocated once per run.
+class SensitivitySet {
+ public:
+  SensitivitySet(const std::vector<SensitivityParameter>& parameters, bool prescribed,
+                 Eigen::Index state_size)
+      : parameters_(parameters),
+        moved_(Eigen::VectorXd::Zero(state_size)),
+        derivative_(Eigen::VectorXd::Zero(state_size)) {
+    for (const SensitivityParameter& parameter : parameters) {
+      Perturbed perturbed;
+      perturbed.weights = differenceWeights(parameter.offsets, parameter.step);
+      for (std::size_t k = 0; k < 2; ++k) {
+        const PerturbedArm& arm = parameter.arms[k];
+        perturbed.systems[k] = makeSystem(*arm.model, prescribed ? nullptr : arm.controller,
+                                          arm.motion);
+        if (2 * perturbed.systems[k]->size() != state_size) {
+          throw std::invalid_argument(
+              "simulateWithSensitivities: a perturbed arm has a different number of coordinates");
+        }
+        perturbed.starts[k] = integratedStart(*arm.model, prescribed, arm.q0, arm.v0);
+      }
+      perturbed_.push_back(std::move(perturbed));
+    }
+  }
+
+  [[nodiscard]] int count() const { return static_cast<int>(perturbed_.size()); }
+
+  // s(0) = dy0/dp, by the same differences of the perturbed arms' starts.
+  void initial(const Eigen::VectorXd& y0, int p, double* s) const {
+    const Perturbed& perturbed = perturbed_[static_cast<std::size_t>(p)];
+    Eigen::Map<Eigen::VectorXd>(s, y0.size()) =
+        perturbed.weights[0] * (perturbed.starts[0] - y0) +
+        perturbed.weights[1] * (perturbed.starts[1] - y0);
+  }
+
+  // s_p' from the nominal y and y' = f(t, y).
+  void derivative(int p, double t, const double* y, const double* ydot, const double* s,
+                  double* sdot) {
+    const Eigen::Index size = moved_.size();
+    Eigen::Map<Eigen::VectorXd> result(sdot, size);
+    result.setZero();
+    Perturbed& perturbed = perturbed_[static_cast<std::size_t>(p)];
+    for (std::size_t k = 0; k < 2; ++k) {
+      move(p, k, y, s);
+      perturbed.systems[k]->derivative(t, moved_.data(), derivative_.data());
+      result += perturbed.weights[k] * (derivative_ - Eigen::Map<const Eigen::VectorXd>(ydot, size));
+    }
+  }
+
+  // What the nominal system does at a row or a restart, done by every perturbed arm at its moved
+  // state: the row made at `row_time`, a zero-order-hold sample at `sample_time` when restarting,
+  // the row recorded when `record`.
+  void row(double row_time, const double* y, const N_Vector* s, bool restarting,
+           double sample_time, bool record) {
+    for (int p = 0; p < count(); ++p) {
+      Perturbed& perturbed = perturbed_[static_cast<std::size_t>(p)];
+      for (std::size_t k = 0; k < 2; ++k) {
+        System& system = *perturbed.systems[k];
+        move(p, k, y, N_VGetArrayPointer(s[p]));
+        system.makeRow(row_time, moved_.data());
+        if (restarting) {
+          system.sample(sample_time);
+        }
+        if (record) {
+          parameters_[static_cast<std::size_t>(p)].arms[k].sink->record(row_time, system.q,
+                                                                         system.v, system.torques);
+        }
+      }
+    }
+  }
+
+  // The first rows, at t = 0 (a sampled law takes its first sample there).
+  void start(const double* y, const N_Vector* s) {
+    for (int p = 0; p < count(); ++p) {
+      Perturbed& perturbed = perturbed_[static_cast<std::size_t>(p)];
+      for (std::size_t k = 0; k < 2; ++k) {
+        System& system = *perturbed.systems[k];
+        move(p, k, y, N_VGetArrayPointer(s[p]));
+        system.start(moved_.data());
+        parameters_[static_cast<std::size_t>(p)].arms[k].sink->record(0.0, system.q, system.v,
+                                                                       system.torques);
+      }
+    }
+  }
+
+ private:
+  struct Perturbed {
+    std::array<std::unique_ptr<System>, 2> systems;
+    std::array<Eigen::VectorXd, 2> starts;
+    std::array<double, 2> weights{};
+  };
+
+  // moved_ = y + c_k h s: the state of the arm at p + c_k h to first order.
+  void move(int p, std::size_t k, const double* y, const double* s) {
+    const SensitivityParameter& parameter = parameters_[static_cast<std::size_t>(p)];
+    const double shift = parameter.offsets[k] * parameter.step;
+    const Eigen::Index size = moved_.size();
+    moved_ = Eigen::Map<const Eigen::VectorXd>(y, size) +
+             shift * Eigen::Map<const Eigen::VectorXd>(s, size);
+  }
+
+  const std::vector<SensitivityParameter>& parameters_;
+  std::vector<Perturbed> perturbed_;
+  Eigen::VectorXd moved_, derivative_;
+};
+
 int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto* system = static_cast<System*>(user_data);
   const int status = system->guarded(
@@ -309,6 +456,29 @@ int rightHandSide(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   for (Eigen::Index k = 0; k < 2 * system->size(); ++k) {
     if (!std::isfinite(N_VGetArrayPointer(ydot)[k])) {
       return 1;  // recoverable: CVODE retries with a smaller step
+    }
+  }
+  return 0;
+}
+
+int sensitivityRightHandSide(int count, sunrealtype t, N_Vector y, N_Vector ydot, N_Vector* s,
+                             N_Vector* sdot, void* user_data, N_Vector, N_Vector) {
+  auto* system = static_cast<System*>(user_data);
+  SensitivitySet& set = *system->sensitivities;
+  const int status = system->guarded([&] {
+    for (int p = 0; p < count; ++p) {
+      set.derivative(p, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot),
+                     N_VGetArrayPointer(s[p]), N_VGetArrayPointer(sdot[p]));
+    }
+  });
+  if (status != 0) {
+    return status;
+  }
+  for (int p = 0; p < count; ++p) {
+    for (Eigen::Index k = 0; k < 2 * system->size(); ++k) {
+      if (!std::isfinite(N_VGetArrayPointer(sdot[p])[k])) {
+        return 1;  // recoverable, as for the state
+      }
     }
   }
   return 0;
@@ -481,6 +651,9 @@ class Integrator {
     outcome.rhs_evaluations += value;
     check(CVodeGetNumJacEvals(memory_, &value), "CVodeGetNumJacEvals");
     outcome.jacobian_evaluations += value;
+    if (CVodeGetSensNumRhsEvals(memory_, &value) == CV_SUCCESS) {  // fails without sensitivities
+      outcome.sensitivity_evaluations += value;
+    }
   }
 
  private:
@@ -547,18 +720,64 @@ long outputRowCount(const SimulationSettings& settings) {
 
 namespace {
 
-// The integration of a system from (x0, x0') to settings.duration, rows to the sink.
+// The sensitivity vectors CVODES integrates beside the state, cloned from it (so with its lean
+// operations), freed with the run.
+class SensitivityVectors {
+ public:
+  SensitivityVectors(int count, N_Vector state)
+      : count_(count),
+        vectors_(count > 0 ? checkCreated(N_VCloneVectorArray(count, state), "N_VCloneVectorArray")
+                           : nullptr) {}
+  SensitivityVectors(const SensitivityVectors&) = delete;
+  SensitivityVectors& operator=(const SensitivityVectors&) = delete;
+  ~SensitivityVectors() {
+    if (vectors_ != nullptr) {
+      N_VDestroyVectorArray(vectors_, count_);
+    }
+  }
+  [[nodiscard]] N_Vector* get() const { return vectors_; }
+
+ private:
+  int count_;
+  N_Vector* vectors_;
+};
+
+// The integration of a system from (x0, x0') to settings.duration, rows to the sink; with
+// `sensitivities`, their equations beside it (scales: each parameter's, for the error weights).
 SimulationOutcome integrate(const Model& model, System& system, const Eigen::VectorXd& x0,
                             const Eigen::VectorXd& x0_rates, const SimulationSettings& settings,
-                            SampleSink& sink) {
+                            SampleSink& sink, SensitivitySet* sensitivities = nullptr,
+                            const std::vector<double>& scales = {}) {
   SchurSolver schur(system.size());
   Integrator integrator(system, schur, settings, x0, x0_rates);
   double* y = integrator.y();
   void* memory = integrator.memory();
+  const int parameters = sensitivities != nullptr ? sensitivities->count() : 0;
+  const SensitivityVectors sensitivity_vectors(parameters, integrator.state());
+  N_Vector* s = sensitivity_vectors.get();
+  if (parameters > 0) {
+    system.sensitivities = sensitivities;
+    Eigen::VectorXd y0(2 * system.size());
+    y0 << x0, x0_rates;
+    std::vector<double> absolute(static_cast<std::size_t>(parameters));
+    for (int p = 0; p < parameters; ++p) {
+      sensitivities->initial(y0, p, N_VGetArrayPointer(s[p]));
+      absolute[static_cast<std::size_t>(p)] = settings.atol / scales[static_cast<std::size_t>(p)];
+    }
+    // Staggered: the state's Newton iteration converges first, then the sensitivities' (linear,
+    // with the same Newton matrix); both in the error test.
+    check(CVodeSensInit(memory, parameters, CV_STAGGERED, sensitivityRightHandSide, s),
+          "CVodeSensInit");
+    check(CVodeSensSStolerances(memory, settings.rtol, absolute.data()), "CVodeSensSStolerances");
+    check(CVodeSetSensErrCon(memory, SUNTRUE), "CVodeSetSensErrCon");
+  }
 
   SimulationOutcome outcome;
   system.start(y);
   sink.record(0.0, system.q, system.v, system.torques);
+  if (parameters > 0 && system.guarded([&] { sensitivities->start(y, s); }) != 0) {
+    std::rethrow_exception(system.failure);
+  }
   outcome.rows = 1;
 
   const long rows = outputRowCount(settings);
@@ -631,6 +850,15 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
     if (restarting && system.guarded([&] { system.sample(t); }) != 0) {
       break;
     }
+    if (parameters > 0) {
+      double t_sensitivity = t;
+      check(CVodeGetSens(memory, &t_sensitivity, s), "CVodeGetSens");
+      if (system.guarded([&] {
+            sensitivities->row(row_in_segment ? t_row : t, y, s, restarting, t, row_in_segment);
+          }) != 0) {
+        break;
+      }
+    }
     if (row_in_segment) {
       sink.record(t_row, system.q, system.v, system.torques);
       ++row;
@@ -642,6 +870,9 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
       // a discontinuity would cost accuracy and steps.
       integrator.addStatistics(outcome);
       check(CVodeReInit(memory, t, integrator.state()), "CVodeReInit");
+      if (parameters > 0) {
+        check(CVodeSensReInit(memory, CV_STAGGERED, s), "CVodeSensReInit");
+      }
       check(CVodeSetStopTime(memory, restarts[next_restart]), "CVodeSetStopTime");
     }
   }
@@ -702,16 +933,67 @@ SimulationOutcome simulatePrescribed(const Model& model, const Command& motion,
     return outcome;
   }
   // The integrated state: the modal coordinates of q0, v0 (their hub angles are the motion's).
-  Eigen::VectorXd d0(system.size()), d0_rates(system.size());
-  Eigen::Index k = 0;
-  for (const LinkModel& link : model.links()) {
-    for (int j = 1; j <= link.modes; ++j) {
-      d0(k) = q0(link.coordinate_offset + j);
-      d0_rates(k) = v0(link.coordinate_offset + j);
-      ++k;
+  const Eigen::VectorXd y0 = integratedStart(model, true, q0, v0);
+  return integrate(model, system, y0.head(system.size()), y0.tail(system.size()), settings, sink);
+}
+
+std::array<double, 2> differenceWeights(const std::array<double, 2>& offsets, double step) {
+  // The weights that take the first derivative out of g(p + c h) - g(p) = g' c h + g'' (c h)^2 / 2
+  // + ..., cancelling the second-order term: w_1 c_1 + w_2 c_2 = 1 / h, w_1 c_1^2 + w_2 c_2^2 = 0.
+  const double c1 = offsets[0];
+  const double c2 = offsets[1];
+  const double w2 = 1.0 / (step * c2 * (1.0 - c2 / c1));
+  const double w1 = -w2 * c2 * c2 / (c1 * c1);
+  return {w1, w2};
+}
+
+SimulationOutcome simulateWithSensitivities(const Model& model, Controller* controller,
+                                            const Command* motion, const Eigen::VectorXd& q0,
+                                            const Eigen::VectorXd& v0,
+                                            const SimulationSettings& settings, SampleSink& sink,
+                                            const std::vector<SensitivityParameter>& parameters) {
+  requireStartState(model, q0, v0, "simulateWithSensitivities");
+  const bool prescribed = controller == nullptr;
+  if (prescribed && motion == nullptr) {
+    throw std::invalid_argument("simulateWithSensitivities: a controller or a motion is needed");
+  }
+  for (const SensitivityParameter& parameter : parameters) {
+    if (!(parameter.step > 0.0) || !(parameter.scale > 0.0) ||
+        parameter.offsets[0] == parameter.offsets[1] || parameter.offsets[0] == 0.0 ||
+        parameter.offsets[1] == 0.0) {
+      throw std::invalid_argument(
+          "simulateWithSensitivities: each parameter needs a positive step and scale and two "
+          "distinct non-zero offsets");
+    }
+    for (const PerturbedArm& arm : parameter.arms) {
+      if (arm.model == nullptr || arm.sink == nullptr ||
+          (prescribed ? arm.motion == nullptr : arm.controller == nullptr)) {
+        throw std::invalid_argument(
+            "simulateWithSensitivities: each perturbed arm needs a model, a sink and the law "
+            "(or motion) of the nominal arm's kind");
+      }
+      requireStartState(*arm.model, arm.q0, arm.v0, "simulateWithSensitivities");
     }
   }
-  return integrate(model, system, d0, d0_rates, settings, sink);
+  std::unique_ptr<System> system = makeSystem(model, controller, motion);
+  if (system->size() == 0) {
+    // Rigid links with the joints prescribed: nothing integrates, and each perturbed arm's rows
+    // are its own run's (no state to move along a sensitivity).
+    for (const SensitivityParameter& parameter : parameters) {
+      for (const PerturbedArm& arm : parameter.arms) {
+        simulatePrescribed(*arm.model, *arm.motion, arm.q0, arm.v0, settings, *arm.sink);
+      }
+    }
+    return simulatePrescribed(model, *motion, q0, v0, settings, sink);
+  }
+  SensitivitySet set(parameters, prescribed, 2 * system->size());
+  std::vector<double> scales;
+  for (const SensitivityParameter& parameter : parameters) {
+    scales.push_back(parameter.scale);
+  }
+  const Eigen::VectorXd y0 = integratedStart(model, prescribed, q0, v0);
+  return integrate(model, *system, y0.head(system->size()), y0.tail(system->size()), settings,
+                   sink, &set, scales);
 }
 
 }  // namespace flexarm

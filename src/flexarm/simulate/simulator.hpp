@@ -5,6 +5,7 @@
 // restart at every discontinuity of the command and every sample of a zero-order-hold controller.
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct SimulationOutcome {
   long steps = 0;
   long rhs_evaluations = 0;
   long jacobian_evaluations = 0;
+  /// Right-hand sides of the sensitivity equations, one per parameter and call (zero without).
+  long sensitivity_evaluations = 0;
   long rows = 0;
 };
 
@@ -52,5 +55,47 @@ SimulationOutcome simulate(const Model& model, Controller& controller, const Eig
 SimulationOutcome simulatePrescribed(const Model& model, const Command& motion,
                                      const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
                                      const SimulationSettings& settings, SampleSink& sink);
+
+/// The arm at one perturbed value of a parameter, for forward sensitivities: its model, its law
+/// (or, with the joints prescribed, its motion), its start and the sink of its rows. Everything it
+/// points to outlives the simulation.
+struct PerturbedArm {
+  const Model* model = nullptr;
+  Controller* controller = nullptr;  // null: the joints follow `motion`
+  const Command* motion = nullptr;
+  Eigen::VectorXd q0, v0;
+  SampleSink* sink = nullptr;
+};
+
+/// One parameter p of a forward sensitivity: the arm built at p + offsets[k] * step (k = 0, 1).
+/// Central differences take offsets {1, -1}; a parameter at a bound (a zero mass, say) the one-
+/// sided {1, 2}, both exact to second order in the step.
+struct SensitivityParameter {
+  std::array<PerturbedArm, 2> arms;
+  std::array<double, 2> offsets{1.0, -1.0};
+  double step = 0.0;  // in the parameter's unit
+  /// |p| or a typical magnitude of it: the sensitivity's absolute error weight is atol / scale, so
+  /// that the error test asks of s = dy/dp what it asks of y for a relative change of p.
+  double scale = 1.0;
+};
+
+/// The weights (w_1, w_2) of the second-order difference d/dp g ~ w_1 (g(p + c_1 h) - g(p)) +
+/// w_2 (g(p + c_2 h) - g(p)) for offsets c and step h.
+std::array<double, 2> differenceWeights(const std::array<double, 2>& offsets, double step);
+
+/// Integrates the nominal arm (as simulate(), or as simulatePrescribed() when `controller` is null
+/// and `motion` given) together with its forward sensitivities s_p = dy/dp (CVODES, staggered
+/// corrector, the sensitivities in the error test). The sensitivity equations
+///   s_p' = (df/dy) s_p + df/dp = sum_k w_k (f_k(t, y + c_k h s_p) - f(t, y))  + O(h^2)
+/// are directional differences of the perturbed arms' right-hand sides (docs/model.md,
+/// "Sensitivities"). Each perturbed arm's sink receives, at every row, the state y + c_k h s_p and
+/// its torques, so that any quantity derived from a row differentiates by the same weights. The
+/// nominal rows go to `sink` (equal to simulate()'s to the tolerances: the sensitivities' share of
+/// the error test changes the steps).
+SimulationOutcome simulateWithSensitivities(const Model& model, Controller* controller,
+                                            const Command* motion, const Eigen::VectorXd& q0,
+                                            const Eigen::VectorXd& v0,
+                                            const SimulationSettings& settings, SampleSink& sink,
+                                            const std::vector<SensitivityParameter>& parameters);
 
 }  // namespace flexarm

@@ -17,9 +17,16 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 20;
 /// largest arm with a long B-spline is far below this).
 [[nodiscard]] std::string readFileCapped(const std::filesystem::path& path,
                                          const std::string& file_kind, const std::string& kind);
+/// The same with a limit of `max_bytes` (measured data: 64 MiB, kMaxDataFileBytes).
+[[nodiscard]] std::string readFileCapped(const std::filesystem::path& path,
+                                         const std::string& file_kind, const std::string& kind,
+                                         std::size_t max_bytes);
+/// The largest measured-data file `flexarm fit` reads (a minute of ten channels at 10 kHz).
+inline constexpr std::size_t kMaxDataFileBytes = std::size_t{64} << 20;
 
 /// The refusal of text longer than kMaxInputFileBytes from `source` (a file, or text given
 /// directly), as readFileCapped words it.
-[[noreturn]] void refuseOversizedInput(const std::string& source, const std::string& kind);
+[[noreturn]] void refuseOversizedInput(const std::string& source, const std::string& kind,
+                                       std::size_t max_bytes = kMaxInputFileBytes);
 
 }  // namespace flexarm

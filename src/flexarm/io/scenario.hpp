@@ -118,6 +118,8 @@ class ScenarioText {
   /// flexarm::InputError naming the key when it holds something other than a number.
   [[nodiscard]] std::optional<double> number(const std::string& key,
                                              const std::vector<ScenarioOverride>& overrides) const;
+  /// The scenario as YAML text with `overrides` applied (a runnable scenario; comments are lost).
+  [[nodiscard]] std::string text(const std::vector<ScenarioOverride>& overrides) const;
   /// The file (or text) it came from, for messages.
   [[nodiscard]] const std::string& source() const;
 

@@ -913,6 +913,20 @@ std::optional<double> ScenarioText::number(const std::string& key,
   return reader.number(node, key);
 }
 
+std::string ScenarioText::text(const std::vector<ScenarioOverride>& overrides) const {
+  YAML::Node root;
+  {
+    const std::lock_guard lock(parsed_->clone);
+    root = YAML::Clone(parsed_->root);
+  }
+  for (const ScenarioOverride& override : overrides) {
+    io::applyOverride(root, override, parsed_->source);
+  }
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
 const std::string& ScenarioText::source() const { return parsed_->source; }
 
 namespace {

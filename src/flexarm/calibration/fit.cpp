@@ -1,0 +1,981 @@
+#include "flexarm/calibration/fit.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "flexarm/common/error.hpp"
+#include "flexarm/common/format.hpp"
+#include "flexarm/common/read_file.hpp"
+#include "flexarm/control/controller.hpp"
+#include "flexarm/modal/modal.hpp"
+#include "flexarm/pipeline/derive.hpp"
+#include "flexarm/pipeline/plan.hpp"
+#include "flexarm/pipeline/run.hpp"
+#include "flexarm/trajectory/kinematics.hpp"
+
+namespace flexarm {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// ---- CSV ----------------------------------------------------------------------------------------
+
+std::string trimmed(const std::string& text) {
+  const std::size_t first = text.find_first_not_of(" \t\r");
+  if (first == std::string::npos) {
+    return "";
+  }
+  const std::size_t last = text.find_last_not_of(" \t\r");
+  return text.substr(first, last - first + 1);
+}
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream stream(line);
+  std::string cell;
+  while (std::getline(stream, cell, ',')) {
+    out.push_back(trimmed(cell));
+  }
+  if (!line.empty() && line.back() == ',') {
+    out.emplace_back();
+  }
+  return out;
+}
+
+// A CSV of a header and rows of cells, comments and blank lines dropped; each row with its line.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;
+};
+
+Table readTable(const std::string& text, const std::string& source) {
+  Table table;
+  std::stringstream stream(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(stream, line)) {
+    ++number;
+    const std::string content = trimmed(line);
+    if (content.empty() || content.front() == '#') {
+      continue;
+    }
+    std::vector<std::string> row = cells(content);
+    if (table.header.empty()) {
+      table.header = row;
+      std::set<std::string> seen;
+      for (const std::string& name : table.header) {
+        if (name.empty()) {
+          throw InputError(source + ": line " + std::to_string(number) +
+                           ": expected a header of column names, got an empty name");
+        }
+        if (!seen.insert(name).second) {
+          throw InputError(source + ": " + name + ": a column named twice in the header");
+        }
+      }
+      continue;
+    }
+    if (row.size() != table.header.size()) {
+      throw InputError(source + ": line " + std::to_string(number) + ": expected " +
+                       std::to_string(table.header.size()) + " cells as in the header, got " +
+                       std::to_string(row.size()));
+    }
+    table.rows.push_back(std::move(row));
+    table.lines.push_back(number);
+  }
+  if (table.header.empty()) {
+    throw InputError(source + ": expected a header line of column names, got an empty file");
+  }
+  return table;
+}
+
+// A finite number, or an error naming the line and column.
+double numberCell(const std::string& cell, const std::string& source, int line,
+                  const std::string& column) {
+  const auto fail = [&](const std::string& what) -> double {
+    throw InputError(source + ": line " + std::to_string(line) + ": " + column + ": expected " +
+                     what + ", got " + (cell.empty() ? std::string("an empty cell") : "'" + cell + "'"));
+  };
+  if (cell.empty()) {
+    return fail("a number");
+  }
+  char* end = nullptr;
+  const double value = std::strtod(cell.c_str(), &end);
+  if (end != cell.c_str() + cell.size()) {
+    return fail("a number");
+  }
+  if (!std::isfinite(value)) {
+    return fail("a finite number");
+  }
+  return value;
+}
+
+}  // namespace
+
+MeasuredSeries parseMeasuredSeries(const std::string& text, const std::string& source) {
+  const Table table = readTable(text, source);
+  MeasuredSeries series;
+  series.source = source;
+  const auto time = std::find(table.header.begin(), table.header.end(), "t");
+  if (time == table.header.end()) {
+    throw InputError(source + ": t: expected a column of times t (s), got the columns " +
+                     [&] {
+                       std::string list;
+                       for (const std::string& name : table.header) {
+                         list += (list.empty() ? "" : ", ") + name;
+                       }
+                       return list;
+                     }());
+  }
+  if (table.rows.empty()) {
+    throw InputError(source + ": expected rows of measurements after the header, got none");
+  }
+  const auto time_column = static_cast<std::size_t>(time - table.header.begin());
+  for (std::size_t c = 0; c < table.header.size(); ++c) {
+    if (c != time_column) {
+      series.columns.push_back(table.header[c]);
+    }
+  }
+  const auto rows = static_cast<Eigen::Index>(table.rows.size());
+  series.t.resize(rows);
+  series.values.resize(rows, static_cast<Eigen::Index>(series.columns.size()));
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const auto& row = table.rows[static_cast<std::size_t>(r)];
+    const int line = table.lines[static_cast<std::size_t>(r)];
+    series.t(r) = numberCell(row[time_column], source, line, "t");
+    if (r > 0 && !(series.t(r) > series.t(r - 1))) {
+      throw InputError(source + ": line " + std::to_string(line) +
+                       ": t: expected times that increase strictly, got " +
+                       formatShortest(series.t(r)) + " after " + formatShortest(series.t(r - 1)));
+    }
+    if (series.t(r) < 0.0) {
+      throw InputError(source + ": line " + std::to_string(line) +
+                       ": t: expected a time from 0 s on, got " + formatShortest(series.t(r)));
+    }
+    Eigen::Index c_out = 0;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (c != time_column) {
+        series.values(r, c_out++) = numberCell(row[c], source, line, table.header[c]);
+      }
+    }
+  }
+  return series;
+}
+
+MeasuredSeries readMeasuredSeries(const std::string& path) {
+  return parseMeasuredSeries(readFileCapped(path, "measured data", "measured-data file",
+                                            kMaxDataFileBytes),
+                             path);
+}
+
+std::vector<MeasuredFrequency> parseMeasuredFrequencies(const std::string& text,
+                                                        const std::string& source,
+                                                        const Scenario& scenario) {
+  const Table table = readTable(text, source);
+  const auto column = [&](const std::string& name) -> int {
+    const auto found = std::find(table.header.begin(), table.header.end(), name);
+    return found == table.header.end() ? -1 : static_cast<int>(found - table.header.begin());
+  };
+  const std::size_t links = scenario.arm.links.size();
+  std::set<std::string> known = {"joints", "payload", "mode", "frequency_hz", "sigma_hz",
+                                 "tip_x", "tip_y"};
+  for (std::size_t i = 1; i <= links; ++i) {
+    known.insert("theta_" + std::to_string(i));
+    known.insert("theta_deg_" + std::to_string(i));
+  }
+  for (const std::string& name : table.header) {
+    if (known.count(name) == 0) {
+      throw InputError(source + ": " + name +
+                       ": expected the columns joints, payload, mode, frequency_hz, sigma_hz and "
+                       "the configuration as theta_1.." + std::to_string(links) +
+                       " (rad), theta_deg_1.. or tip_x, tip_y");
+    }
+  }
+  for (const char* required : {"frequency_hz", "mode"}) {
+    if (column(required) < 0) {
+      throw InputError(source + ": " + required + ": expected a column " + required);
+    }
+  }
+  const bool radians = column("theta_1") >= 0;
+  const bool degrees = column("theta_deg_1") >= 0;
+  const bool tip = column("tip_x") >= 0 || column("tip_y") >= 0;
+  if (static_cast<int>(radians) + static_cast<int>(degrees) + static_cast<int>(tip) != 1) {
+    throw InputError(source +
+                     ": expected the configuration as exactly one of theta_1.. (rad), "
+                     "theta_deg_1.. (degrees) or tip_x, tip_y (m)");
+  }
+  if (table.rows.empty()) {
+    throw InputError(source + ": expected rows of measured frequencies after the header, got none");
+  }
+  const trajectory::RigidArm arm([&] {
+    std::vector<double> lengths;
+    for (const LinkParameters& link : scenario.arm.links) {
+      lengths.push_back(link.length);
+    }
+    return lengths;
+  }());
+  const trajectory::Elbow elbow =
+      scenario.trajectory ? scenario.trajectory->elbow : trajectory::Elbow::kUp;
+  std::vector<MeasuredFrequency> measured;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto& row = table.rows[r];
+    const int line = table.lines[r];
+    const auto cell = [&](const std::string& name) { return row[static_cast<std::size_t>(column(name))]; };
+    MeasuredFrequency frequency;
+    frequency.line = line;
+    if (column("joints") >= 0) {
+      const std::string joints = cell("joints");
+      if (joints != "held" && joints != "closed_loop") {
+        throw InputError(source + ": line " + std::to_string(line) +
+                         ": joints: expected held or closed_loop, got '" + joints + "'");
+      }
+      frequency.closed_loop = joints == "closed_loop";
+    }
+    if (frequency.closed_loop && !scenario.control) {
+      throw InputError(source + ": line " + std::to_string(line) +
+                       ": joints: closed_loop needs the scenario's control block (or give held)");
+    }
+    frequency.theta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(links));
+    if (tip) {
+      if (column("tip_x") < 0 || column("tip_y") < 0) {
+        throw InputError(source + ": expected both tip_x and tip_y");
+      }
+      const Eigen::Vector2d point(numberCell(cell("tip_x"), source, line, "tip_x"),
+                                  numberCell(cell("tip_y"), source, line, "tip_y"));
+      if (!arm.initialConfiguration(point, elbow, frequency.theta)) {
+        throw InputError(source + ": line " + std::to_string(line) +
+                         ": tip_x, tip_y: expected a point the arm reaches, got (" +
+                         formatShortest(point.x()) + ", " + formatShortest(point.y()) + ")");
+      }
+    } else {
+      for (std::size_t i = 1; i <= links; ++i) {
+        const std::string name = (radians ? "theta_" : "theta_deg_") + std::to_string(i);
+        if (column(name) < 0) {
+          throw InputError(source + ": " + name + ": expected a column for every joint");
+        }
+        const double angle = numberCell(cell(name), source, line, name);
+        frequency.theta(static_cast<Eigen::Index>(i - 1)) =
+            radians ? angle : angle * std::numbers::pi / 180.0;
+      }
+    }
+    if (column("payload") >= 0 && !cell("payload").empty()) {
+      frequency.payload = numberCell(cell("payload"), source, line, "payload");
+      if (*frequency.payload < 0.0) {
+        throw InputError(source + ": line " + std::to_string(line) +
+                         ": payload: expected a mass >= 0 kg, got " + cell("payload"));
+      }
+    }
+    const double mode = numberCell(cell("mode"), source, line, "mode");
+    if (mode < 1.0 || mode != std::floor(mode) || mode > 1000.0) {
+      throw InputError(source + ": line " + std::to_string(line) +
+                       ": mode: expected 1 (the lowest), 2, ..., got " + cell("mode"));
+    }
+    frequency.mode = static_cast<int>(mode);
+    frequency.frequency_hz = numberCell(cell("frequency_hz"), source, line, "frequency_hz");
+    if (!(frequency.frequency_hz > 0.0)) {
+      throw InputError(source + ": line " + std::to_string(line) +
+                       ": frequency_hz: expected a frequency > 0, got " + cell("frequency_hz"));
+    }
+    if (column("sigma_hz") >= 0 && !cell("sigma_hz").empty()) {
+      frequency.sigma_hz = numberCell(cell("sigma_hz"), source, line, "sigma_hz");
+      if (!(*frequency.sigma_hz > 0.0)) {
+        throw InputError(source + ": line " + std::to_string(line) +
+                         ": sigma_hz: expected a standard deviation > 0, got " + cell("sigma_hz"));
+      }
+    }
+    measured.push_back(frequency);
+  }
+  return measured;
+}
+
+std::vector<MeasuredFrequency> readMeasuredFrequencies(const std::string& path,
+                                                       const Scenario& scenario) {
+  return parseMeasuredFrequencies(
+      readFileCapped(path, "frequencies file", "frequencies file", kMaxDataFileBytes), path,
+      scenario);
+}
+
+double naturalFrequency(const Scenario& scenario, const MeasuredFrequency& measured) {
+  ArmParameters arm = scenario.arm;
+  if (measured.payload) {
+    arm.payload.mass = *measured.payload;
+  }
+  const Model model = Model::build(arm);
+  Workspace workspace(model);
+  const auto index = static_cast<std::size_t>(measured.mode - 1);
+  if (!measured.closed_loop) {
+    const Eigen::VectorXd held = clampedFrequencies(model, workspace, measured.theta);
+    return static_cast<Eigen::Index>(index) < held.size()
+               ? held(static_cast<Eigen::Index>(index)) / (2.0 * std::numbers::pi)
+               : kNaN;
+  }
+  const JointFeedback feedback = linearFeedback(model, *scenario.control, measured.theta);
+  const ModalAnalysis modes = feedbackModes(model, workspace, measured.theta, feedback);
+  return index < modes.modes.size() ? modes.modes[index].frequency_hz : kNaN;
+}
+
+namespace {
+
+// Where each measured time falls among the run's rows: the row below and the weight of the next
+// (linear interpolation; weight 0 on a row's own time).
+struct TimeIndex {
+  std::vector<Eigen::Index> row;
+  std::vector<double> weight;
+};
+
+TimeIndex indexTimes(const Eigen::VectorXd& measured, const Eigen::VectorXd& rows) {
+  TimeIndex index;
+  Eigen::Index r = 0;
+  const double step = rows.size() > 1 ? rows(1) - rows(0) : 1.0;
+  for (Eigen::Index k = 0; k < measured.size(); ++k) {
+    const double t = measured(k);
+    while (r + 1 < rows.size() && rows(r + 1) <= t + 1e-9 * step) {
+      ++r;
+    }
+    double weight = 0.0;
+    if (std::abs(t - rows(r)) > 1e-9 * step && r + 1 < rows.size()) {
+      weight = (t - rows(r)) / (rows(r + 1) - rows(r));
+    }
+    index.row.push_back(r);
+    index.weight.push_back(weight);
+  }
+  return index;
+}
+
+double interpolate(const Result::Rows& values, Eigen::Index column, const TimeIndex& index,
+                   std::size_t k) {
+  const Eigen::Index r = index.row[k];
+  const double w = index.weight[k];
+  return w == 0.0 ? values(r, column) : (1.0 - w) * values(r, column) + w * values(r + 1, column);
+}
+
+// One group of residuals sharing a noise level: a measured column, or the frequencies.
+struct Group {
+  std::string name;
+  std::vector<Eigen::Index> entries;  // positions in the residual vector
+  double sigma = 1.0;
+  bool estimated = true;
+};
+
+// The problem: residuals (model - measured), unweighted, and their Jacobian in the parameters'
+// own units, at a vector of parameter values.
+class Problem {
+ public:
+  Problem(const ScenarioText& text, const std::vector<ScenarioOverride>& overrides,
+          const MeasuredSeries* series, const std::vector<MeasuredFrequency>* frequencies,
+          std::vector<DifferentiableKey> keys)
+      : text_(text),
+        overrides_(overrides),
+        series_(series),
+        frequencies_(frequencies),
+        keys_(std::move(keys)) {}
+
+  [[nodiscard]] std::vector<ScenarioOverride> overridesAt(const Eigen::VectorXd& x) const {
+    std::vector<ScenarioOverride> all = overrides_;
+    for (std::size_t k = 0; k < keys_.size(); ++k) {
+      all.push_back({keys_[k].key, formatShortest(x(static_cast<Eigen::Index>(k)))});
+    }
+    return all;
+  }
+
+  // The layout of the residuals, from a first run at x (checks the columns and times).
+  void prepare(const Eigen::VectorXd& x, std::vector<Group>& groups) {
+    Eigen::Index next = 0;
+    if (series_ != nullptr) {
+      const Result run = runScenario(text_.load(overridesAt(x)));
+      const Eigen::VectorXd times = run.columnValues("t");
+      if (series_->t(series_->t.size() - 1) > times(times.size() - 1) + 1e-9) {
+        throw InputError(series_->source + ": t: the data reach " +
+                         formatShortest(series_->t(series_->t.size() - 1)) +
+                         " s, past the end of the scenario's run at " +
+                         formatShortest(times(times.size() - 1)) +
+                         " s (give a longer simulation.duration)");
+      }
+      if (!run.summary.complete) {
+        throw InputError(text_.source() + ": the run at the initial values does not complete (" +
+                         run.summary.message + "): no fit starts from there");
+      }
+      times_ = indexTimes(series_->t, times);
+      for (const std::string& name : series_->columns) {
+        const Eigen::Index c = run.column(name);
+        if (c < 0 || name == "t") {
+          std::string list;
+          for (const std::string& header : run.header) {
+            list += (list.empty() ? "" : ", ") + header;
+          }
+          throw InputError(series_->source + ": " + name +
+                           ": expected a column of the run's timeseries.csv (" + list + ")");
+        }
+        if (!run.values.col(c).allFinite()) {
+          throw InputError(series_->source + ": " + name +
+                           ": the run does not measure it (a strain needs the link's thickness)");
+        }
+        columns_.push_back(c);
+        Group group;
+        group.name = name;
+        for (Eigen::Index k = 0; k < series_->t.size(); ++k) {
+          group.entries.push_back(next++);
+        }
+        groups.push_back(group);
+      }
+    }
+    if (frequencies_ != nullptr && !frequencies_->empty()) {
+      Group estimated{"frequency_hz", {}, 1.0, true};
+      for (const MeasuredFrequency& frequency : *frequencies_) {
+        if (frequency.sigma_hz) {
+          Group given{"frequency_hz, line " + std::to_string(frequency.line), {next++},
+                      *frequency.sigma_hz, false};
+          groups.push_back(given);
+        } else {
+          estimated.entries.push_back(next++);
+        }
+      }
+      if (!estimated.entries.empty()) {
+        groups.push_back(estimated);
+      }
+    }
+    size_ = next;
+  }
+
+  [[nodiscard]] Eigen::Index size() const { return size_; }
+
+  // Residuals and Jacobian at x; false when the model cannot be evaluated there (a run that does
+  // not complete, a mode that is gone), with the reason.
+  bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& residual, Eigen::MatrixXd& jacobian,
+                std::string& why, std::optional<Result>* run_out = nullptr) {
+    const auto p = static_cast<Eigen::Index>(keys_.size());
+    residual.resize(size_);
+    jacobian.resize(size_, p);
+    Eigen::Index next = 0;
+    const std::vector<ScenarioOverride> at = overridesAt(x);
+    if (series_ != nullptr) {
+      std::vector<std::string> names;
+      for (const DifferentiableKey& key : keys_) {
+        names.push_back(key.key);
+      }
+      Result run = runWithSensitivities(text_, at, names);
+      ++runs_;
+      if (!run.summary.complete) {
+        why = run.summary.message;
+        return false;
+      }
+      for (std::size_t c = 0; c < columns_.size(); ++c) {
+        for (std::size_t k = 0; k < times_.row.size(); ++k) {
+          residual(next) = interpolate(run.values, columns_[c], times_, k) -
+                           series_->values(static_cast<Eigen::Index>(k),
+                                           static_cast<Eigen::Index>(c));
+          for (Eigen::Index j = 0; j < p; ++j) {
+            jacobian(next, j) = interpolate(run.sensitivities[static_cast<std::size_t>(j)],
+                                            columns_[c], times_, k);
+          }
+          ++next;
+        }
+      }
+      if (run_out != nullptr) {
+        *run_out = std::move(run);
+      }
+    }
+    if (frequencies_ != nullptr && !frequencies_->empty()) {
+      const Scenario scenario = text_.load(at);
+      std::vector<Scenario> moved[2];
+      std::vector<std::array<double, 2>> offsets;
+      std::vector<double> steps;
+      for (Eigen::Index j = 0; j < p; ++j) {
+        DifferentiableKey key = keys_[static_cast<std::size_t>(j)];
+        key.value = x(j);
+        const double h = kSensitivityRelativeStep * key.typical;
+        std::array<double, 2> c{1.0, -1.0};
+        if (!key.admits(x(j) - h)) {
+          c = {1.0, 2.0};
+        } else if (!key.admits(x(j) + h)) {
+          c = {-1.0, -2.0};
+        }
+        offsets.push_back(c);
+        steps.push_back(h);
+        for (std::size_t s = 0; s < 2; ++s) {
+          std::vector<ScenarioOverride> shifted = at;
+          shifted.push_back({key.key, formatShortest(x(j) + c[s] * h)});
+          moved[s].push_back(text_.load(shifted));
+        }
+      }
+      for (std::size_t f = 0; f < frequencies_->size(); ++f) {
+        const MeasuredFrequency& measured = (*frequencies_)[f];
+        const double value = naturalFrequency(scenario, measured);
+        ++runs_;
+        if (!std::isfinite(value)) {
+          why = "the model has no mode " + std::to_string(measured.mode) + " for line " +
+                std::to_string(measured.line);
+          return false;
+        }
+        residual(next) = value - measured.frequency_hz;
+        for (Eigen::Index j = 0; j < p; ++j) {
+          const auto js = static_cast<std::size_t>(j);
+          const std::array<double, 2> w = differenceWeights(offsets[js], steps[js]);
+          const double a = naturalFrequency(moved[0][js], measured);
+          const double b = naturalFrequency(moved[1][js], measured);
+          jacobian(next, j) = w[0] * (a - value) + w[1] * (b - value);
+        }
+        ++next;
+      }
+    }
+    return residual.allFinite() && jacobian.allFinite();
+  }
+
+  [[nodiscard]] int runs() const { return runs_; }
+
+ private:
+  const ScenarioText& text_;
+  std::vector<ScenarioOverride> overrides_;
+  const MeasuredSeries* series_;
+  const std::vector<MeasuredFrequency>* frequencies_;
+  std::vector<DifferentiableKey> keys_;
+  TimeIndex times_;
+  std::vector<Eigen::Index> columns_;
+  Eigen::Index size_ = 0;
+  int runs_ = 0;
+};
+
+Eigen::VectorXd weights(const std::vector<Group>& groups, Eigen::Index size) {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(size);
+  for (const Group& group : groups) {
+    for (Eigen::Index e : group.entries) {
+      w(e) = 1.0 / group.sigma;
+    }
+  }
+  return w;
+}
+
+// Keeps a trial point inside the physical range: a parameter that would cross its bound stops a
+// tenth of the way short of it (and is then held there if the fit keeps pushing it).
+Eigen::VectorXd project(const Eigen::VectorXd& x, const Eigen::VectorXd& trial,
+                        const std::vector<DifferentiableKey>& keys) {
+  Eigen::VectorXd out = trial;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const auto j = static_cast<Eigen::Index>(k);
+    const DifferentiableKey& key = keys[k];
+    if (out(j) < key.lower || (key.lower_open && out(j) <= key.lower)) {
+      out(j) = key.lower_open ? key.lower + 0.1 * (x(j) - key.lower) : key.lower;
+    }
+    if (out(j) >= key.upper) {
+      out(j) = key.upper - 0.1 * (key.upper - x(j));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverride>& overrides,
+                      const MeasuredSeries* series,
+                      const std::vector<MeasuredFrequency>* frequencies,
+                      const FitOptions& options) {
+  const auto begin = std::chrono::steady_clock::now();
+  if (series == nullptr && (frequencies == nullptr || frequencies->empty())) {
+    throw InputError(text.source() + ": fit: expected measured data (--data) or frequencies "
+                                     "(--frequencies), got neither");
+  }
+  if (options.parameters.empty()) {
+    throw InputError(text.source() + ": fit: expected parameters to fit (--parameters KEY,KEY)");
+  }
+  const Scenario nominal = text.load(overrides);
+  std::vector<DifferentiableKey> keys;
+  for (std::size_t k = 0; k < options.parameters.size(); ++k) {
+    const std::string& key = options.parameters[k];
+    if (std::find(options.parameters.begin(),
+                  options.parameters.begin() + static_cast<std::ptrdiff_t>(k),
+                  key) != options.parameters.begin() + static_cast<std::ptrdiff_t>(k)) {
+      throw InputError(text.source() + ": fit: " + key + ": a parameter given twice");
+    }
+    keys.push_back(differentiableKey(text, overrides, nominal, key));
+  }
+  const auto p = static_cast<Eigen::Index>(keys.size());
+  Eigen::VectorXd x(p), scale(p);
+  for (Eigen::Index j = 0; j < p; ++j) {
+    x(j) = keys[static_cast<std::size_t>(j)].value;
+    scale(j) = keys[static_cast<std::size_t>(j)].typical;
+  }
+  const Eigen::VectorXd initial = x;
+
+  Problem problem(text, overrides, series, frequencies, keys);
+  std::vector<Group> groups;
+  problem.prepare(x, groups);
+  if (problem.size() < p) {
+    throw InputError(text.source() + ": fit: " + std::to_string(problem.size()) +
+                     " measurements for " + std::to_string(p) +
+                     " parameters: expected at least as many measurements as parameters");
+  }
+  for (const auto& [column, sigma] : options.sigma) {
+    const auto found = std::find_if(groups.begin(), groups.end(),
+                                    [&](const Group& group) { return group.name == column; });
+    if (found == groups.end()) {
+      throw InputError(text.source() + ": fit: --sigma " + column +
+                       ": expected a measured column (or frequency_hz)");
+    }
+    if (!(sigma > 0.0)) {
+      throw InputError(text.source() + ": fit: --sigma " + column +
+                       ": expected a standard deviation > 0, got " + formatShortest(sigma));
+    }
+    found->sigma = sigma;
+    found->estimated = false;
+  }
+
+  FitReport report;
+  Eigen::VectorXd residual;
+  Eigen::MatrixXd jacobian;
+  std::string why;
+  if (!problem.evaluate(x, residual, jacobian, why)) {
+    throw InputError(text.source() + ": fit: the model cannot be evaluated at the initial values: " +
+                     why);
+  }
+  // The first weights of the estimated groups: their residuals' spread at the initial values (so
+  // that columns of different units count alike until the fit's residuals say how noisy each is).
+  for (Group& group : groups) {
+    if (group.estimated) {
+      double sum = 0.0;
+      for (Eigen::Index e : group.entries) {
+        sum += residual(e) * residual(e);
+      }
+      group.sigma = std::max(std::sqrt(sum / static_cast<double>(group.entries.size())), 1e-300);
+    }
+  }
+
+  // Levenberg–Marquardt in the scaled parameters z = x / scale (Nielsen's damping update), in
+  // rounds: after each, the estimated noise levels are re-estimated from the residuals (with the
+  // degrees of freedom the parameters take), until they settle.
+  double lambda = 1e-3;
+  double nu = 2.0;
+  bool converged = false;
+  std::vector<bool> held(static_cast<std::size_t>(p), false);
+  int iterations = 0;
+  for (int round = 0; round < 6 && iterations < options.max_iterations; ++round) {
+    Eigen::VectorXd w = weights(groups, problem.size());
+    double cost = 0.5 * (w.asDiagonal() * residual).squaredNorm();
+    converged = false;
+    while (iterations < options.max_iterations) {
+      ++iterations;
+      const Eigen::MatrixXd scaled = w.asDiagonal() * jacobian * scale.asDiagonal();
+      const Eigen::VectorXd r = w.asDiagonal() * residual;
+      Eigen::MatrixXd normal = scaled.transpose() * scaled;
+      Eigen::VectorXd gradient = scaled.transpose() * r;
+      // A parameter at its bound with the gradient pushing it out is held there.
+      for (Eigen::Index j = 0; j < p; ++j) {
+        const DifferentiableKey& key = keys[static_cast<std::size_t>(j)];
+        const bool at_lower = x(j) <= key.lower + 1e-9 * scale(j) && gradient(j) > 0.0;
+        held[static_cast<std::size_t>(j)] = at_lower;
+        if (at_lower) {
+          normal.row(j).setZero();
+          normal.col(j).setZero();
+          normal(j, j) = 1.0;
+          gradient(j) = 0.0;
+        }
+      }
+      Eigen::MatrixXd damped = normal;
+      for (Eigen::Index j = 0; j < p; ++j) {
+        damped(j, j) += lambda * std::max(normal(j, j), 1e-12 * normal.diagonal().maxCoeff());
+      }
+      const Eigen::VectorXd dz = damped.ldlt().solve(-gradient);
+      const Eigen::VectorXd trial = project(x, x + scale.cwiseProduct(dz), keys);
+      const Eigen::VectorXd actual_dz = (trial - x).cwiseQuotient(scale);
+      Eigen::VectorXd trial_residual;
+      Eigen::MatrixXd trial_jacobian;
+      std::string trial_why;
+      const bool ok = problem.evaluate(trial, trial_residual, trial_jacobian, trial_why);
+      const double trial_cost =
+          ok ? 0.5 * (w.asDiagonal() * trial_residual).squaredNorm() : kNaN;
+      const double predicted =
+          -(gradient.dot(actual_dz) + 0.5 * actual_dz.dot(normal * actual_dz));
+      const double gain = ok ? (cost - trial_cost) / std::max(predicted, 1e-300) : -1.0;
+      if (ok && trial_cost <= cost) {
+        x = trial;
+        residual = trial_residual;
+        jacobian = trial_jacobian;
+        const double old_cost = cost;
+        cost = trial_cost;
+        lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
+        nu = 2.0;
+        if (actual_dz.lpNorm<Eigen::Infinity>() < options.step_tolerance ||
+            old_cost - cost <= 1e-14 * old_cost) {
+          converged = true;
+          break;
+        }
+      } else {
+        why = ok ? "" : trial_why;
+        lambda *= nu;
+        nu *= 2.0;
+        if (lambda > 1e16) {
+          // No step lowers the cost: at a minimum to the model's own precision.
+          converged = true;
+          break;
+        }
+      }
+    }
+    // Re-estimate the noise of the groups without a given sigma.
+    const double share = static_cast<double>(p) / static_cast<double>(problem.size());
+    bool settled = true;
+    for (Group& group : groups) {
+      if (!group.estimated) {
+        continue;
+      }
+      double sum = 0.0;
+      for (Eigen::Index e : group.entries) {
+        sum += residual(e) * residual(e);
+      }
+      const double n = static_cast<double>(group.entries.size());
+      const double sigma = std::sqrt(sum / std::max(n * (1.0 - share), 1.0));
+      const double floor = 1e-12 * std::max(1e-300, group.sigma);
+      const double updated = std::max(sigma, floor);
+      settled = settled && std::abs(updated - group.sigma) <= 0.02 * group.sigma;
+      group.sigma = updated;
+    }
+    if (settled && converged) {
+      break;
+    }
+  }
+
+  // The covariance of the free parameters from the information matrix at the optimum.
+  const Eigen::VectorXd w = weights(groups, problem.size());
+  const Eigen::MatrixXd scaled = w.asDiagonal() * jacobian * scale.asDiagonal();
+  std::vector<Eigen::Index> free;
+  for (Eigen::Index j = 0; j < p; ++j) {
+    const DifferentiableKey& key = keys[static_cast<std::size_t>(j)];
+    if (!(held[static_cast<std::size_t>(j)] || x(j) <= key.lower)) {
+      free.push_back(j);
+    }
+  }
+  const auto f = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd information(f, f);
+  for (Eigen::Index a = 0; a < f; ++a) {
+    for (Eigen::Index b = 0; b < f; ++b) {
+      information(a, b) = scaled.col(free[static_cast<std::size_t>(a)])
+                              .dot(scaled.col(free[static_cast<std::size_t>(b)]));
+    }
+  }
+  Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(p, p, kNaN);
+  bool singular = false;
+  if (f > 0) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(information);
+    const Eigen::VectorXd values = eigen.eigenvalues();
+    singular = !(values(0) > 1e-12 * values(f - 1)) || !(values(f - 1) > 0.0);
+    Eigen::VectorXd inverse = values;
+    for (Eigen::Index k = 0; k < f; ++k) {
+      inverse(k) = values(k) > 1e-12 * values(f - 1) ? 1.0 / values(k) : kNaN;
+    }
+    const Eigen::MatrixXd free_covariance =
+        singular ? Eigen::MatrixXd::Constant(f, f, kNaN)
+                 : Eigen::MatrixXd(eigen.eigenvectors() * inverse.asDiagonal() *
+                                   eigen.eigenvectors().transpose());
+    for (Eigen::Index a = 0; a < f; ++a) {
+      for (Eigen::Index b = 0; b < f; ++b) {
+        const Eigen::Index i = free[static_cast<std::size_t>(a)];
+        const Eigen::Index j = free[static_cast<std::size_t>(b)];
+        covariance(i, j) = free_covariance(a, b) * scale(i) * scale(j);
+      }
+    }
+  }
+  report.correlation = Eigen::MatrixXd::Constant(p, p, kNaN);
+  for (Eigen::Index i = 0; i < p; ++i) {
+    for (Eigen::Index j = 0; j < p; ++j) {
+      report.correlation(i, j) = covariance(i, j) / std::sqrt(covariance(i, i) * covariance(j, j));
+    }
+  }
+  for (Eigen::Index j = 0; j < p; ++j) {
+    FittedParameter fitted;
+    fitted.key = keys[static_cast<std::size_t>(j)].key;
+    fitted.initial = initial(j);
+    fitted.value = x(j);
+    fitted.std = std::sqrt(covariance(j, j));
+    fitted.at_bound = std::find(free.begin(), free.end(), j) == free.end();
+    report.parameters.push_back(fitted);
+  }
+
+  // What the data cannot separate: pairs correlated beyond 0.99, or a singular information
+  // matrix; the combination determined is the information's stiff direction in the logarithms of
+  // the parameters (a product of powers), its spread that direction's.
+  const auto logarithmic = [&](Eigen::Index j) {
+    return x(j) > 0.0 ? x(j) / scale(j) : 1.0;  // d/d ln p = p d/dp, in the scaled units
+  };
+  std::vector<std::vector<Eigen::Index>> sets;
+  for (Eigen::Index a = 0; a < p; ++a) {
+    for (Eigen::Index b = a + 1; b < p; ++b) {
+      if (std::abs(report.correlation(a, b)) > 0.99) {
+        sets.push_back({a, b});
+      }
+    }
+  }
+  if (singular && sets.empty()) {
+    sets.push_back(free);
+  }
+  for (const std::vector<Eigen::Index>& set : sets) {
+    const auto n = static_cast<Eigen::Index>(set.size());
+    Eigen::MatrixXd info(n, n);
+    for (Eigen::Index a = 0; a < n; ++a) {
+      for (Eigen::Index b = 0; b < n; ++b) {
+        const Eigen::Index i = set[static_cast<std::size_t>(a)];
+        const Eigen::Index j = set[static_cast<std::size_t>(b)];
+        info(a, b) = scaled.col(i).dot(scaled.col(j)) * logarithmic(i) * logarithmic(j);
+      }
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(info);
+    Eigen::VectorXd direction = eigen.eigenvectors().col(n - 1);
+    const double largest = direction.cwiseAbs().maxCoeff();
+    direction /= largest;
+    IdentifiedCombination combination;
+    std::ostringstream sentence;
+    sentence << "the data determine ";
+    for (Eigen::Index a = 0; a < n; ++a) {
+      const Eigen::Index i = set[static_cast<std::size_t>(a)];
+      combination.keys.push_back(keys[static_cast<std::size_t>(i)].key);
+      combination.exponents.push_back(direction(a));
+      sentence << (a > 0 ? " * " : "") << keys[static_cast<std::size_t>(i)].key << "^"
+               << formatSignificant(direction(a), 3);
+    }
+    // The relative spread of the product: 1 / sqrt(lambda_max) for the unit eigenvector, scaled
+    // by the normalisation of the exponents.
+    combination.relative_std = largest / std::sqrt(std::max(eigen.eigenvalues()(n - 1), 1e-300));
+    combination.correlation = n == 2 ? report.correlation(set[0], set[1]) : kNaN;
+    sentence << " (to " << formatSignificant(100.0 * combination.relative_std, 2)
+             << " %), but not each";
+    if (n == 2 && std::isfinite(combination.correlation)) {
+      sentence << " alone: their correlation is " << formatSignificant(combination.correlation, 4);
+    } else {
+      sentence << " alone: the information matrix is singular";
+    }
+    combination.text = sentence.str();
+    report.unidentified.push_back(combination);
+  }
+
+  // The residuals per group, in their units, and the noise used.
+  for (const Group& group : groups) {
+    double sum = 0.0;
+    for (Eigen::Index e : group.entries) {
+      sum += residual(e) * residual(e);
+    }
+    report.residual_rms[group.name] = std::sqrt(sum / static_cast<double>(group.entries.size()));
+    report.sigma[group.name] = group.sigma;
+    report.sigma_estimated[group.name] = group.estimated;
+  }
+  report.converged = converged;
+  report.iterations = iterations;
+  report.measurements = problem.size();
+  report.cost = 0.5 * (w.asDiagonal() * residual).squaredNorm();
+  if (!converged) {
+    std::ostringstream message;
+    message << "did not converge in " << options.max_iterations << " iterations";
+    if (!why.empty()) {
+      message << " (the last rejected step: " << why << ")";
+    }
+    report.message = message.str();
+  } else {
+    report.message = "converged: no step lowers the weighted residual further";
+  }
+  const std::vector<ScenarioOverride> fitted_overrides = problem.overridesAt(x);
+  std::vector<ScenarioOverride> fitted_keys(fitted_overrides.end() - p, fitted_overrides.end());
+  std::ostringstream header;
+  header << "# Fitted by flexarm fit from " << text.source() << ":\n";
+  for (const FittedParameter& fitted : report.parameters) {
+    header << "#   " << fitted.key << " = " << formatShortest(fitted.value) << " (std "
+           << formatSignificant(fitted.std, 3) << ", initially " << formatShortest(fitted.initial)
+           << ")\n";
+  }
+  report.fitted_yaml = header.str() + text.text(fitted_overrides);
+
+  // The fitted run, and what the calibration means for a shaper.
+  const Scenario fitted = text.load(fitted_overrides);
+  if (series != nullptr) {
+    report.fitted_run = runScenario(fitted);
+  }
+  if (nominal.control && nominal.control->law != ControlLaw::kPrescribed) {
+    const auto first = [](const Scenario& scenario) {
+      const RunPlan plan(scenario);
+      const ModalAnalysis& modes = plan.start().modes;
+      const std::vector<std::size_t> links = modes.linkModes();
+      return links.empty() ? kNaN : modes.modes[links.front()].frequency_hz;
+    };
+    report.nominal_first_frequency_hz = first(nominal);
+    report.fitted_first_frequency_hz = first(fitted);
+    if (nominal.shaper.active() && nominal.trajectory) {
+      const RunPlan nominal_plan(nominal);
+      const RunPlan fitted_plan(fitted);
+      const RunPlan held(fitted, nominal_plan, HeldInputs::kCommandAndController);
+      const auto residual_of = [](const RunPlan& plan) {
+        RunRecorder recorder(plan.description(), RowStorage::kFiguresOnly);
+        const Result run = recorder.finish(plan.simulate(recorder));
+        return run.summary.residual.measured ? run.summary.residual.max_tip_distance : kNaN;
+      };
+      report.residual_nominal_shaper = residual_of(held);
+      report.residual_fitted_shaper = residual_of(fitted_plan);
+    }
+  }
+  report.runs = problem.runs();
+  report.compute_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return report;
+}
+
+std::string fitJson(const FitReport& report, const std::string& scenario_source) {
+  const auto number = [](double value) -> nlohmann::ordered_json {
+    return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+  };
+  nlohmann::ordered_json out;
+  out["scenario"] = scenario_source;
+  out["converged"] = report.converged;
+  out["message"] = report.message;
+  out["iterations"] = report.iterations;
+  out["runs"] = report.runs;
+  out["measurements"] = report.measurements;
+  nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
+  for (const FittedParameter& fitted : report.parameters) {
+    parameters[fitted.key] = {{"value", fitted.value},
+                              {"std", number(fitted.std)},
+                              {"initial", fitted.initial},
+                              {"at_bound", fitted.at_bound}};
+  }
+  out["parameters"] = parameters;
+  nlohmann::ordered_json correlation = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < report.correlation.rows(); ++i) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (Eigen::Index j = 0; j < report.correlation.cols(); ++j) {
+      row.push_back(number(report.correlation(i, j)));
+    }
+    correlation.push_back(row);
+  }
+  out["correlation"] = correlation;
+  nlohmann::ordered_json rms = nlohmann::ordered_json::object();
+  nlohmann::ordered_json sigma = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : report.residual_rms) {
+    rms[name] = number(value);
+    sigma[name] = {{"value", number(report.sigma.at(name))},
+                   {"estimated", report.sigma_estimated.at(name)}};
+  }
+  out["residual_rms"] = rms;
+  out["sigma"] = sigma;
+  out["cost"] = number(report.cost);
+  nlohmann::ordered_json unidentified = nlohmann::ordered_json::array();
+  for (const IdentifiedCombination& combination : report.unidentified) {
+    nlohmann::ordered_json entry;
+    entry["keys"] = combination.keys;
+    entry["exponents"] = combination.exponents;
+    entry["relative_std"] = number(combination.relative_std);
+    entry["correlation"] = number(combination.correlation);
+    entry["text"] = combination.text;
+    unidentified.push_back(entry);
+  }
+  out["unidentified"] = unidentified;
+  out["first_frequency_hz"] = {{"nominal", number(report.nominal_first_frequency_hz)},
+                               {"fitted", number(report.fitted_first_frequency_hz)}};
+  out["residual_vibration"] = {{"nominal_shaper", number(report.residual_nominal_shaper)},
+                               {"fitted_shaper", number(report.residual_fitted_shaper)}};
+  out["compute_seconds"] = report.compute_seconds;
+  return out.dump(2) + "\n";
+}
+
+}  // namespace flexarm

@@ -19,6 +19,8 @@ Main entry points:
   :class:`HoldCommand`, and :func:`shape` to shape any of them.
 - Figures of merit of any :class:`Result`: :func:`peak_tip_deflection`, :func:`peak_torque`,
   :func:`tracking_error`, :func:`error_to_path`, :func:`residual_motion`, :func:`settling_time`.
+- :func:`fit`: calibrates a scenario's physical parameters to measured data (a time series,
+  natural frequencies) on the run's exact sensitivities (``run(..., sensitivities=[...])``).
 - :func:`closed_loop_modes`: the modes of the arm linearised at a configuration.
 - :func:`design_shaper`, :func:`residual_vibration`, :func:`sensitivity_curve`,
   :func:`insensitivity_band`.
@@ -101,6 +103,7 @@ from ._api import (  # noqa: F401
     simulate,
 )
 from ._result import Result  # noqa: F401
+from ._fit import Fit, fit  # noqa: F401  (calibration to measured data)
 from .metrics import (  # noqa: F401  (figures of merit of any Result)
     error_to_path,
     peak_tip_deflection,
@@ -118,7 +121,7 @@ __all__ = [
     "FlexarmWarning", "InputError", "SimulationError", "LinkParameters", "Model", "PathInverseKinematics", "Result",
     "RigidArm", "Scenario", "Shaper", "Trajectory", "clamped_frequencies", "closed_loop_modes",
     "convolve", "coordinates_from_timeseries", "data_dir", "design_multi_mode", "design_shaper",
-    "elastic_forces", "energies", "energy_history", "forward_dynamics", "gravity_forces",
+    "elastic_forces", "energies", "energy_history", "Fit", "fit", "forward_dynamics", "gravity_forces",
     "insensitivity_band", "inverse_dynamics", "load_scenario", "mass_matrix", "outputs",
     "parse_scenario",
     "read_timeseries", "residual_vibration", "rotating_modes", "run", "sensitivity_curve", "shape_samples",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import os
 import warnings
-from typing import Any, Dict, Mapping, Optional
+from typing import Any, Dict, Mapping, Optional, Sequence
 
 import numpy as np
 
@@ -70,8 +70,20 @@ def _yaml_value(value: Any) -> str:
     return json.dumps(value)
 
 
+def _scenario_text(scenario: str | os.PathLike) -> tuple:
+    """(text, source) of a scenario given as a path or as YAML text."""
+    if isinstance(scenario, os.PathLike) or (isinstance(scenario, str) and
+                                             "\n" not in scenario and ":" not in scenario):
+        path = os.fspath(scenario)
+        return _flexarm._read_text_file(path, "scenario file"), path
+    if isinstance(scenario, str) and os.path.isfile(scenario):
+        return _flexarm._read_text_file(scenario, "scenario file"), scenario
+    return scenario, "<text>"
+
+
 def run(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]] = None,
         output_dir: Optional[str | os.PathLike] = None, *,
+        sensitivities: Optional[Sequence[str]] = None,
         raise_on_failure: bool = True) -> Result:
     """Runs a scenario in memory, as ``flexarm run`` does, and returns its :class:`Result`.
 
@@ -82,8 +94,20 @@ def run(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]] = No
     :class:`InputError` naming the key. A run that does not complete raises
     :class:`SimulationError` (its ``result`` the rows so far) unless ``raise_on_failure`` is false;
     each of the run's warnings is issued as a :class:`FlexarmWarning`.
+
+    ``sensitivities`` (scenario keys such as ``"arm.links[0].flexural_rigidity"``,
+    ``"arm.payload.mass"``, ``"control.kp[1]"``) differentiates the run by each, exactly (forward
+    sensitivity analysis beside the run): ``result.sensitivity(KEY, COLUMN)`` is d COLUMN / d KEY
+    per row. A key that cannot be differentiated raises :class:`InputError` naming it.
     """
     pairs = [(key, _yaml_value(value)) for key, value in (overrides or {}).items()]
+    if sensitivities:
+        text, source = _scenario_text(scenario)
+        native = _flexarm._run_with_sensitivities(text, source, pairs, list(sensitivities))
+        result = Result(native)
+        if output_dir is not None:
+            result.save(output_dir)
+        return _checked(result, raise_on_failure)
     if isinstance(scenario, os.PathLike) or (isinstance(scenario, str) and
                                              "\n" not in scenario and ":" not in scenario):
         native = _flexarm._run_scenario_file(os.fspath(scenario), pairs)

@@ -549,6 +549,11 @@ class NativeResult:
     @property
     def summary_json(self) -> str:
         """The run's summary.json text."""
+    @property
+    def sensitivity_keys(self) -> List[str]:
+        """The scenario keys differentiated (run(..., sensitivities=[...]))."""
+    def sensitivity(self, key: str, column: str) -> _Array:
+        """d COLUMN / d KEY at every row."""
     def save(self, folder: str) -> None:
         """Write timeseries.csv and summary.json into folder."""
 
@@ -558,6 +563,16 @@ def _run_scenario_file(path: str, overrides: Sequence[Tuple[str, str]]) -> Nativ
 def _run_scenario_text(text: str, source: str,
                        overrides: Sequence[Tuple[str, str]]) -> NativeResult:
     """Run scenario YAML text with overrides."""
+def _run_with_sensitivities(text: str, source: str, overrides: Sequence[Tuple[str, str]],
+                            keys: Sequence[str]) -> NativeResult:
+    """Run scenario YAML text with its forward sensitivities to the keys."""
+def _read_text_file(path: str, kind: str) -> str:
+    """A user's file (at most 64 MiB), or InputError naming it."""
+def _fit(text: str, source: str, overrides: Sequence[Tuple[str, str]], parameters: Sequence[str],
+         data_text: str, data_source: str, frequencies_text: str, frequencies_source: str,
+         sigma: Dict[str, float],
+         max_iterations: int) -> Tuple[str, str, Optional[NativeResult]]:
+    """Calibrate: (fit.json text, fitted.yaml text, the fitted run or None)."""
 def _shape(command: Command, shapers: Sequence[Shaper], scheme: str) -> ShapedCommand:
     """Shape a command as a whole ('whole') or per part ('overlapped', 'sequential')."""
 def _simulate(model: Model, *, q0: Optional[ArrayLike] = None, v0: Optional[ArrayLike] = None,

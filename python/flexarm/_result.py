@@ -117,6 +117,19 @@ class Result:
     def __len__(self) -> int:
         return len(self.t)
 
+    @property
+    def sensitivity_keys(self) -> List[str]:
+        """The scenario keys this run was differentiated by (``run(..., sensitivities=[...])``)."""
+        return list(self._native.sensitivity_keys)
+
+    def sensitivity(self, key: str, column: str) -> np.ndarray:
+        """d COLUMN / d KEY at every row (the column's unit per the key's unit), computed with the
+        run by forward sensitivity analysis (docs/calibration.md). For an arm's key the command
+        and controller are held as they were run; for a gain, the command; a shaper's key
+        changes the command. Raises KeyError for a key not asked for or a column the run has
+        not."""
+        return self._native.sensitivity(key, column)
+
     def save(self, folder: str | os.PathLike) -> None:
         """Writes FOLDER/timeseries.csv and FOLDER/summary.json, as ``flexarm run`` does."""
         self._native.save(os.fspath(folder))

@@ -5,11 +5,17 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <map>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "bindings.hpp"
+#include "flexarm/calibration/fit.hpp"
+#include "flexarm/calibration/sensitivities.hpp"
+#include "flexarm/common/read_file.hpp"
 #include "flexarm/io/scenario.hpp"
 #include "flexarm/pipeline/figures.hpp"
 #include "flexarm/pipeline/result.hpp"
@@ -56,6 +62,18 @@ void bindResult(py::module_& m) {
       .def_readonly("coordinate_names", &Result::coordinate_names)
       .def_readonly("joint_indices", &Result::joint_indices)
       .def_readonly("source", &Result::source)
+      .def_readonly("sensitivity_keys", &Result::sensitivity_keys,
+                    "The scenario keys differentiated (run(..., sensitivities=[...])).")
+      .def(
+          "sensitivity",
+          [](const Result& r, const std::string& key, const std::string& column) {
+            try {
+              return r.sensitivity(key, column);
+            } catch (const std::out_of_range& error) {
+              throw py::key_error(error.what());
+            }
+          },
+          py::arg("key"), py::arg("column"), "d COLUMN / d KEY at every row.")
       .def_property_readonly("summary_json", [](const Result& r) { return summaryJson(r.summary); })
       .def(
           "save",
@@ -107,6 +125,55 @@ void bindResult(py::module_& m) {
         return runScenario(parseScenario(text, source, overrides));
       },
       py::arg("text"), py::arg("source"), py::arg("overrides"));
+  m.def(
+      "_run_with_sensitivities",
+      [](const std::string& text, const std::string& source,
+         const std::vector<std::pair<std::string, std::string>>& given,
+         const std::vector<std::string>& keys) {
+        const std::vector<ScenarioOverride> overrides = overridesFrom(given);
+        py::gil_scoped_release release;
+        return runWithSensitivities(ScenarioText(text, source), overrides, keys);
+      },
+      py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("keys"));
+  m.def(
+      "_read_text_file",
+      [](const std::string& path, const std::string& kind) {
+        return readFileCapped(path, kind, kind, kMaxDataFileBytes);
+      },
+      py::arg("path"), py::arg("kind"));
+  m.def(
+      "_fit",
+      [](const std::string& text, const std::string& source,
+         const std::vector<std::pair<std::string, std::string>>& given,
+         const std::vector<std::string>& parameters, const std::string& data_text,
+         const std::string& data_source, const std::string& frequencies_text,
+         const std::string& frequencies_source, const std::map<std::string, double>& sigma,
+         int max_iterations) {
+        const std::vector<ScenarioOverride> overrides = overridesFrom(given);
+        py::gil_scoped_release release;
+        const ScenarioText scenario(text, source);
+        std::optional<MeasuredSeries> series;
+        if (!data_text.empty()) {
+          series = parseMeasuredSeries(data_text, data_source);
+        }
+        std::optional<std::vector<MeasuredFrequency>> frequencies;
+        if (!frequencies_text.empty()) {
+          frequencies =
+              parseMeasuredFrequencies(frequencies_text, frequencies_source, scenario.load(overrides));
+        }
+        FitOptions options;
+        options.parameters = parameters;
+        options.sigma = sigma;
+        options.max_iterations = max_iterations;
+        FitReport report = fitScenario(scenario, overrides, series ? &*series : nullptr,
+                                       frequencies ? &*frequencies : nullptr, options);
+        std::string json = fitJson(report, source, series ? data_source : std::string());
+        std::optional<Result> run = std::move(report.fitted_run);
+        return std::make_tuple(json, report.fitted_yaml, std::move(run));
+      },
+      py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("parameters"),
+      py::arg("data_text"), py::arg("data_source"), py::arg("frequencies_text"),
+      py::arg("frequencies_source"), py::arg("sigma"), py::arg("max_iterations"));
 }
 
 }  // namespace flexarm::python

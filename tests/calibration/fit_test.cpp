@@ -31,13 +31,13 @@ arm:
 trajectory:
   start: [0.9, 0.0]
   segments:
-    - {type: line, to: [0.6, 0.3], duration: 0.6, timing: bang_bang}
-    - {type: line, to: [0.9, 0.0], duration: 0.6, timing: bang_bang}
+    - {type: line, to: [0.75, 0.15], duration: 0.8, timing: bang_bang}
+    - {type: line, to: [0.9, 0.0], duration: 0.8, timing: bang_bang}
 control:
   kp: [60, 40]
   kd: [4, 2]
 simulation:
-  duration: 2.2
+  duration: 2.6
   output_step: 0.005
   rtol: 1.0e-8
   atol: 1.0e-10
@@ -68,7 +68,10 @@ MeasuredSeries noisyReadings(const Result& run, std::uint64_t seed) {
 
 TEST(Fit, RecoversAKnownArmFromNoisyReadingsWithinItsUncertainty) {
   const ScenarioText truth(kBenchArm, "bench.yaml");
-  const MeasuredSeries measured = noisyReadings(runScenario(truth.load({})), 20261221);
+  const Result truth_run = runScenario(truth.load({}));
+  EXPECT_TRUE(truth_run.summary.within_model)
+      << (truth_run.summary.warnings.empty() ? "" : truth_run.summary.warnings.front());
+  const MeasuredSeries measured = noisyReadings(truth_run, 20261221);
   // The model as the user first writes it: stiffness, payload and damping all off.
   const std::vector<ScenarioOverride> guess = {
       {"arm.links[0].flexural_rigidity", "4.2"}, {"arm.links[1].flexural_rigidity", "3.3"},
@@ -207,7 +210,7 @@ TEST(Fit, RefusesBadDataNamingTheFileAndWhatWasExpected) {
             "measurements as parameters");
   const MeasuredSeries late = parseMeasuredSeries("t,theta_1\n0,0\n5,0\n", "m.csv");
   EXPECT_NE(errorOf([&] { (void)fitScenario(text, {}, &late, nullptr, options); })
-                .find("m.csv: t: the data reach 5 s, past the end of the scenario's run at 2.2 s"),
+                .find("m.csv: t: the data reach 5 s, past the end of the scenario's run at 2.6 s"),
             std::string::npos);
   options.parameters = {"arm.links[0].modes"};
   const MeasuredSeries fine = parseMeasuredSeries("t,theta_1\n0,0\n0.1,0\n", "m.csv");

@@ -56,6 +56,8 @@ TEST(Sensitivities, AgreeWithCentralDifferencesOfWholeRuns) {
   const ScenarioText sensitivity_text(twoLinkArm(1e-10), "two_link.yaml");
   const Result result = runWithSensitivities(sensitivity_text, {}, kKeys);
   ASSERT_TRUE(result.summary.complete) << result.summary.message;
+  EXPECT_TRUE(result.summary.within_model)
+      << (result.summary.warnings.empty() ? "" : result.summary.warnings.front());
   ASSERT_EQ(result.sensitivities.size(), kKeys.size());
 
   // Whole runs at tighter tolerances, p +- delta, extrapolated (Richardson) from delta and

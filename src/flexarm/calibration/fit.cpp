@@ -405,6 +405,8 @@ class Problem {
                          run.summary.message + "): no fit starts from there");
       }
       times_ = indexTimes(series_->t, times);
+      duration_ = times(times.size() - 1);
+      output_step_ = times.size() > 1 ? times(1) - times(0) : duration_;
       for (const std::string& name : series_->columns) {
         const Eigen::Index c = run.column(name);
         if (c < 0 || name == "t") {
@@ -462,7 +464,12 @@ class Problem {
       for (const DifferentiableKey& key : keys_) {
         names.push_back(key.key);
       }
-      Result run = runWithSensitivities(text_, at, names);
+      std::vector<ScenarioOverride> run_at = at;
+      if (horizon_ < duration_) {
+        // A stage of the horizon continuation: simulate only as far as its data (and two rows).
+        run_at.push_back({"simulation.duration", formatShortest(horizon_ + 2.0 * output_step_)});
+      }
+      Result run = runWithSensitivities(text_, run_at, names);
       ++runs_;
       if (!run.summary.complete) {
         why = run.summary.message;
@@ -470,6 +477,12 @@ class Problem {
       }
       for (std::size_t c = 0; c < columns_.size(); ++c) {
         for (std::size_t k = 0; k < times_.row.size(); ++k) {
+          if (series_->t(static_cast<Eigen::Index>(k)) > horizon_) {
+            residual(next) = 0.0;
+            jacobian.row(next).setZero();
+            ++next;
+            continue;
+          }
           residual(next) = interpolate(run.values, columns_[c], times_, k) -
                            series_->values(static_cast<Eigen::Index>(k),
                                            static_cast<Eigen::Index>(c));
@@ -532,6 +545,27 @@ class Problem {
 
   [[nodiscard]] int runs() const { return runs_; }
 
+  /// Counts only the time series' measurements up to `horizon` (s; infinity: all of them).
+  void setHorizon(double horizon) { horizon_ = horizon; }
+  /// 1 for each residual the current horizon counts, 0 for the others.
+  [[nodiscard]] Eigen::VectorXd mask() const {
+    Eigen::VectorXd out = Eigen::VectorXd::Ones(size_);
+    if (series_ == nullptr) {
+      return out;
+    }
+    Eigen::Index next = 0;
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      for (Eigen::Index k = 0; k < series_->t.size(); ++k) {
+        out(next++) = series_->t(k) > horizon_ ? 0.0 : 1.0;
+      }
+    }
+    return out;
+  }
+  /// The measured times (empty without a time series).
+  [[nodiscard]] Eigen::VectorXd times() const {
+    return series_ != nullptr ? series_->t : Eigen::VectorXd();
+  }
+
  private:
   const ScenarioText& text_;
   std::vector<ScenarioOverride> overrides_;
@@ -542,16 +576,48 @@ class Problem {
   std::vector<Eigen::Index> columns_;
   Eigen::Index size_ = 0;
   int runs_ = 0;
+  double horizon_ = std::numeric_limits<double>::infinity();
+  double duration_ = 0.0;     // of the scenario's run
+  double output_step_ = 0.0;  // s between its rows
 };
 
-Eigen::VectorXd weights(const std::vector<Group>& groups, Eigen::Index size) {
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(size);
+Eigen::VectorXd weights(const std::vector<Group>& groups, const Eigen::VectorXd& mask) {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(mask.size());
   for (const Group& group : groups) {
     for (Eigen::Index e : group.entries) {
-      w(e) = 1.0 / group.sigma;
+      w(e) = mask(e) / group.sigma;
     }
   }
   return w;
+}
+
+// The root mean square of a group's residuals that the mask counts, and how many it counts.
+std::pair<double, double> groupSpread(const Group& group, const Eigen::VectorXd& residual,
+                                      const Eigen::VectorXd& mask) {
+  double sum = 0.0;
+  double count = 0.0;
+  for (Eigen::Index e : group.entries) {
+    sum += mask(e) * residual(e) * residual(e);
+    count += mask(e);
+  }
+  return {count > 0.0 ? std::sqrt(sum / count) : 0.0, count};
+}
+
+// The lowest oscillatory frequency of the arm at its start (Hz): the closed loop's under its law,
+// else the held arm's; 0 for an arm without one.
+double lowestFrequency(const Scenario& scenario) {
+  const RunPlan plan(scenario);
+  if (plan.start().analysed() && !plan.start().modes.modes.empty()) {
+    return plan.start().modes.modes.front().frequency_hz;
+  }
+  const Model& model = plan.model();
+  Workspace workspace(model);
+  Eigen::VectorXd hub_angles(model.linkCount());
+  for (int i = 0; i < model.linkCount(); ++i) {
+    hub_angles(i) = plan.q0()(model.jointIndices()[static_cast<std::size_t>(i)]);
+  }
+  const Eigen::VectorXd held = clampedFrequencies(model, workspace, hub_angles);
+  return held.size() > 0 ? held(0) / (2.0 * std::numbers::pi) : 0.0;
 }
 
 // Keeps a trial point inside the physical range: a parameter that would cross its bound stops a
@@ -636,113 +702,133 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
     throw InputError(text.source() + ": fit: the model cannot be evaluated at the initial values: " +
                      why);
   }
-  // The first weights of the estimated groups: their residuals' spread at the initial values (so
-  // that columns of different units count alike until the fit's residuals say how noisy each is).
-  for (Group& group : groups) {
-    if (group.estimated) {
-      double sum = 0.0;
-      for (Eigen::Index e : group.entries) {
-        sum += residual(e) * residual(e);
-      }
-      group.sigma = std::max(std::sqrt(sum / static_cast<double>(group.entries.size())), 1e-300);
+  // Levenberg–Marquardt in the scaled parameters z = x / scale (Nielsen's damping update) over a
+  // growing horizon of the time series: an oscillation's residual is far from quadratic in a
+  // frequency once its phase has drifted by a fraction of a cycle, so the fit starts on the first
+  // period or so of the arm's lowest mode and doubles the span of data it counts until it counts
+  // all (docs/calibration.md, "Method"). At each span, in rounds, the estimated noise levels are
+  // re-estimated from the residuals (with the degrees of freedom the parameters take) until they
+  // settle.
+  std::vector<double> horizons;
+  const Eigen::VectorXd times = problem.times();
+  if (times.size() > 0) {
+    const double span = times(times.size() - 1);
+    const double lowest = lowestFrequency(nominal);
+    // Enough data for the parameters from the first span on.
+    const double least = times(std::min<Eigen::Index>(times.size() - 1, 4 * p));
+    double horizon = lowest > 0.0 ? std::max(1.0 / lowest, least) : span;
+    while (horizon < span) {
+      horizons.push_back(horizon);
+      horizon *= 2.0;
     }
   }
+  horizons.push_back(std::numeric_limits<double>::infinity());
 
-  // Levenberg–Marquardt in the scaled parameters z = x / scale (Nielsen's damping update), in
-  // rounds: after each, the estimated noise levels are re-estimated from the residuals (with the
-  // degrees of freedom the parameters take), until they settle.
   double lambda = 1e-3;
   double nu = 2.0;
   bool converged = false;
   std::vector<bool> held(static_cast<std::size_t>(p), false);
   int iterations = 0;
-  for (int round = 0; round < 6 && iterations < options.max_iterations; ++round) {
-    Eigen::VectorXd w = weights(groups, problem.size());
-    double cost = 0.5 * (w.asDiagonal() * residual).squaredNorm();
-    converged = false;
-    while (iterations < options.max_iterations) {
-      ++iterations;
-      const Eigen::MatrixXd scaled = w.asDiagonal() * jacobian * scale.asDiagonal();
-      const Eigen::VectorXd r = w.asDiagonal() * residual;
-      Eigen::MatrixXd normal = scaled.transpose() * scaled;
-      Eigen::VectorXd gradient = scaled.transpose() * r;
-      // A parameter at its bound with the gradient pushing it out is held there.
-      for (Eigen::Index j = 0; j < p; ++j) {
-        const DifferentiableKey& key = keys[static_cast<std::size_t>(j)];
-        const bool at_lower = x(j) <= key.lower + 1e-9 * scale(j) && gradient(j) > 0.0;
-        held[static_cast<std::size_t>(j)] = at_lower;
-        if (at_lower) {
-          normal.row(j).setZero();
-          normal.col(j).setZero();
-          normal(j, j) = 1.0;
-          gradient(j) = 0.0;
-        }
-      }
-      Eigen::MatrixXd damped = normal;
-      for (Eigen::Index j = 0; j < p; ++j) {
-        damped(j, j) += lambda * std::max(normal(j, j), 1e-12 * normal.diagonal().maxCoeff());
-      }
-      const Eigen::VectorXd dz = damped.ldlt().solve(-gradient);
-      const Eigen::VectorXd trial = project(x, x + scale.cwiseProduct(dz), keys);
-      const Eigen::VectorXd actual_dz = (trial - x).cwiseQuotient(scale);
-      Eigen::VectorXd trial_residual;
-      Eigen::MatrixXd trial_jacobian;
-      std::string trial_why;
-      const bool ok = problem.evaluate(trial, trial_residual, trial_jacobian, trial_why);
-      const double trial_cost =
-          ok ? 0.5 * (w.asDiagonal() * trial_residual).squaredNorm() : kNaN;
-      const double predicted =
-          -(gradient.dot(actual_dz) + 0.5 * actual_dz.dot(normal * actual_dz));
-      const double gain = ok ? (cost - trial_cost) / std::max(predicted, 1e-300) : -1.0;
-      if (ok && trial_cost <= cost) {
-        x = trial;
-        residual = trial_residual;
-        jacobian = trial_jacobian;
-        const double old_cost = cost;
-        cost = trial_cost;
-        lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
-        nu = 2.0;
-        if (actual_dz.lpNorm<Eigen::Infinity>() < options.step_tolerance ||
-            old_cost - cost <= 1e-14 * old_cost) {
-          converged = true;
-          break;
-        }
-      } else {
-        why = ok ? "" : trial_why;
-        lambda *= nu;
-        nu *= 2.0;
-        if (lambda > 1e16) {
-          // No step lowers the cost: at a minimum to the model's own precision.
-          converged = true;
-          break;
-        }
-      }
-    }
-    // Re-estimate the noise of the groups without a given sigma.
-    const double share = static_cast<double>(p) / static_cast<double>(problem.size());
-    bool settled = true;
-    for (Group& group : groups) {
-      if (!group.estimated) {
-        continue;
-      }
-      double sum = 0.0;
-      for (Eigen::Index e : group.entries) {
-        sum += residual(e) * residual(e);
-      }
-      const double n = static_cast<double>(group.entries.size());
-      const double sigma = std::sqrt(sum / std::max(n * (1.0 - share), 1.0));
-      const double floor = 1e-12 * std::max(1e-300, group.sigma);
-      const double updated = std::max(sigma, floor);
-      settled = settled && std::abs(updated - group.sigma) <= 0.02 * group.sigma;
-      group.sigma = updated;
-    }
-    if (settled && converged) {
+  Eigen::VectorXd mask;
+  for (double horizon : horizons) {
+    problem.setHorizon(horizon);
+    mask = problem.mask();
+    if (horizon != horizons.front() &&
+        !problem.evaluate(x, residual, jacobian, why)) {
       break;
+    }
+    // The first weights of the estimated groups at each span: their residuals' spread (so that
+    // columns of different units count alike until the fit's residuals say how noisy each is).
+    for (Group& group : groups) {
+      if (group.estimated) {
+        group.sigma = std::max(groupSpread(group, residual, mask).first, 1e-300);
+      }
+    }
+    for (int round = 0; round < 6 && iterations < options.max_iterations; ++round) {
+      const Eigen::VectorXd w = weights(groups, mask);
+      double cost = 0.5 * (w.asDiagonal() * residual).squaredNorm();
+      converged = false;
+      lambda = std::min(lambda, 1e-2);
+      while (iterations < options.max_iterations) {
+        ++iterations;
+        const Eigen::MatrixXd scaled = w.asDiagonal() * jacobian * scale.asDiagonal();
+        const Eigen::VectorXd r = w.asDiagonal() * residual;
+        Eigen::MatrixXd normal = scaled.transpose() * scaled;
+        Eigen::VectorXd gradient = scaled.transpose() * r;
+        // A parameter at its bound with the gradient pushing it out is held there.
+        for (Eigen::Index j = 0; j < p; ++j) {
+          const DifferentiableKey& key = keys[static_cast<std::size_t>(j)];
+          const bool at_lower = x(j) <= key.lower + 1e-9 * scale(j) && gradient(j) > 0.0;
+          held[static_cast<std::size_t>(j)] = at_lower;
+          if (at_lower) {
+            normal.row(j).setZero();
+            normal.col(j).setZero();
+            normal(j, j) = 1.0;
+            gradient(j) = 0.0;
+          }
+        }
+        Eigen::MatrixXd damped = normal;
+        for (Eigen::Index j = 0; j < p; ++j) {
+          damped(j, j) += lambda * std::max(normal(j, j), 1e-12 * normal.diagonal().maxCoeff());
+        }
+        const Eigen::VectorXd dz = damped.ldlt().solve(-gradient);
+        const Eigen::VectorXd trial = project(x, x + scale.cwiseProduct(dz), keys);
+        const Eigen::VectorXd actual_dz = (trial - x).cwiseQuotient(scale);
+        Eigen::VectorXd trial_residual;
+        Eigen::MatrixXd trial_jacobian;
+        std::string trial_why;
+        const bool ok = problem.evaluate(trial, trial_residual, trial_jacobian, trial_why);
+        const double trial_cost =
+            ok ? 0.5 * (w.asDiagonal() * trial_residual).squaredNorm() : kNaN;
+        const double predicted =
+            -(gradient.dot(actual_dz) + 0.5 * actual_dz.dot(normal * actual_dz));
+        const double gain = ok ? (cost - trial_cost) / std::max(predicted, 1e-300) : -1.0;
+        if (ok && trial_cost <= cost) {
+          x = trial;
+          residual = trial_residual;
+          jacobian = trial_jacobian;
+          const double old_cost = cost;
+          cost = trial_cost;
+          lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
+          nu = 2.0;
+          if (actual_dz.lpNorm<Eigen::Infinity>() < options.step_tolerance ||
+              old_cost - cost <= 1e-10 * old_cost) {
+            converged = true;
+            break;
+          }
+        } else {
+          why = ok ? "" : trial_why;
+          lambda *= nu;
+          nu *= 2.0;
+          if (lambda > 1e10) {
+            // No step lowers the cost: at a minimum to the model's own precision.
+            converged = true;
+            break;
+          }
+        }
+      }
+      // Re-estimate the noise of the groups without a given sigma.
+      const double counted = mask.sum();
+      const double share = static_cast<double>(p) / std::max(counted, 1.0);
+      bool settled = true;
+      for (Group& group : groups) {
+        if (!group.estimated) {
+          continue;
+        }
+        const auto [rms, n] = groupSpread(group, residual, mask);
+        const double sigma = rms * std::sqrt(n / std::max(n * (1.0 - share), 1.0));
+        const double updated = std::max(sigma, 1e-12 * std::max(1e-300, group.sigma));
+        settled = settled && std::abs(updated - group.sigma) <= 0.02 * group.sigma;
+        group.sigma = updated;
+      }
+      if (settled && converged) {
+        break;
+      }
     }
   }
 
   // The covariance of the free parameters from the information matrix at the optimum.
-  const Eigen::VectorXd w = weights(groups, problem.size());
+  const Eigen::VectorXd w = weights(groups, mask);
   const Eigen::MatrixXd scaled = w.asDiagonal() * jacobian * scale.asDiagonal();
   std::vector<Eigen::Index> free;
   for (Eigen::Index j = 0; j < p; ++j) {
@@ -921,12 +1007,16 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
   return report;
 }
 
-std::string fitJson(const FitReport& report, const std::string& scenario_source) {
+std::string fitJson(const FitReport& report, const std::string& scenario_source,
+                    const std::string& data_source) {
   const auto number = [](double value) -> nlohmann::ordered_json {
     return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
   };
   nlohmann::ordered_json out;
   out["scenario"] = scenario_source;
+  if (!data_source.empty()) {
+    out["data"] = data_source;
+  }
   out["converged"] = report.converged;
   out["message"] = report.message;
   out["iterations"] = report.iterations;

@@ -128,7 +128,9 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
                       const std::vector<MeasuredFrequency>* frequencies,
                       const FitOptions& options);
 
-/// fit.json's text (docs/interface.md, "Calibration").
-std::string fitJson(const FitReport& report, const std::string& scenario_source);
+/// fit.json's text (docs/interface.md, "Calibration"); `data_source` is the measured series' file
+/// (empty for none).
+std::string fitJson(const FitReport& report, const std::string& scenario_source,
+                    const std::string& data_source = {});
 
 }  // namespace flexarm

@@ -15,5 +15,6 @@ void registerShaperCommand(CLI::App& app);
 void registerReproduceCommand(CLI::App& app);
 void registerSweepCommand(CLI::App& app);
 void registerOutputsCommand(CLI::App& app);
+void registerFitCommand(CLI::App& app);
 
 }  // namespace flexarm::cli

@@ -114,4 +114,32 @@ PythonForFigures findPythonForFigures() {
   return found;
 }
 
+std::string runPythonModule(const std::string& module, const std::vector<std::string>& arguments) {
+  const PythonForFigures python = findPythonForFigures();
+  if (python.interpreter.empty()) {
+    std::string tried;
+    for (const std::string& interpreter : python.tried) {
+      tried += (tried.empty() ? "" : ", ") + interpreter;
+    }
+    return "needs Python: no Python 3 here imports the flexarm package with numpy and matplotlib" +
+           (tried.empty() ? std::string(" (no python3 on PATH)") : " (tried " + tried + ")") +
+           "; set FLEXARM_PYTHON to an interpreter that does, and FLEXARM_PYTHONPATH to the "
+           "package's folder if it is not installed beside this program";
+  }
+  std::string command;
+  if (!python.package_root.empty()) {
+    command = "PYTHONPATH=" + shellQuoted(python.package_root.string()) + " ";
+  }
+  command += shellQuoted(python.interpreter) + " -m " + shellQuoted(module);
+  for (const std::string& argument : arguments) {
+    command += ' ';
+    command += shellQuoted(argument);
+  }
+  const int status = std::system(command.c_str());  // NOLINT(cert-env33-c): quoted, no user shell
+  if (status != 0) {
+    return "failed: `" + command + "` exited with status " + std::to_string(status);
+  }
+  return {};
+}
+
 }  // namespace flexarm::cli

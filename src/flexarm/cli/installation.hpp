@@ -31,6 +31,11 @@ struct PythonForFigures {
 /// flexarm.report (with numpy and matplotlib) from there.
 PythonForFigures findPythonForFigures();
 
+/// Runs `python -m MODULE ARGUMENTS...` with findPythonForFigures()'s interpreter. Returns an
+/// empty string on success, else why it could not run (no interpreter: which were tried) or how
+/// it failed.
+std::string runPythonModule(const std::string& module, const std::vector<std::string>& arguments);
+
 /// `text` quoted for the POSIX shell.
 std::string shellQuoted(const std::string& text);
 

@@ -255,13 +255,18 @@ Eigen::VectorXd commandedLinkRates(const Command& command, double duration) {
   return largest;
 }
 
+// The scenario's model: the one its loader built to check it, while the arm is unchanged.
+Model scenarioModel(const Scenario& scenario) {
+  return scenario.checked_model && scenario.checked_model->parameters() == scenario.arm
+             ? *scenario.checked_model
+             : Model::build(scenario.arm);
+}
+
 }  // namespace
 
 RunPlan::RunPlan(const Scenario& scenario, const ControllerFactory& controller)
     : source_(scenario.source),
-      model_(scenario.checked_model && scenario.checked_model->parameters() == scenario.arm
-                 ? *scenario.checked_model
-                 : Model::build(scenario.arm)),
+      model_(scenarioModel(scenario)),
       settings_(scenario.simulation),
       settling_tolerance_(scenario.metrics.settling_tolerance) {
   prepare(scenario);
@@ -287,9 +292,7 @@ RunPlan::RunPlan(const Scenario& scenario, const ControllerFactory& controller)
 
 RunPlan::RunPlan(const Scenario& scenario, const RunPlan& experiment, HeldInputs held)
     : source_(scenario.source),
-      model_(scenario.checked_model && scenario.checked_model->parameters() == scenario.arm
-                 ? *scenario.checked_model
-                 : Model::build(scenario.arm)),
+      model_(scenarioModel(scenario)),
       settings_(scenario.simulation),
       settling_tolerance_(scenario.metrics.settling_tolerance) {
   prepare(scenario);

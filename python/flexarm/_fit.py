@@ -100,7 +100,7 @@ def fit(scenario: str | os.PathLike, data: Any = None, parameters: Sequence[str]
         frequencies: Optional[str | os.PathLike] = None,
         sigma: Optional[Mapping[str, float]] = None,
         overrides: Optional[Mapping[str, Any]] = None,
-        max_iterations: int = 50) -> Fit:
+        max_iterations: int = 200) -> Fit:
     """Calibrates ``parameters`` (scenario keys) of ``scenario`` (the experiment as it was run: a
     path or YAML text) to measured ``data``, as ``flexarm fit`` does (docs/calibration.md).
 

@@ -143,7 +143,8 @@ class Study:
     runs: List[Run] = field(default_factory=list)
     tables: List[Dict[str, Any]] = field(default_factory=list)
     folder: str = ""
-    #: study.json's "kind": "runs", "frequencies", or "comparison" (text and tables, no runs).
+    #: study.json's "kind": "runs", "frequencies", "calibration" or "comparison" (text and
+    #: tables, no runs).
     kind: str = ""
 
     def run(self, name: str) -> Optional[Run]:

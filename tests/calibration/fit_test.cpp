@@ -168,8 +168,11 @@ simulation: {duration: 1.0}
   ASSERT_FALSE(report.unidentified.empty());
   const IdentifiedCombination& combination = report.unidentified.front();
   ASSERT_EQ(combination.exponents.size(), 2U);
-  // EI^1 m^-1 (up to sign and scale: the exponents are normalised to a largest of 1).
-  EXPECT_NEAR(combination.exponents[0] / combination.exponents[1], -1.0, 1e-3);
+  // Either the pair is reported correlated, with EI^1 m^-1 the product determined, or the
+  // information singular, with EI^1 m^1 (scaling both alike) the direction not determined.
+  const bool singular = combination.text.find("do not determine") != std::string::npos;
+  EXPECT_NEAR(combination.exponents[0] / combination.exponents[1], singular ? 1.0 : -1.0, 1e-3)
+      << combination.text;
   // What the data do determine, they determine: the fitted EI / m is the true one.
   EXPECT_NEAR(report.parameters[0].value / report.parameters[1].value, 3.78 / 0.4239,
               1e-5 * 3.78 / 0.4239);

@@ -24,6 +24,7 @@ from ..results import Study
 from .beyond import beyond_figures
 from .bsplines import bsplines_figures, tightest_bend
 from .controllers import controllers_figures
+from .fit import calibration_figures, fit_figure
 from .draw import (FigureRecord, coinciding_runs, early_divergence, motion_end, run_colour,
                    run_dash_override, run_style, run_style_override, run_styles)
 from .free_fall import energy_error, free_fall_figures, run_velocities
@@ -52,6 +53,7 @@ STUDY_FIGURES: Dict[str, Callable[[Study, str], List[FigureRecord]]] = {
     "sampling": sampling_figures,
     "controllers": controllers_figures,
     "beyond": beyond_figures,
+    "calibration": calibration_figures,
 }
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import json
 import os
 import sys
-from typing import Dict, Optional
+from typing import Dict, List, Optional
 
 import numpy as np
 
@@ -26,9 +26,11 @@ def _read_csv(path: str) -> Dict[str, np.ndarray]:
 
 
 @styled
-def fit_figure(folder: str) -> Optional[FigureRecord]:
-    """Measured (dots) against fitted (line) for every measured column, the residual below each;
-    None when the fit had no time series."""
+def fit_figure(folder: str, out_folder: Optional[str] = None, name: str = "fit",
+               study: str = "fit") -> Optional[FigureRecord]:
+    """Measured (dots) against fitted (line) for every measured column of the fit in `folder`,
+    the residual below each, saved as out_folder/name.png and .svg (out_folder: `folder`); None
+    when the fit had no time series."""
     with open(os.path.join(folder, "fit.json"), encoding="utf-8") as source:
         report = json.load(source)
     data_path = report.get("data")
@@ -42,15 +44,15 @@ def fit_figure(folder: str) -> Optional[FigureRecord]:
     fig, axes = subplots(2, len(columns), figsize=(3.2 * len(columns) + 0.8, 4.8),
                          squeeze=False, sharex=True,
                          gridspec_kw={"height_ratios": [3, 1]})
-    for k, name in enumerate(columns):
+    for k, column in enumerate(columns):
         top, bottom = axes[0][k], axes[1][k]
-        top.plot(measured["t"], measured[name], ".", markersize=2, color=DESIRED,
+        top.plot(measured["t"], measured[column], ".", markersize=2, color=DESIRED,
                  label="measured")
-        top.plot(fitted["t"], fitted[name], "-", color=SHAPED, linewidth=1.0, label="fitted")
-        model = np.interp(measured["t"], fitted["t"], fitted[name])
-        bottom.plot(measured["t"], measured[name] - model, ".", markersize=2, color=DESIRED)
+        top.plot(fitted["t"], fitted[column], "-", color=SHAPED, linewidth=1.0, label="fitted")
+        model = np.interp(measured["t"], fitted["t"], fitted[column])
+        bottom.plot(measured["t"], measured[column] - model, ".", markersize=2, color=DESIRED)
         bottom.axhline(0.0, color=SHAPED, linewidth=0.8)
-        top.set_title(name)
+        top.set_title(column)
         bottom.set_xlabel("t [s]")
         if k == 0:
             top.legend(loc="best")
@@ -58,8 +60,16 @@ def fit_figure(folder: str) -> Optional[FigureRecord]:
     parameters = ", ".join(f"{key} = {entry['value']:.5g}" for key, entry in
                            report["parameters"].items())
     fig.suptitle(f"Measured against fitted ({parameters})", fontsize="small")
-    return save(fig, folder, "fit", "fit", "Measured against fitted",
-                "Each measured column (dots) and the fitted run (line); the residual below.")
+    return save(fig, out_folder or folder, study, name, "Measured against fitted",
+                "Each measured column (dots) and the fitted run (the fitted arm under the "
+                "command as run, line); the residual below.")
+
+
+def calibration_figures(study, folder: str) -> List[FigureRecord]:
+    """Study 13's figure: its synthetic experiment's readings against the fitted arm."""
+    record = fit_figure(os.path.join(study.folder, "experiment"), folder,
+                        f"{study.name}_experiment", study.name)
+    return [record] if record is not None else []
 
 
 def main(argv=None) -> int:

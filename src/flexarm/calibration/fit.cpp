@@ -1,4 +1,5 @@
 #include "flexarm/calibration/fit.hpp"
+#include "flexarm/calibration/sensitivity_runs.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <set>
+#include <memory>
 #include <sstream>
 
 #include "flexarm/common/error.hpp"
@@ -187,7 +189,7 @@ std::vector<MeasuredFrequency> parseMeasuredFrequencies(const std::string& text,
   };
   const std::size_t links = scenario.arm.links.size();
   std::set<std::string> known = {"joints", "payload", "mode", "frequency_hz", "sigma_hz",
-                                 "tip_x", "tip_y"};
+                                 "tip_x", "tip_y", "label"};
   for (std::size_t i = 1; i <= links; ++i) {
     known.insert("theta_" + std::to_string(i));
     known.insert("theta_deg_" + std::to_string(i));
@@ -195,7 +197,7 @@ std::vector<MeasuredFrequency> parseMeasuredFrequencies(const std::string& text,
   for (const std::string& name : table.header) {
     if (known.count(name) == 0) {
       throw InputError(source + ": " + name +
-                       ": expected the columns joints, payload, mode, frequency_hz, sigma_hz and "
+                       ": expected the columns joints, payload, mode, frequency_hz, sigma_hz, label and "
                        "the configuration as theta_1.." + std::to_string(links) +
                        " (rad), theta_deg_1.. or tip_x, tip_y");
     }
@@ -232,6 +234,9 @@ std::vector<MeasuredFrequency> parseMeasuredFrequencies(const std::string& text,
     const auto cell = [&](const std::string& name) { return row[static_cast<std::size_t>(column(name))]; };
     MeasuredFrequency frequency;
     frequency.line = line;
+    if (column("label") >= 0) {
+      frequency.label = cell("label");
+    }
     if (column("joints") >= 0) {
       const std::string joints = cell("joints");
       if (joints != "held" && joints != "closed_loop") {
@@ -377,7 +382,13 @@ class Problem {
         overrides_(overrides),
         series_(series),
         frequencies_(frequencies),
-        keys_(std::move(keys)) {}
+        keys_(std::move(keys)),
+        experiment_(series != nullptr ? std::make_unique<RunPlan>(text.load(overrides))
+                                      : nullptr) {}
+
+  /// The experiment as the user's scenario describes it: the command and law the measured arm
+  /// received (null without a time series).
+  [[nodiscard]] const RunPlan* experiment() const { return experiment_.get(); }
 
   [[nodiscard]] std::vector<ScenarioOverride> overridesAt(const Eigen::VectorXd& x) const {
     std::vector<ScenarioOverride> all = overrides_;
@@ -469,7 +480,7 @@ class Problem {
         // A stage of the horizon continuation: simulate only as far as its data (and two rows).
         run_at.push_back({"simulation.duration", formatShortest(horizon_ + 2.0 * output_step_)});
       }
-      Result run = runWithSensitivities(text_, run_at, names);
+      Result run = runWithSensitivities(text_, run_at, names, experiment_.get());
       ++runs_;
       if (!run.summary.complete) {
         why = run.summary.message;
@@ -572,6 +583,7 @@ class Problem {
   const MeasuredSeries* series_;
   const std::vector<MeasuredFrequency>* frequencies_;
   std::vector<DifferentiableKey> keys_;
+  std::unique_ptr<RunPlan> experiment_;
   TimeIndex times_;
   std::vector<Eigen::Index> columns_;
   Eigen::Index size_ = 0;
@@ -670,8 +682,21 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
     scale(j) = keys[static_cast<std::size_t>(j)].typical;
   }
   const Eigen::VectorXd initial = x;
+  FitReport report;
 
-  Problem problem(text, overrides, series, frequencies, keys);
+  // A time series is fitted at an integration tolerance of at most kFitMaxRtol: a looser one (the
+  // paper's studies run at 3e-5) leaves an integration error in the model comparable to a lab's
+  // noise, and biases what the fit finds (the damping first).
+  std::vector<ScenarioOverride> fit_overrides = overrides;
+  report.rtol = nominal.simulation.rtol;
+  if (series != nullptr && nominal.simulation.rtol > kFitMaxRtol) {
+    report.rtol = kFitMaxRtol;
+    fit_overrides.push_back({"simulation.rtol", formatShortest(kFitMaxRtol)});
+    fit_overrides.push_back(
+        {"simulation.atol",
+         formatShortest(nominal.simulation.atol * kFitMaxRtol / nominal.simulation.rtol)});
+  }
+  Problem problem(text, fit_overrides, series, frequencies, keys);
   std::vector<Group> groups;
   problem.prepare(x, groups);
   if (problem.size() < p) {
@@ -694,7 +719,6 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
     found->estimated = false;
   }
 
-  FitReport report;
   Eigen::VectorXd residual;
   Eigen::MatrixXd jacobian;
   std::string why;
@@ -897,10 +921,8 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
       }
     }
   }
-  if (singular && sets.empty()) {
-    sets.push_back(free);
-  }
-  for (const std::vector<Eigen::Index>& set : sets) {
+  // The information of a set of parameters in the logarithms of their values (scaled units).
+  const auto logInformation = [&](const std::vector<Eigen::Index>& set) {
     const auto n = static_cast<Eigen::Index>(set.size());
     Eigen::MatrixXd info(n, n);
     for (Eigen::Index a = 0; a < n; ++a) {
@@ -910,32 +932,65 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
         info(a, b) = scaled.col(i).dot(scaled.col(j)) * logarithmic(i) * logarithmic(j);
       }
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(info);
-    Eigen::VectorXd direction = eigen.eigenvectors().col(n - 1);
-    const double largest = direction.cwiseAbs().maxCoeff();
-    direction /= largest;
-    IdentifiedCombination combination;
-    std::ostringstream sentence;
-    sentence << "the data determine ";
-    for (Eigen::Index a = 0; a < n; ++a) {
-      const Eigen::Index i = set[static_cast<std::size_t>(a)];
-      combination.keys.push_back(keys[static_cast<std::size_t>(i)].key);
+    return info;
+  };
+  // A product of powers of the set's keys, the exponents normalised to a largest of 1 (those
+  // below 1 % of it left out of the text).
+  const auto product = [&](const std::vector<Eigen::Index>& set, Eigen::VectorXd direction,
+                           IdentifiedCombination& combination) {
+    direction /= direction(static_cast<Eigen::Index>(
+        std::max_element(direction.begin(), direction.end(),
+                         [](double a, double b) { return std::abs(a) < std::abs(b); }) -
+        direction.begin()));
+    std::ostringstream text;
+    bool first = true;
+    for (Eigen::Index a = 0; a < direction.size(); ++a) {
+      const std::string& key = keys[static_cast<std::size_t>(set[static_cast<std::size_t>(a)])].key;
+      combination.keys.push_back(key);
       combination.exponents.push_back(direction(a));
-      sentence << (a > 0 ? " * " : "") << keys[static_cast<std::size_t>(i)].key << "^"
-               << formatSignificant(direction(a), 3);
+      if (std::abs(direction(a)) >= 0.01) {
+        text << (first ? "" : " * ") << key << "^" << formatSignificant(direction(a), 3);
+        first = false;
+      }
     }
-    // The relative spread of the product: 1 / sqrt(lambda_max) for the unit eigenvector, scaled
-    // by the normalisation of the exponents.
-    combination.relative_std = largest / std::sqrt(std::max(eigen.eigenvalues()(n - 1), 1e-300));
-    combination.correlation = n == 2 ? report.correlation(set[0], set[1]) : kNaN;
-    sentence << " (to " << formatSignificant(100.0 * combination.relative_std, 2)
-             << " %), but not each";
-    if (n == 2 && std::isfinite(combination.correlation)) {
-      sentence << " alone: their correlation is " << formatSignificant(combination.correlation, 4);
-    } else {
-      sentence << " alone: the information matrix is singular";
+    return text.str();
+  };
+  if (singular) {
+    // Each direction without information: a combination the data do not determine at all.
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(logInformation(free));
+    const Eigen::VectorXd values = eigen.eigenvalues();
+    for (Eigen::Index k = 0; k < values.size(); ++k) {
+      if (values(k) > 1e-10 * values(values.size() - 1)) {
+        continue;
+      }
+      IdentifiedCombination combination;
+      combination.relative_std = kNaN;
+      combination.correlation = kNaN;
+      combination.text = "the data do not determine " +
+                         product(free, eigen.eigenvectors().col(k), combination) +
+                         " at all (the information matrix is singular in that direction)";
+      report.unidentified.push_back(combination);
     }
-    combination.text = sentence.str();
+  }
+  for (const std::vector<Eigen::Index>& set : sets) {
+    // A correlated pair: the product of powers the data determine (the information's stiff
+    // direction), and how well.
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(logInformation(set));
+    const Eigen::Index n = eigen.eigenvalues().size();
+    IdentifiedCombination combination;
+    const Eigen::VectorXd direction = eigen.eigenvectors().col(n - 1);
+    const std::string determined = product(set, direction, combination);
+    // The spread of the product: 1 / sqrt(lambda_max) along the unit eigenvector, scaled by the
+    // normalisation of the exponents.
+    combination.relative_std =
+        1.0 / (direction.cwiseAbs().maxCoeff() *
+               std::sqrt(std::max(eigen.eigenvalues()(n - 1), 1e-300)));
+    combination.correlation = report.correlation(set[0], set[1]);
+    combination.text = combination.keys[0] + " and " + combination.keys[1] +
+                       " cannot be told apart (correlation " +
+                       formatSignificant(combination.correlation, 4) + "): the data determine " +
+                       determined + " (to " +
+                       formatSignificant(100.0 * combination.relative_std, 2) + " %)";
     report.unidentified.push_back(combination);
   }
 
@@ -948,6 +1003,14 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
     report.residual_rms[group.name] = std::sqrt(sum / static_cast<double>(group.entries.size()));
     report.sigma[group.name] = group.sigma;
     report.sigma_estimated[group.name] = group.estimated;
+  }
+  if (frequencies != nullptr) {
+    // The frequencies' residuals are the last entries, in the file's order.
+    Eigen::Index entry = problem.size() - static_cast<Eigen::Index>(frequencies->size());
+    for (const MeasuredFrequency& measured : *frequencies) {
+      report.frequencies.push_back(
+          {measured.line, measured.frequency_hz, measured.frequency_hz + residual(entry++)});
+    }
   }
   report.converged = converged;
   report.iterations = iterations;
@@ -964,9 +1027,13 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
     report.message = "converged: no step lowers the weighted residual further";
   }
   const std::vector<ScenarioOverride> fitted_overrides = problem.overridesAt(x);
-  std::vector<ScenarioOverride> fitted_keys(fitted_overrides.end() - p, fitted_overrides.end());
   std::ostringstream header;
   header << "# Fitted by flexarm fit from " << text.source() << ":\n";
+  if (report.rtol < nominal.simulation.rtol) {
+    header << "#   simulation.rtol tightened from " << formatShortest(nominal.simulation.rtol)
+           << " to " << formatShortest(report.rtol)
+           << " (atol alike) for the fit: its integration error stays below the noise it fits\n";
+  }
   for (const FittedParameter& fitted : report.parameters) {
     header << "#   " << fitted.key << " = " << formatShortest(fitted.value) << " (std "
            << formatSignificant(fitted.std, 3) << ", initially " << formatShortest(fitted.initial)
@@ -977,7 +1044,17 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
   // The fitted run, and what the calibration means for a shaper.
   const Scenario fitted = text.load(fitted_overrides);
   if (series != nullptr) {
-    report.fitted_run = runScenario(fitted);
+    // The fitted arm under the experiment's command (what the measurements are compared with).
+    const bool holds_law = std::none_of(keys.begin(), keys.end(), [](const DifferentiableKey& k) {
+      return k.kind != ParameterKind::kArm;
+    });
+    if (holds_law) {
+      const RunPlan plan(fitted, *problem.experiment(), HeldInputs::kCommandAndController);
+      RunRecorder recorder(plan.description(), RowStorage::kKeep);
+      report.fitted_run = recorder.finish(plan.simulate(recorder));
+    } else {
+      report.fitted_run = runScenario(fitted);
+    }
   }
   if (nominal.control && nominal.control->law != ControlLaw::kPrescribed) {
     const auto first = [](const Scenario& scenario) {
@@ -1022,6 +1099,7 @@ std::string fitJson(const FitReport& report, const std::string& scenario_source,
   out["iterations"] = report.iterations;
   out["runs"] = report.runs;
   out["measurements"] = report.measurements;
+  out["rtol"] = report.rtol;
   nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
   for (const FittedParameter& fitted : report.parameters) {
     parameters[fitted.key] = {{"value", fitted.value},
@@ -1049,6 +1127,15 @@ std::string fitJson(const FitReport& report, const std::string& scenario_source,
   out["residual_rms"] = rms;
   out["sigma"] = sigma;
   out["cost"] = number(report.cost);
+  if (!report.frequencies.empty()) {
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const FrequencyResidual& row : report.frequencies) {
+      rows.push_back({{"line", row.line},
+                      {"measured_hz", row.measured_hz},
+                      {"model_hz", number(row.model_hz)}});
+    }
+    out["frequencies"] = rows;
+  }
   nlohmann::ordered_json unidentified = nlohmann::ordered_json::array();
   for (const IdentifiedCombination& combination : report.unidentified) {
     nlohmann::ordered_json entry;

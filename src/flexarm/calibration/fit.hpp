@@ -44,13 +44,15 @@ struct MeasuredFrequency {
   int mode = 1;                    // 1 the lowest (of the held arm's, or of the closed loop's)
   double frequency_hz = 0.0;
   std::optional<double> sigma_hz;  // its standard deviation; absent: estimated from the fit
+  std::string label;               // a name for the configuration (P1, ...), or empty
   int line = 0;                    // in the file, for messages
 };
 
 /// Reads a frequencies file: CSV with a header naming `frequency_hz` and `mode`, the
 /// configuration as `theta_1` ... `theta_N` (rad), `theta_deg_1` ... (degrees) or `tip_x, tip_y`
 /// (m, through the inverse kinematics on the scenario's elbow, up by default), and optionally
-/// `joints` (held or closed_loop, the default), `payload` (kg) and `sigma_hz`. Throws
+/// `joints` (held or closed_loop, the default), `payload` (kg), `sigma_hz` and `label` (a name of
+/// the configuration, text). Throws
 /// flexarm::InputError "FILE: line N: COLUMN: expected ..., got ...".
 std::vector<MeasuredFrequency> readMeasuredFrequencies(const std::string& path,
                                                        const Scenario& scenario);
@@ -64,10 +66,14 @@ std::vector<MeasuredFrequency> parseMeasuredFrequencies(const std::string& text,
 /// pi); NaN when the arm has no such mode.
 double naturalFrequency(const Scenario& scenario, const MeasuredFrequency& measured);
 
+/// The loosest simulation.rtol a time series is fitted at (a looser scenario's is tightened to it,
+/// atol alike, and fitted.yaml says so).
+inline constexpr double kFitMaxRtol = 1e-7;
+
 struct FitOptions {
   std::vector<std::string> parameters;    // differentiable keys (differentiableKeyPatterns())
   std::map<std::string, double> sigma;    // a column's (or "frequency_hz"'s) noise, its unit
-  int max_iterations = 50;                // Levenberg–Marquardt iterations, over all rounds
+  int max_iterations = 200;               // Levenberg–Marquardt iterations, over all rounds
   /// Converged when a step changes no parameter by more than this, relative to its scale.
   double step_tolerance = 1e-7;
 };
@@ -90,8 +96,16 @@ struct IdentifiedCombination {
   std::string text;          // one sentence
 };
 
+/// A measured frequency beside the fitted model's (fit.json "frequencies").
+struct FrequencyResidual {
+  int line = 0;  // in the frequencies file
+  double measured_hz = 0.0;
+  double model_hz = 0.0;
+};
+
 struct FitReport {
   std::vector<FittedParameter> parameters;
+  std::vector<FrequencyResidual> frequencies;  // with --frequencies: each row, fitted
   Eigen::MatrixXd correlation;                 // of the parameters, NaN rows for those at bounds
   std::map<std::string, double> residual_rms;  // per measured column, and "frequency_hz"
   std::map<std::string, double> sigma;         // the noise levels used (given or estimated)
@@ -102,6 +116,7 @@ struct FitReport {
   int runs = 0;          // simulations (with sensitivities) and frequency evaluations
   double cost = 0.0;     // the weighted sum of squared residuals / 2 at the end
   long measurements = 0;
+  double rtol = 0.0;     // the integration tolerance the time series was fitted at
   std::vector<IdentifiedCombination> unidentified;  // parameters the data cannot separate
   /// The fitted scenario (runnable as is: the scenario's text with the fitted keys set).
   std::string fitted_yaml;

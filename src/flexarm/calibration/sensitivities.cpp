@@ -1,4 +1,5 @@
 #include "flexarm/calibration/sensitivities.hpp"
+#include "flexarm/calibration/sensitivity_runs.hpp"
 
 #include <algorithm>
 #include <array>
@@ -224,6 +225,12 @@ void chooseStep(PerturbedRuns& runs) {
 Result runWithSensitivities(const ScenarioText& text,
                             const std::vector<ScenarioOverride>& overrides,
                             const std::vector<std::string>& keys) {
+  return runWithSensitivities(text, overrides, keys, nullptr);
+}
+
+Result runWithSensitivities(const ScenarioText& text,
+                            const std::vector<ScenarioOverride>& overrides,
+                            const std::vector<std::string>& keys, const RunPlan* experiment) {
   const auto begin = std::chrono::steady_clock::now();
   const Scenario scenario = text.load(overrides);
   std::vector<PerturbedRuns> perturbed(keys.size());
@@ -235,7 +242,26 @@ Result runWithSensitivities(const ScenarioText& text,
     perturbed[p].key = differentiableKey(text, overrides, scenario, keys[p]);
     chooseStep(perturbed[p]);
   }
-  const RunPlan plan(scenario);
+  // The nominal run: the scenario's own, or the arm at these values under the experiment's inputs
+  // as far as the keys leave them (a shaper's key changes the command, a gain the law).
+  std::optional<RunPlan> own;
+  if (experiment == nullptr) {
+    own.emplace(scenario);
+  } else {
+    const bool shaper = std::any_of(perturbed.begin(), perturbed.end(), [](const PerturbedRuns& r) {
+      return r.key.kind == ParameterKind::kShaper;
+    });
+    const bool control = std::any_of(perturbed.begin(), perturbed.end(), [](const PerturbedRuns& r) {
+      return r.key.kind == ParameterKind::kControl;
+    });
+    if (shaper) {
+      own.emplace(scenario);
+    } else {
+      own.emplace(scenario, *experiment,
+                  control ? HeldInputs::kCommand : HeldInputs::kCommandAndController);
+    }
+  }
+  const RunPlan& plan = *own;
   RunRecorder recorder(plan.description(), RowStorage::kKeep);
   std::vector<SensitivityParameter> parameters(keys.size());
   for (std::size_t p = 0; p < keys.size(); ++p) {

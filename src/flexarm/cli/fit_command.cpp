@@ -35,7 +35,7 @@ struct FitCommandOptions {
   std::vector<std::string> parameters;
   std::vector<std::string> sigma;  // COLUMN=VALUE
   std::string output;
-  int max_iterations = 50;
+  int max_iterations = 200;
   bool quiet = false;
   bool no_figure = false;
 };
@@ -115,7 +115,7 @@ void registerFitCommand(CLI::App& app) {
                       "A column's noise, COLUMN=VALUE in its unit (repeatable); else estimated")
       ->delimiter(',');
   command->add_option("--max-iterations", options->max_iterations,
-                      "Levenberg-Marquardt iterations at most (default 50)")
+                      "Levenberg-Marquardt iterations at most (default 200)")
       ->check(CLI::Range(1, 10000));
   command->add_option("-o,--output", options->output, "Output folder (created if missing)")
       ->required();

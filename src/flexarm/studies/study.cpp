@@ -1,4 +1,5 @@
 #include "flexarm/studies/study.hpp"
+#include "flexarm/studies/calibration_study.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -47,6 +48,64 @@ StudyRun readRun(const io::YamlReader& reader, const YAML::Node& node, const std
   return run;
 }
 
+std::vector<std::string> readKeys(const io::YamlReader& reader, const YAML::Node& node,
+                                  const std::string& key) {
+  if (!node.IsDefined() || !node.IsSequence() || node.size() == 0) {
+    reader.fail(key, "a list of scenario keys", node);
+  }
+  std::vector<std::string> keys;
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    keys.push_back(reader.text(node[k], key + "[" + std::to_string(k) + "]"));
+  }
+  return keys;
+}
+
+CalibrationSpec readCalibration(const io::YamlReader& reader, const YAML::Node& root,
+                                const fs::path& folder) {
+  CalibrationSpec spec;
+  spec.scenario = folder / reader.text(root["scenario"], "scenario");
+  spec.frequencies = folder / reader.text(root["frequencies"], "frequencies");
+  const YAML::Node fits = root["frequency_fits"];
+  if (!fits.IsDefined() || !fits.IsSequence()) {
+    reader.fail("frequency_fits", "a list of fits", fits);
+  }
+  for (std::size_t k = 0; k < fits.size(); ++k) {
+    const std::string key = "frequency_fits[" + std::to_string(k) + "]";
+    reader.allowOnly(fits[k], key, {"label", "parameters", "payloads"});
+    FrequencyFitSpec fit;
+    fit.label = reader.text(fits[k]["label"], key + ".label");
+    fit.parameters = readKeys(reader, fits[k]["parameters"], key + ".parameters");
+    if (const YAML::Node payloads = fits[k]["payloads"]) {
+      for (std::size_t p = 0; p < payloads.size(); ++p) {
+        fit.payloads.push_back(
+            reader.nonNegative(payloads[p], key + ".payloads[" + std::to_string(p) + "]"));
+      }
+    }
+    spec.fits.push_back(fit);
+  }
+  if (const YAML::Node node = root["experiment"]) {
+    reader.allowOnly(node, "experiment",
+                     {"scenario", "truth", "columns", "every", "noise", "seed", "parameters"});
+    ExperimentSpec experiment;
+    experiment.scenario = folder / reader.text(node["scenario"], "experiment.scenario");
+    experiment.truth = io::readOverrides(reader, node["truth"], "experiment.truth");
+    experiment.columns = readKeys(reader, node["columns"], "experiment.columns");
+    if (node["every"]) {
+      experiment.every = reader.integer(node["every"], "experiment.every", 1, 100000);
+    }
+    if (node["noise"]) {
+      experiment.noise = reader.nonNegative(node["noise"], "experiment.noise");
+    }
+    if (node["seed"]) {
+      experiment.seed =
+          static_cast<std::uint64_t>(reader.integer(node["seed"], "experiment.seed", 0, 1 << 30));
+    }
+    experiment.parameters = readKeys(reader, node["parameters"], "experiment.parameters");
+    spec.experiments.push_back(experiment);
+  }
+  return spec;
+}
+
 }  // namespace
 
 StudySpec loadStudy(const fs::path& file) {
@@ -54,7 +113,8 @@ StudySpec loadStudy(const fs::path& file) {
   const YAML::Node root = io::loadYamlFile(file);
   reader.allowOnly(root, "",
                    {"name", "title", "text", "kind", "runs", "columns", "scenario", "payloads",
-                    "points", "step", "modal_tables"});
+                    "points", "step", "modal_tables", "frequencies", "frequency_fits",
+                    "experiment"});
   StudySpec study;
   study.file = file;
   study.name = reader.text(root["name"], "name");
@@ -102,8 +162,10 @@ StudySpec loadStudy(const fs::path& file) {
     if (root["step"]) {
       study.step = reader.positive(root["step"], "step");
     }
+  } else if (study.kind == "calibration") {
+    study.calibration = readCalibration(reader, root, folder);
   } else {
-    reader.fail("kind", "runs or frequencies", root["kind"]);
+    reader.fail("kind", "runs, frequencies or calibration", root["kind"]);
   }
   if (const YAML::Node tables = root["modal_tables"]) {
     if (!tables.IsSequence()) {
@@ -449,9 +511,11 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
     out["kind"] = study.kind;
     out["runs"] = ordered_json::array();
     out["tables"] = ordered_json::array();
-    if (study.kind == "frequencies") {
+    if (study.kind == "frequencies" || study.kind == "calibration") {
       try {
-        out["tables"] = frequencyStudy(study, options.output / study.name);
+        out["tables"] = study.kind == "frequencies"
+                            ? frequencyStudy(study, options.output / study.name)
+                            : calibrationStudy(study, options.output / study.name);
         log << "  " << study.name << ": ok\n";
       } catch (const std::exception& error) {
         ++result.failed;

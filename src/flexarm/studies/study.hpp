@@ -6,6 +6,7 @@
 // report.html (docs/studies.md).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <ostream>
 #include <string>
@@ -62,6 +63,29 @@ struct ModalTable {
   std::vector<ModalRow> rows;
 };
 
+/// A calibration study (`kind: calibration`, calibration_study.cpp): measured natural frequencies
+/// (the paper's Table 1) fitted several ways, and a synthetic lab experiment fitted back.
+struct FrequencyFitSpec {
+  std::string label;
+  std::vector<std::string> parameters;  // the keys fitted
+  std::vector<double> payloads;         // the rows fitted, by payload (kg); empty: every row
+};
+struct ExperimentSpec {
+  std::filesystem::path scenario;        // the experiment as the user describes it
+  std::vector<ScenarioOverride> truth;   // the arm on the bench: what differs from the scenario
+  std::vector<std::string> columns;      // the sensors: timeseries.csv columns
+  int every = 1;                         // a reading every so many output rows
+  double noise = 0.01;                   // Gaussian, this share of each column's RMS
+  std::uint64_t seed = 1;
+  std::vector<std::string> parameters;   // the keys fitted
+};
+struct CalibrationSpec {
+  std::filesystem::path scenario;     // the arm and law the frequencies were measured under
+  std::filesystem::path frequencies;  // the measured frequencies (calibration/fit.hpp's format)
+  std::vector<FrequencyFitSpec> fits;
+  std::vector<ExperimentSpec> experiments;  // none or one
+};
+
 struct StudySpec {
   std::filesystem::path file;
   std::string name;
@@ -75,6 +99,8 @@ struct StudySpec {
   std::vector<double> payloads;  // kg
   std::vector<FrequencyPoint> points;
   double step = 0.01;  // s, along the path
+  // Calibration studies.
+  CalibrationSpec calibration;
   // Any study may add tables of frequencies after its own.
   std::vector<ModalTable> modal_tables;
 };

@@ -139,7 +139,7 @@ set(FLEXARM_PUBLIC_HEADERS
     simulate/simulator.hpp simulate/settings.hpp
     io/scenario.hpp io/overrides.hpp
     pipeline/run.hpp pipeline/result.hpp pipeline/figures.hpp
-    calibration/sensitivities.hpp)
+    calibration/sensitivities.hpp calibration/fit.hpp)
 foreach(header ${FLEXARM_PUBLIC_HEADERS})
   get_filename_component(folder ${header} DIRECTORY)
   install(FILES src/flexarm/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flexarm/${folder})

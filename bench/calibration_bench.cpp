@@ -38,8 +38,8 @@ const ScenarioText& study2Text() {
 void BM_RunWithSensitivities(benchmark::State& bench) {
   const auto keys = static_cast<std::size_t>(bench.range(0));
   const double rtol = std::pow(10.0, -static_cast<double>(bench.range(1)));
-  const std::vector<ScenarioOverride> overrides = {
-      {"simulation.rtol", formatShortest(rtol)}, {"simulation.atol", formatShortest(rtol / 100)}};
+  const std::vector<ScenarioOverride> overrides = {{"simulation.rtol", formatShortest(rtol)},
+                                                   {"simulation.atol", formatShortest(rtol / 100)}};
   const std::vector<std::string> asked(kKeys.begin(), kKeys.begin() + static_cast<long>(keys));
   long steps = 0;
   for (auto _ : bench) {

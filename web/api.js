@@ -85,16 +85,10 @@
   api.run = function run(yaml, options) {
     const [source, pairs] = scenarioOptions(options);
     const out = unwrap(nativeModule().run(requireText(yaml, 'scenario'), source, pairs));
-    // out.rowMajor views the module's memory until the next run: copied here, column after
-    // column, into one array that the columns are views of.
-    const rows = out.rows, width = out.header.length, source_rows = out.rowMajor;
-    const values = new Float64Array(rows * width);
-    for (let c = 0; c < width; ++c) {
-      const offset = c * rows;
-      for (let r = 0, k = c; r < rows; ++r, k += width) {
-        values[offset + r] = source_rows[k];
-      }
-    }
+    // out.columnMajor views the module's memory until the next run: copied here in one block,
+    // into one array that the columns are views of.
+    const rows = out.rows;
+    const values = out.columnMajor.slice();
     const columns = {};
     out.header.forEach((name, c) => {
       columns[name] = values.subarray(c * rows, (c + 1) * rows);

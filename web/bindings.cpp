@@ -154,18 +154,20 @@ const ScenarioText& scenarioText(const std::string& text, const std::string& sou
   return *cached;
 }
 
-/// `flexarm run`: the summary.json text, timeseries.csv's header and its values, row after row, as
-/// a view of the module's memory (`rowMajor`), valid until the next run: api.js copies it at once
-/// into one Float64Array, column after column (one pass and one allocation out of the module's
-/// memory, rather than a transposed copy here and another there).
+/// `flexarm run`: the summary.json text, timeseries.csv's header and its values, column after
+/// column, as a view of the module's memory (`columnMajor`), valid until the next run: api.js
+/// copies it at once with one TypedArray slice (a block copy; a strided copy in JavaScript, row
+/// after row, took some 3 ms of the page's 18 for study 2's 5001 rows of 29 columns).
 val run(const std::string& text, const std::string& source, const val& overrides) {
   return guarded([&] {
-    static Result last;  // what rowMajor views; replaced by the next run
+    static std::vector<double> columns;  // what columnMajor views; replaced by the next run
     const Scenario scenario = scenarioText(text, source).load(overridesOf(overrides));
-    last = runScenario(scenario);
-    const Result& result = last;
+    const Result result = runScenario(scenario);
     const auto rows = static_cast<std::size_t>(result.values.rows());
     const auto width = static_cast<std::size_t>(result.values.cols());
+    columns.resize(rows * width);
+    Eigen::Map<Eigen::MatrixXd>(columns.data(), result.values.rows(), result.values.cols()) =
+        result.values;
     val header = val::array();
     for (const std::string& name : result.header) {
       header.call<void>("push", name);
@@ -174,7 +176,7 @@ val run(const std::string& text, const std::string& source, const val& overrides
     out.set("summary", summaryJson(result.summary));
     out.set("header", header);
     out.set("rows", static_cast<double>(rows));
-    out.set("rowMajor", val(emscripten::typed_memory_view(rows * width, result.values.data())));
+    out.set("columnMajor", val(emscripten::typed_memory_view(rows * width, columns.data())));
     return out;
   });
 }

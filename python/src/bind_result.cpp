@@ -158,8 +158,8 @@ void bindResult(py::module_& m) {
         }
         std::optional<std::vector<MeasuredFrequency>> frequencies;
         if (!frequencies_text.empty()) {
-          frequencies =
-              parseMeasuredFrequencies(frequencies_text, frequencies_source, scenario.load(overrides));
+          frequencies = parseMeasuredFrequencies(frequencies_text, frequencies_source,
+                                                 scenario.load(overrides));
         }
         FitOptions options;
         options.parameters = parameters;

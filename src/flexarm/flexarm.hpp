@@ -18,6 +18,7 @@
 // command line) is private. docs/architecture.md describes the concerns; docs/tutorial.md builds
 // a program on them.
 
+#include "flexarm/calibration/fit.hpp"
 #include "flexarm/calibration/sensitivities.hpp"
 #include "flexarm/command/commands.hpp"
 #include "flexarm/command/shaped_command.hpp"

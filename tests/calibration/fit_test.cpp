@@ -43,9 +43,9 @@ simulation:
   atol: 1.0e-10
 )";
 
-const std::vector<std::string> kSensors = {"tip_deflection_1", "tip_deflection_2", "torque_1",
-                                           "torque_2", "tip_acceleration_x",
-                                           "tip_acceleration_y"};
+const std::vector<std::string> kSensors = {"tip_deflection_1",   "tip_deflection_2",
+                                           "torque_1",           "torque_2",
+                                           "tip_acceleration_x", "tip_acceleration_y"};
 
 // The sensors' readings of a run, each with Gaussian noise of 1 % of its column's RMS.
 MeasuredSeries noisyReadings(const Result& run, std::uint64_t seed) {
@@ -73,10 +73,11 @@ TEST(Fit, RecoversAKnownArmFromNoisyReadingsWithinItsUncertainty) {
       << (truth_run.summary.warnings.empty() ? "" : truth_run.summary.warnings.front());
   const MeasuredSeries measured = noisyReadings(truth_run, 20261221);
   // The model as the user first writes it: stiffness, payload and damping all off.
-  const std::vector<ScenarioOverride> guess = {
-      {"arm.links[0].flexural_rigidity", "4.2"}, {"arm.links[1].flexural_rigidity", "3.3"},
-      {"arm.payload.mass", "0.08"},              {"arm.links[0].modal_damping", "0.02"},
-      {"arm.links[1].modal_damping", "0.0"}};
+  const std::vector<ScenarioOverride> guess = {{"arm.links[0].flexural_rigidity", "4.2"},
+                                               {"arm.links[1].flexural_rigidity", "3.3"},
+                                               {"arm.payload.mass", "0.08"},
+                                               {"arm.links[0].modal_damping", "0.02"},
+                                               {"arm.links[1].modal_damping", "0.0"}};
   FitOptions options;
   options.parameters = {"arm.links[0].flexural_rigidity", "arm.links[1].flexural_rigidity",
                         "arm.payload.mass", "arm.links[0].modal_damping",
@@ -121,7 +122,7 @@ TEST(Fit, FrequenciesOfTheArmItselfGiveItsParametersBack) {
   const std::string text = "joints,theta_deg_1,theta_deg_2,payload,mode,frequency_hz\n";
   std::string measured_text = text;
   for (const std::string row : {"held,0,0,0.1,1", "held,0,90,0.1,1", "held,0,0,0,2",
-                                 "closed_loop,0,-60,0.1,1", "closed_loop,0,-60,0,1"}) {
+                                "closed_loop,0,-60,0.1,1", "closed_loop,0,-60,0,1"}) {
     const std::vector<MeasuredFrequency> one =
         parseMeasuredFrequencies(text + row + ",1\n", "f.csv", scenario);
     measured_text += row + "," + formatShortest(naturalFrequency(scenario, one.front())) + "\n";
@@ -130,10 +131,9 @@ TEST(Fit, FrequenciesOfTheArmItselfGiveItsParametersBack) {
       parseMeasuredFrequencies(measured_text, "f.csv", scenario);
   FitOptions options;
   options.parameters = {"arm.links[0].flexural_rigidity", "arm.links[1].flexural_rigidity"};
-  const FitReport report =
-      fitScenario(truth, {{"arm.links[0].flexural_rigidity", "3.0"},
-                          {"arm.links[1].flexural_rigidity", "4.5"}},
-                  nullptr, &measured, options);
+  const FitReport report = fitScenario(
+      truth, {{"arm.links[0].flexural_rigidity", "3.0"}, {"arm.links[1].flexural_rigidity", "4.5"}},
+      nullptr, &measured, options);
   ASSERT_TRUE(report.converged) << report.message;
   EXPECT_NEAR(report.parameters[0].value, 3.78, 3.78 * 1e-6);
   EXPECT_NEAR(report.parameters[1].value, 3.78, 3.78 * 1e-6);
@@ -153,18 +153,16 @@ simulation: {duration: 1.0}
   const Scenario scenario = text.load({});
   // The clamped-free frequencies (Euler–Bernoulli): f_j = (beta_j L)^2 / (2 pi L^2) sqrt(EI / m).
   const double root = std::sqrt(3.78 / 0.4239) / (2.0 * 3.14159265358979323846 * 0.25);
-  const std::string measured = "joints,theta_1,mode,frequency_hz\nheld,0,1," +
-                               formatShortest(1.8751040687119611 * 1.8751040687119611 * root) +
-                               "\nheld,0,2," +
-                               formatShortest(4.6940911329741745 * 4.6940911329741745 * root) +
-                               "\n";
+  const std::string measured =
+      "joints,theta_1,mode,frequency_hz\nheld,0,1," +
+      formatShortest(1.8751040687119611 * 1.8751040687119611 * root) + "\nheld,0,2," +
+      formatShortest(4.6940911329741745 * 4.6940911329741745 * root) + "\n";
   const std::vector<MeasuredFrequency> frequencies =
       parseMeasuredFrequencies(measured, "f.csv", scenario);
   FitOptions options;
   options.parameters = {"arm.links[0].flexural_rigidity", "arm.links[0].mass_per_length"};
-  const FitReport report =
-      fitScenario(text, {{"arm.links[0].flexural_rigidity", "3.0"}}, nullptr, &frequencies,
-                  options);
+  const FitReport report = fitScenario(text, {{"arm.links[0].flexural_rigidity", "3.0"}}, nullptr,
+                                       &frequencies, options);
   ASSERT_FALSE(report.unidentified.empty());
   const IdentifiedCombination& combination = report.unidentified.front();
   ASSERT_EQ(combination.exponents.size(), 2U);
@@ -196,33 +194,37 @@ TEST(Fit, RefusesBadDataNamingTheFileAndWhatWasExpected) {
             "m.csv: line 2: theta_1: expected a finite number, got 'nan'");
   EXPECT_EQ(errorOf([] { (void)parseMeasuredSeries("t,theta_1\n0,\n", "m.csv"); }),
             "m.csv: line 2: theta_1: expected a number, got an empty cell");
-  EXPECT_NE(errorOf([] { (void)parseMeasuredSeries("time,theta_1\n0,1\n", "m.csv"); })
-                .find("m.csv: t: expected a column of times t (s)"),
+  EXPECT_NE(errorOf([] {
+              (void)parseMeasuredSeries("time,theta_1\n0,1\n", "m.csv");
+            }).find("m.csv: t: expected a column of times t (s)"),
             std::string::npos);
   EXPECT_EQ(errorOf([] { (void)parseMeasuredSeries("t,theta_1\n", "m.csv"); }),
             "m.csv: expected rows of measurements after the header, got none");
   FitOptions options;
   options.parameters = {"arm.payload.mass", "arm.links[0].flexural_rigidity"};
   const MeasuredSeries unknown = parseMeasuredSeries("t,elbow_angle\n0,0\n0.1,0\n", "m.csv");
-  EXPECT_NE(errorOf([&] { (void)fitScenario(text, {}, &unknown, nullptr, options); })
-                .find("m.csv: elbow_angle: expected a column of the run's timeseries.csv (t, "),
+  EXPECT_NE(errorOf([&] {
+              (void)fitScenario(text, {}, &unknown, nullptr, options);
+            }).find("m.csv: elbow_angle: expected a column of the run's timeseries.csv (t, "),
             std::string::npos);
   const MeasuredSeries one_row = parseMeasuredSeries("t,theta_1\n0.1,0\n", "m.csv");
   EXPECT_EQ(errorOf([&] { (void)fitScenario(text, {}, &one_row, nullptr, options); }),
             "bench.yaml: fit: 1 measurements for 2 parameters: expected at least as many "
             "measurements as parameters");
   const MeasuredSeries late = parseMeasuredSeries("t,theta_1\n0,0\n5,0\n", "m.csv");
-  EXPECT_NE(errorOf([&] { (void)fitScenario(text, {}, &late, nullptr, options); })
-                .find("m.csv: t: the data reach 5 s, past the end of the scenario's run at 2.6 s"),
+  EXPECT_NE(errorOf([&] {
+              (void)fitScenario(text, {}, &late, nullptr, options);
+            }).find("m.csv: t: the data reach 5 s, past the end of the scenario's run at 2.6 s"),
             std::string::npos);
   options.parameters = {"arm.links[0].modes"};
   const MeasuredSeries fine = parseMeasuredSeries("t,theta_1\n0,0\n0.1,0\n", "m.csv");
-  EXPECT_NE(errorOf([&] { (void)fitScenario(text, {}, &fine, nullptr, options); })
-                .find("bench.yaml: sensitivities: arm.links[0].modes: expected a physical"),
+  EXPECT_NE(errorOf([&] {
+              (void)fitScenario(text, {}, &fine, nullptr, options);
+            }).find("bench.yaml: sensitivities: arm.links[0].modes: expected a physical"),
             std::string::npos);
   EXPECT_NE(errorOf([&] {
-              (void)parseMeasuredFrequencies("joints,theta_1,theta_2,mode,frequency_hz\nfixed,0,0,1,2\n",
-                                             "f.csv", scenario);
+              (void)parseMeasuredFrequencies(
+                  "joints,theta_1,theta_2,mode,frequency_hz\nfixed,0,0,1,2\n", "f.csv", scenario);
             }).find("f.csv: line 2: joints: expected held or closed_loop, got 'fixed'"),
             std::string::npos);
 }

@@ -39,18 +39,23 @@ shaper: {type: zvd, frequency: 2.5, damping: 0.05}
 simulation:
   duration: 1.6
   output_step: 0.01
-  rtol: )" + formatShortest(rtol) +
-         "\n  atol: " + formatShortest(rtol * 1e-2) + "\n";
+  rtol: )" +
+         formatShortest(rtol) + "\n  atol: " + formatShortest(rtol * 1e-2) + "\n";
 }
 
-const std::vector<std::string> kKeys = {
-    "arm.links[0].flexural_rigidity", "arm.links[1].flexural_rigidity",
-    "arm.links[0].mass_per_length",   "arm.links[1].modal_damping",
-    "arm.links[0].modal_damping",     "arm.links[0].hub_inertia",
-    "arm.links[0].tip_mass.mass",     "arm.payload.mass",
-    "arm.payload.inertia",            "control.kp[0]",
-    "control.kd[1]",                  "shaper.frequency",
-    "shaper.damping"};
+const std::vector<std::string> kKeys = {"arm.links[0].flexural_rigidity",
+                                        "arm.links[1].flexural_rigidity",
+                                        "arm.links[0].mass_per_length",
+                                        "arm.links[1].modal_damping",
+                                        "arm.links[0].modal_damping",
+                                        "arm.links[0].hub_inertia",
+                                        "arm.links[0].tip_mass.mass",
+                                        "arm.payload.mass",
+                                        "arm.payload.inertia",
+                                        "control.kp[0]",
+                                        "control.kd[1]",
+                                        "shaper.frequency",
+                                        "shaper.damping"};
 
 TEST(Sensitivities, AgreeWithCentralDifferencesOfWholeRuns) {
   const ScenarioText sensitivity_text(twoLinkArm(1e-10), "two_link.yaml");
@@ -117,8 +122,9 @@ TEST(Sensitivities, RefuseWhatCannotBeDifferentiated) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("arm.links[0].modes").find("two_link.yaml: sensitivities: arm.links[0].modes: "
-                                               "expected a physical parameter"),
+  EXPECT_NE(message("arm.links[0].modes")
+                .find("two_link.yaml: sensitivities: arm.links[0].modes: "
+                      "expected a physical parameter"),
             std::string::npos);
   EXPECT_NE(message("arm.links[2].flexural_rigidity").find("expected a physical parameter"),
             std::string::npos);
@@ -150,8 +156,10 @@ TEST(Sensitivities, NominalRowsAreAsAccurateAsTheRunsOwn) {
   ASSERT_EQ(plain.values.rows(), with.values.rows());
   const Eigen::Index tip_x = plain.column("x");
   ASSERT_GE(tip_x, 0);
-  const double plain_error = (plain.values.col(tip_x) - exact.values.col(tip_x)).cwiseAbs().maxCoeff();
-  const double with_error = (with.values.col(tip_x) - exact.values.col(tip_x)).cwiseAbs().maxCoeff();
+  const double plain_error =
+      (plain.values.col(tip_x) - exact.values.col(tip_x)).cwiseAbs().maxCoeff();
+  const double with_error =
+      (with.values.col(tip_x) - exact.values.col(tip_x)).cwiseAbs().maxCoeff();
   EXPECT_LE(with_error, 2.0 * plain_error) << "plain run's error " << plain_error;
   EXPECT_TRUE(plain.sensitivity_keys.empty());
 }

@@ -49,8 +49,7 @@ TEST_F(FitCommand, FitsTheArmBackAndWritesFitJsonAndARunnableFittedYaml) {
   std::getline(csv, line);
   const std::vector<std::string> header = testing::splitCsvLine(line);
   const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
-                                    header.begin());
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };
   const auto data = scratch() / "measured.csv";
   {
@@ -80,9 +79,9 @@ TEST_F(FitCommand, FitsTheArmBackAndWritesFitJsonAndARunnableFittedYaml) {
   EXPECT_TRUE(fit["residual_rms"]["tip_deflection_2"].is_number());
   // fitted.yaml runs as it is, and is the fitted run.
   const auto rerun = scratch() / "rerun";
-  ASSERT_EQ(flexarm("run '" + (out / "fitted.yaml").string() + "' -o '" + rerun.string() + "' -q")
-                .status,
-            0);
+  ASSERT_EQ(
+      flexarm("run '" + (out / "fitted.yaml").string() + "' -o '" + rerun.string() + "' -q").status,
+      0);
   EXPECT_EQ(testing::readText(rerun / "timeseries.csv"), testing::readText(out / "timeseries.csv"));
   EXPECT_NE(result.out.find("arm.links[0].flexural_rigidity = 3.4776"), std::string::npos)
       << result.out;

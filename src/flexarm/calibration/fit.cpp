@@ -9,9 +9,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <numbers>
 #include <set>
-#include <memory>
 #include <sstream>
 
 #include "flexarm/common/error.hpp"
@@ -105,7 +105,8 @@ double numberCell(const std::string& cell, const std::string& source, int line,
                   const std::string& column) {
   const auto fail = [&](const std::string& what) -> double {
     throw InputError(source + ": line " + std::to_string(line) + ": " + column + ": expected " +
-                     what + ", got " + (cell.empty() ? std::string("an empty cell") : "'" + cell + "'"));
+                     what + ", got " +
+                     (cell.empty() ? std::string("an empty cell") : "'" + cell + "'"));
   };
   if (cell.empty()) {
     return fail("a number");
@@ -129,14 +130,13 @@ MeasuredSeries parseMeasuredSeries(const std::string& text, const std::string& s
   series.source = source;
   const auto time = std::find(table.header.begin(), table.header.end(), "t");
   if (time == table.header.end()) {
-    throw InputError(source + ": t: expected a column of times t (s), got the columns " +
-                     [&] {
-                       std::string list;
-                       for (const std::string& name : table.header) {
-                         list += (list.empty() ? "" : ", ") + name;
-                       }
-                       return list;
-                     }());
+    throw InputError(source + ": t: expected a column of times t (s), got the columns " + [&] {
+      std::string list;
+      for (const std::string& name : table.header) {
+        list += (list.empty() ? "" : ", ") + name;
+      }
+      return list;
+    }());
   }
   if (table.rows.empty()) {
     throw InputError(source + ": expected rows of measurements after the header, got none");
@@ -174,9 +174,8 @@ MeasuredSeries parseMeasuredSeries(const std::string& text, const std::string& s
 }
 
 MeasuredSeries readMeasuredSeries(const std::string& path) {
-  return parseMeasuredSeries(readFileCapped(path, "measured data", "measured-data file",
-                                            kMaxDataFileBytes),
-                             path);
+  return parseMeasuredSeries(
+      readFileCapped(path, "measured data", "measured-data file", kMaxDataFileBytes), path);
 }
 
 std::vector<MeasuredFrequency> parseMeasuredFrequencies(const std::string& text,
@@ -188,18 +187,19 @@ std::vector<MeasuredFrequency> parseMeasuredFrequencies(const std::string& text,
     return found == table.header.end() ? -1 : static_cast<int>(found - table.header.begin());
   };
   const std::size_t links = scenario.arm.links.size();
-  std::set<std::string> known = {"joints", "payload", "mode", "frequency_hz", "sigma_hz",
-                                 "tip_x", "tip_y", "label"};
+  std::set<std::string> known = {"joints",   "payload", "mode",  "frequency_hz",
+                                 "sigma_hz", "tip_x",   "tip_y", "label"};
   for (std::size_t i = 1; i <= links; ++i) {
     known.insert("theta_" + std::to_string(i));
     known.insert("theta_deg_" + std::to_string(i));
   }
   for (const std::string& name : table.header) {
     if (known.count(name) == 0) {
-      throw InputError(source + ": " + name +
-                       ": expected the columns joints, payload, mode, frequency_hz, sigma_hz, label and "
-                       "the configuration as theta_1.." + std::to_string(links) +
-                       " (rad), theta_deg_1.. or tip_x, tip_y");
+      throw InputError(
+          source + ": " + name +
+          ": expected the columns joints, payload, mode, frequency_hz, sigma_hz, label and "
+          "the configuration as theta_1.." +
+          std::to_string(links) + " (rad), theta_deg_1.. or tip_x, tip_y");
     }
   }
   for (const char* required : {"frequency_hz", "mode"}) {
@@ -231,7 +231,9 @@ std::vector<MeasuredFrequency> parseMeasuredFrequencies(const std::string& text,
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const auto& row = table.rows[r];
     const int line = table.lines[r];
-    const auto cell = [&](const std::string& name) { return row[static_cast<std::size_t>(column(name))]; };
+    const auto cell = [&](const std::string& name) {
+      return row[static_cast<std::size_t>(column(name))];
+    };
     MeasuredFrequency frequency;
     frequency.line = line;
     if (column("label") >= 0) {
@@ -383,8 +385,8 @@ class Problem {
         series_(series),
         frequencies_(frequencies),
         keys_(std::move(keys)),
-        experiment_(series != nullptr ? std::make_unique<RunPlan>(text.load(overrides))
-                                      : nullptr) {}
+        experiment_(series != nullptr ? std::make_unique<RunPlan>(text.load(overrides)) : nullptr) {
+  }
 
   /// The experiment as the user's scenario describes it: the command and law the measured arm
   /// received (null without a time series).
@@ -445,8 +447,10 @@ class Problem {
       Group estimated{"frequency_hz", {}, 1.0, true};
       for (const MeasuredFrequency& frequency : *frequencies_) {
         if (frequency.sigma_hz) {
-          Group given{"frequency_hz, line " + std::to_string(frequency.line), {next++},
-                      *frequency.sigma_hz, false};
+          Group given{"frequency_hz, line " + std::to_string(frequency.line),
+                      {next++},
+                      *frequency.sigma_hz,
+                      false};
           groups.push_back(given);
         } else {
           estimated.entries.push_back(next++);
@@ -494,12 +498,12 @@ class Problem {
             ++next;
             continue;
           }
-          residual(next) = interpolate(run.values, columns_[c], times_, k) -
-                           series_->values(static_cast<Eigen::Index>(k),
-                                           static_cast<Eigen::Index>(c));
+          residual(next) =
+              interpolate(run.values, columns_[c], times_, k) -
+              series_->values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c));
           for (Eigen::Index j = 0; j < p; ++j) {
-            jacobian(next, j) = interpolate(run.sensitivities[static_cast<std::size_t>(j)],
-                                            columns_[c], times_, k);
+            jacobian(next, j) =
+                interpolate(run.sensitivities[static_cast<std::size_t>(j)], columns_[c], times_, k);
           }
           ++next;
         }
@@ -658,8 +662,9 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
                       const FitOptions& options) {
   const auto begin = std::chrono::steady_clock::now();
   if (series == nullptr && (frequencies == nullptr || frequencies->empty())) {
-    throw InputError(text.source() + ": fit: expected measured data (--data) or frequencies "
-                                     "(--frequencies), got neither");
+    throw InputError(text.source() +
+                     ": fit: expected measured data (--data) or frequencies "
+                     "(--frequencies), got neither");
   }
   if (options.parameters.empty()) {
     throw InputError(text.source() + ": fit: expected parameters to fit (--parameters KEY,KEY)");
@@ -723,8 +728,8 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
   Eigen::MatrixXd jacobian;
   std::string why;
   if (!problem.evaluate(x, residual, jacobian, why)) {
-    throw InputError(text.source() + ": fit: the model cannot be evaluated at the initial values: " +
-                     why);
+    throw InputError(text.source() +
+                     ": fit: the model cannot be evaluated at the initial values: " + why);
   }
   // Levenberg–Marquardt in the scaled parameters z = x / scale (Nielsen's damping update) over a
   // growing horizon of the time series: an oscillation's residual is far from quadratic in a
@@ -757,8 +762,7 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
   for (double horizon : horizons) {
     problem.setHorizon(horizon);
     mask = problem.mask();
-    if (horizon != horizons.front() &&
-        !problem.evaluate(x, residual, jacobian, why)) {
+    if (horizon != horizons.front() && !problem.evaluate(x, residual, jacobian, why)) {
       break;
     }
     // The first weights of the estimated groups at each span: their residuals' spread (so that
@@ -802,8 +806,7 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
         Eigen::MatrixXd trial_jacobian;
         std::string trial_why;
         const bool ok = problem.evaluate(trial, trial_residual, trial_jacobian, trial_why);
-        const double trial_cost =
-            ok ? 0.5 * (w.asDiagonal() * trial_residual).squaredNorm() : kNaN;
+        const double trial_cost = ok ? 0.5 * (w.asDiagonal() * trial_residual).squaredNorm() : kNaN;
         const double predicted =
             -(gradient.dot(actual_dz) + 0.5 * actual_dz.dot(normal * actual_dz));
         const double gain = ok ? (cost - trial_cost) / std::max(predicted, 1e-300) : -1.0;
@@ -982,9 +985,8 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
     const std::string determined = product(set, direction, combination);
     // The spread of the product: 1 / sqrt(lambda_max) along the unit eigenvector, scaled by the
     // normalisation of the exponents.
-    combination.relative_std =
-        1.0 / (direction.cwiseAbs().maxCoeff() *
-               std::sqrt(std::max(eigen.eigenvalues()(n - 1), 1e-300)));
+    combination.relative_std = 1.0 / (direction.cwiseAbs().maxCoeff() *
+                                      std::sqrt(std::max(eigen.eigenvalues()(n - 1), 1e-300)));
     combination.correlation = report.correlation(set[0], set[1]);
     combination.text = combination.keys[0] + " and " + combination.keys[1] +
                        " cannot be told apart (correlation " +

@@ -7,6 +7,7 @@
 // and what the data cannot separate.
 
 #include <Eigen/Core>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -39,9 +40,9 @@ MeasuredSeries parseMeasuredSeries(const std::string& text, const std::string& s
 /// (`closed_loop`: the paper's Table 1).
 struct MeasuredFrequency {
   bool closed_loop = true;
-  Eigen::VectorXd theta;           // rad, one per joint
-  std::optional<double> payload;   // kg; absent: the scenario's
-  int mode = 1;                    // 1 the lowest (of the held arm's, or of the closed loop's)
+  Eigen::VectorXd theta;          // rad, one per joint
+  std::optional<double> payload;  // kg; absent: the scenario's
+  int mode = 1;                   // 1 the lowest (of the held arm's, or of the closed loop's)
   double frequency_hz = 0.0;
   std::optional<double> sigma_hz;  // its standard deviation; absent: estimated from the fit
   std::string label;               // a name for the configuration (P1, ...), or empty
@@ -60,10 +61,10 @@ std::vector<MeasuredFrequency> parseMeasuredFrequencies(const std::string& text,
                                                         const std::string& source,
                                                         const Scenario& scenario);
 
-/// The model's natural frequency for a measured one (Hz): the scenario's arm with the row's payload,
-/// at rest at its configuration, joints held (the clamped arm's undamped frequencies, without
-/// gravity) or under the scenario's law (its linear feedback; the modes' frequencies |lambda| / 2
-/// pi); NaN when the arm has no such mode.
+/// The model's natural frequency for a measured one (Hz): the scenario's arm with the row's
+/// payload, at rest at its configuration, joints held (the clamped arm's undamped frequencies,
+/// without gravity) or under the scenario's law (its linear feedback; the modes' frequencies
+/// |lambda| / 2 pi); NaN when the arm has no such mode.
 double naturalFrequency(const Scenario& scenario, const MeasuredFrequency& measured);
 
 /// The loosest simulation.rtol a time series is fitted at (a looser scenario's is tightened to it,
@@ -71,9 +72,9 @@ double naturalFrequency(const Scenario& scenario, const MeasuredFrequency& measu
 inline constexpr double kFitMaxRtol = 1e-7;
 
 struct FitOptions {
-  std::vector<std::string> parameters;    // differentiable keys (differentiableKeyPatterns())
-  std::map<std::string, double> sigma;    // a column's (or "frequency_hz"'s) noise, its unit
-  int max_iterations = 200;               // Levenberg–Marquardt iterations, over all rounds
+  std::vector<std::string> parameters;  // differentiable keys (differentiableKeyPatterns())
+  std::map<std::string, double> sigma;  // a column's (or "frequency_hz"'s) noise, its unit
+  int max_iterations = 200;             // Levenberg–Marquardt iterations, over all rounds
   /// Converged when a step changes no parameter by more than this, relative to its scale.
   double step_tolerance = 1e-7;
 };
@@ -82,8 +83,8 @@ struct FittedParameter {
   std::string key;
   double initial = 0.0;
   double value = 0.0;
-  double std = 0.0;        // one standard deviation; NaN when the data cannot determine it
-  bool at_bound = false;   // held at its physical bound (std then NaN)
+  double std = 0.0;       // one standard deviation; NaN when the data cannot determine it
+  bool at_bound = false;  // held at its physical bound (std then NaN)
 };
 
 /// A combination of parameters the data determine while the parameters alone are not: the
@@ -113,10 +114,10 @@ struct FitReport {
   bool converged = false;
   std::string message;  // why it stopped
   int iterations = 0;
-  int runs = 0;          // simulations (with sensitivities) and frequency evaluations
-  double cost = 0.0;     // the weighted sum of squared residuals / 2 at the end
+  int runs = 0;       // simulations (with sensitivities) and frequency evaluations
+  double cost = 0.0;  // the weighted sum of squared residuals / 2 at the end
   long measurements = 0;
-  double rtol = 0.0;     // the integration tolerance the time series was fitted at
+  double rtol = 0.0;  // the integration tolerance the time series was fitted at
   std::vector<IdentifiedCombination> unidentified;  // parameters the data cannot separate
   /// The fitted scenario (runnable as is: the scenario's text with the fitted keys set).
   std::string fitted_yaml;
@@ -140,8 +141,7 @@ struct FitReport {
 /// that does not converge returns converged false with the reason.
 FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverride>& overrides,
                       const MeasuredSeries* series,
-                      const std::vector<MeasuredFrequency>* frequencies,
-                      const FitOptions& options);
+                      const std::vector<MeasuredFrequency>* frequencies, const FitOptions& options);
 
 /// fit.json's text (docs/interface.md, "Calibration"); `data_source` is the measured series' file
 /// (empty for none).

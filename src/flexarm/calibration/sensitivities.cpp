@@ -25,24 +25,32 @@ enum class Scale { kMass, kInertia, kDamping, kGain, kGravity, kOwn };
 struct KeyRule {
   const char* name;  // the last part of the key (after "arm.links[i].", "arm.payload.", ...)
   ParameterKind kind;
-  bool lower_open;                // > 0, not >= 0
-  bool below_one;                 // a damping ratio: < 1
-  std::optional<double> absent;   // the value when the key is not given
+  bool lower_open;               // > 0, not >= 0
+  bool below_one;                // a damping ratio: < 1
+  std::optional<double> absent;  // the value when the key is not given
   Scale scale;
 };
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-const std::vector<std::string> kPatterns = {
-    "arm.links[i].flexural_rigidity",    "arm.links[i].mass_per_length",
-    "arm.links[i].youngs_modulus",       "arm.links[i].density",
-    "arm.links[i].length",               "arm.links[i].hub_inertia",
-    "arm.links[i].modal_damping",        "arm.links[i].tip_mass.mass",
-    "arm.links[i].tip_mass.inertia",     "arm.payload.mass",
-    "arm.payload.inertia",               "arm.gravity",
-    "control.kp[i]",                     "control.kd[i]",
-    "control.deflection_gain[i]",        "control.deflection_rate_gain[i]",
-    "shaper.frequency",                  "shaper.damping"};
+const std::vector<std::string> kPatterns = {"arm.links[i].flexural_rigidity",
+                                            "arm.links[i].mass_per_length",
+                                            "arm.links[i].youngs_modulus",
+                                            "arm.links[i].density",
+                                            "arm.links[i].length",
+                                            "arm.links[i].hub_inertia",
+                                            "arm.links[i].modal_damping",
+                                            "arm.links[i].tip_mass.mass",
+                                            "arm.links[i].tip_mass.inertia",
+                                            "arm.payload.mass",
+                                            "arm.payload.inertia",
+                                            "arm.gravity",
+                                            "control.kp[i]",
+                                            "control.kd[i]",
+                                            "control.deflection_gain[i]",
+                                            "control.deflection_rate_gain[i]",
+                                            "shaper.frequency",
+                                            "shaper.damping"};
 
 // The rule for a key, or none. Link and joint indices are checked against the scenario.
 std::optional<KeyRule> ruleFor(const std::string& key, const Scenario& scenario) {
@@ -83,17 +91,15 @@ std::optional<KeyRule> ruleFor(const std::string& key, const Scenario& scenario)
     }
     return std::nullopt;
   }
-  for (const char* gain : {"control.kp", "control.kd", "control.deflection_gain",
-                           "control.deflection_rate_gain"}) {
+  for (const char* gain :
+       {"control.kp", "control.kd", "control.deflection_gain", "control.deflection_rate_gain"}) {
     if (const auto rest = indexed(gain); rest && rest->empty()) {
       return KeyRule{gain, ParameterKind::kControl, false, false, std::nullopt, Scale::kOwn};
     }
   }
   static const std::array<std::pair<const char*, KeyRule>, 5> kFixed{{
-      {"arm.payload.mass",
-       {"mass", ParameterKind::kArm, false, false, 0.0, Scale::kMass}},
-      {"arm.payload.inertia",
-       {"inertia", ParameterKind::kArm, false, false, 0.0, Scale::kInertia}},
+      {"arm.payload.mass", {"mass", ParameterKind::kArm, false, false, 0.0, Scale::kMass}},
+      {"arm.payload.inertia", {"inertia", ParameterKind::kArm, false, false, 0.0, Scale::kInertia}},
       {"arm.gravity", {"gravity", ParameterKind::kArm, false, false, 0.0, Scale::kGravity}},
       {"shaper.frequency",
        {"frequency", ParameterKind::kShaper, true, false, std::nullopt, Scale::kOwn}},
@@ -132,8 +138,7 @@ double typicalScale(Scale scale, const Scenario& scenario) {
   return 1.0;
 }
 
-[[noreturn]] void refuse(const ScenarioText& text, const std::string& key,
-                         const std::string& why) {
+[[noreturn]] void refuse(const ScenarioText& text, const std::string& key, const std::string& why) {
   throw InputError(text.source() + ": sensitivities: " + key + ": " + why);
 }
 
@@ -147,7 +152,9 @@ std::string patternList() {
 
 }  // namespace
 
-const std::vector<std::string>& differentiableKeyPatterns() { return kPatterns; }
+const std::vector<std::string>& differentiableKeyPatterns() {
+  return kPatterns;
+}
 
 DifferentiableKey differentiableKey(const ScenarioText& text,
                                     const std::vector<ScenarioOverride>& overrides,
@@ -251,9 +258,9 @@ Result runWithSensitivities(const ScenarioText& text,
     const bool shaper = std::any_of(perturbed.begin(), perturbed.end(), [](const PerturbedRuns& r) {
       return r.key.kind == ParameterKind::kShaper;
     });
-    const bool control = std::any_of(perturbed.begin(), perturbed.end(), [](const PerturbedRuns& r) {
-      return r.key.kind == ParameterKind::kControl;
-    });
+    const bool control =
+        std::any_of(perturbed.begin(), perturbed.end(),
+                    [](const PerturbedRuns& r) { return r.key.kind == ParameterKind::kControl; });
     if (shaper) {
       own.emplace(scenario);
     } else {

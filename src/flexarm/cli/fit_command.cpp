@@ -6,11 +6,11 @@
 // iterate and exits 1 saying why.
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <cmath>
-#include <cstdlib>
 #include <map>
 #include <optional>
 #include <string>
@@ -111,11 +111,13 @@ void registerFitCommand(CLI::App& app) {
                    "Scenario keys to fit, comma-separated (arm.links[0].flexural_rigidity, ...)")
       ->delimiter(',')
       ->required();
-  command->add_option("--sigma", options->sigma,
-                      "A column's noise, COLUMN=VALUE in its unit (repeatable); else estimated")
+  command
+      ->add_option("--sigma", options->sigma,
+                   "A column's noise, COLUMN=VALUE in its unit (repeatable); else estimated")
       ->delimiter(',');
-  command->add_option("--max-iterations", options->max_iterations,
-                      "Levenberg-Marquardt iterations at most (default 200)")
+  command
+      ->add_option("--max-iterations", options->max_iterations,
+                   "Levenberg-Marquardt iterations at most (default 200)")
       ->check(CLI::Range(1, 10000));
   command->add_option("-o,--output", options->output, "Output folder (created if missing)")
       ->required();
@@ -139,9 +141,8 @@ void registerFitCommand(CLI::App& app) {
     fit.parameters = options->parameters;
     fit.sigma = parseSigma(options->sigma);
     fit.max_iterations = options->max_iterations;
-    const FitReport report =
-        fitScenario(text, {}, series ? &*series : nullptr, frequencies ? &*frequencies : nullptr,
-                    fit);
+    const FitReport report = fitScenario(text, {}, series ? &*series : nullptr,
+                                         frequencies ? &*frequencies : nullptr, fit);
     const std::filesystem::path folder(options->output);
     if (report.fitted_run) {
       writeOutputs(*report.fitted_run, folder);
@@ -149,8 +150,7 @@ void registerFitCommand(CLI::App& app) {
       std::error_code error;
       std::filesystem::create_directories(folder, error);
       if (error) {
-        throw InputError(folder.string() + ": cannot create the output folder: " +
-                         error.message());
+        throw InputError(folder.string() + ": cannot create the output folder: " + error.message());
       }
     }
     io::writeFileAtomically(folder / "fitted.yaml", report.fitted_yaml);

@@ -927,7 +927,9 @@ std::string ScenarioText::text(const std::vector<ScenarioOverride>& overrides) c
   return std::string(out.c_str()) + "\n";
 }
 
-const std::string& ScenarioText::source() const { return parsed_->source; }
+const std::string& ScenarioText::source() const {
+  return parsed_->source;
+}
 
 namespace {
 

@@ -31,8 +31,8 @@ Eigen::VectorXd Result::sensitivity(std::string_view key, std::string_view colum
       return sensitivities[p].col(k);
     }
   }
-  throw std::out_of_range(std::string(key) +
-                          ": no sensitivity to this key was asked of the run (sensitivities=[...])");
+  throw std::out_of_range(
+      std::string(key) + ": no sensitivity to this key was asked of the run (sensitivities=[...])");
 }
 
 namespace {

@@ -91,7 +91,7 @@ class System {
   }
 
   std::exception_ptr failure;
-  Eigen::VectorXd q, v, torques;  // the last row made
+  Eigen::VectorXd q, v, torques;            // the last row made
   SensitivitySet* sensitivities = nullptr;  // the forward sensitivities integrated with it, if any
 
  protected:
@@ -353,8 +353,8 @@ class SensitivitySet {
       perturbed.weights = differenceWeights(parameter.offsets, parameter.step);
       for (std::size_t k = 0; k < 2; ++k) {
         const PerturbedArm& arm = parameter.arms[k];
-        perturbed.systems[k] = makeSystem(*arm.model, prescribed ? nullptr : arm.controller,
-                                          arm.motion);
+        perturbed.systems[k] =
+            makeSystem(*arm.model, prescribed ? nullptr : arm.controller, arm.motion);
         if (2 * perturbed.systems[k]->size() != state_size) {
           throw std::invalid_argument(
               "simulateWithSensitivities: a perturbed arm has a different number of coordinates");
@@ -370,9 +370,8 @@ class SensitivitySet {
   // s(0) = dy0/dp, by the same differences of the perturbed arms' starts.
   void initial(const Eigen::VectorXd& y0, int p, double* s) const {
     const Perturbed& perturbed = perturbed_[static_cast<std::size_t>(p)];
-    Eigen::Map<Eigen::VectorXd>(s, y0.size()) =
-        perturbed.weights[0] * (perturbed.starts[0] - y0) +
-        perturbed.weights[1] * (perturbed.starts[1] - y0);
+    Eigen::Map<Eigen::VectorXd>(s, y0.size()) = perturbed.weights[0] * (perturbed.starts[0] - y0) +
+                                                perturbed.weights[1] * (perturbed.starts[1] - y0);
   }
 
   // s_p' from the nominal y and y' = f(t, y).
@@ -385,15 +384,16 @@ class SensitivitySet {
     for (std::size_t k = 0; k < 2; ++k) {
       move(p, k, y, s);
       perturbed.systems[k]->derivative(t, moved_.data(), derivative_.data());
-      result += perturbed.weights[k] * (derivative_ - Eigen::Map<const Eigen::VectorXd>(ydot, size));
+      result +=
+          perturbed.weights[k] * (derivative_ - Eigen::Map<const Eigen::VectorXd>(ydot, size));
     }
   }
 
   // What the nominal system does at a row or a restart, done by every perturbed arm at its moved
   // state: the row made at `row_time`, a zero-order-hold sample at `sample_time` when restarting,
   // the row recorded when `record`.
-  void row(double row_time, const double* y, const N_Vector* s, bool restarting,
-           double sample_time, bool record) {
+  void row(double row_time, const double* y, const N_Vector* s, bool restarting, double sample_time,
+           bool record) {
     for (int p = 0; p < count(); ++p) {
       Perturbed& perturbed = perturbed_[static_cast<std::size_t>(p)];
       for (std::size_t k = 0; k < 2; ++k) {
@@ -405,7 +405,7 @@ class SensitivitySet {
         }
         if (record) {
           parameters_[static_cast<std::size_t>(p)].arms[k].sink->record(row_time, system.q,
-                                                                         system.v, system.torques);
+                                                                        system.v, system.torques);
         }
       }
     }
@@ -420,7 +420,7 @@ class SensitivitySet {
         move(p, k, y, N_VGetArrayPointer(s[p]));
         system.start(moved_.data());
         parameters_[static_cast<std::size_t>(p)].arms[k].sink->record(0.0, system.q, system.v,
-                                                                       system.torques);
+                                                                      system.torques);
       }
     }
   }
@@ -992,8 +992,8 @@ SimulationOutcome simulateWithSensitivities(const Model& model, Controller* cont
     scales.push_back(parameter.scale);
   }
   const Eigen::VectorXd y0 = integratedStart(model, prescribed, q0, v0);
-  return integrate(model, *system, y0.head(system->size()), y0.tail(system->size()), settings,
-                   sink, &set, scales);
+  return integrate(model, *system, y0.head(system->size()), y0.tail(system->size()), settings, sink,
+                   &set, scales);
 }
 
 }  // namespace flexarm

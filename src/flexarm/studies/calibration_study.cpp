@@ -74,8 +74,12 @@ ordered_json frequencyTables(const CalibrationSpec& spec, const fs::path& folder
   rows_table["columns"] = {"payload [g]", "configuration", "measured", "stated arm"};
   ordered_json fits_table;
   fits_table["title"] = "The fits of the measured frequencies";
-  fits_table["columns"] = {"fit",           "rows fitted",      "fitted ± std (÷ stated)",
-                           "rms residual [Hz]", "largest residual [Hz]", "what the data cannot separate"};
+  fits_table["columns"] = {"fit",
+                           "rows fitted",
+                           "fitted ± std (÷ stated)",
+                           "rms residual [Hz]",
+                           "largest residual [Hz]",
+                           "what the data cannot separate"};
   fits_table["rows"] = ordered_json::array();
   std::vector<std::vector<double>> fitted_values(measured.size());
   for (std::size_t f = 0; f < spec.fits.size(); ++f) {
@@ -200,9 +204,11 @@ ordered_json experimentTables(const ExperimentSpec& spec, const fs::path& folder
   writeOutputs(*report.fitted_run, folder);
 
   ordered_json parameters;
-  parameters["title"] = "A synthetic experiment fitted back: the arm on the bench, the scenario's "
-                        "values, and what the fit found";
-  parameters["columns"] = {"parameter",         "truth", "scenario (initial)", "fitted",
+  parameters["title"] =
+      "A synthetic experiment fitted back: the arm on the bench, the scenario's "
+      "values, and what the fit found";
+  parameters["columns"] = {"parameter",          "truth",
+                           "scenario (initial)", "fitted",
                            "standard deviation", "(fitted − truth) ÷ std"};
   parameters["rows"] = ordered_json::array();
   for (const FittedParameter& fitted : report.parameters) {
@@ -212,8 +218,8 @@ ordered_json experimentTables(const ExperimentSpec& spec, const fs::path& folder
                                   number((fitted.value - true_value) / fitted.std)});
   }
   std::ostringstream note;
-  note << report.measurements << " readings (" << keysText(spec.columns) << ", every "
-       << spec.every << " output rows, Gaussian noise of " << formatSignificant(100 * spec.noise, 3)
+  note << report.measurements << " readings (" << keysText(spec.columns) << ", every " << spec.every
+       << " output rows, Gaussian noise of " << formatSignificant(100 * spec.noise, 3)
        << " % of each column's RMS); " << report.iterations << " iterations, "
        << formatSignificant(report.compute_seconds, 3) << " s; "
        << (report.converged ? "converged" : "NOT converged: " + report.message) << ".";
@@ -250,10 +256,10 @@ ordered_json experimentTables(const ExperimentSpec& spec, const fs::path& folder
         std::pair<const char*, const RunPlan*>{"fitted.yaml: its shaper follows the fitted arm",
                                                &fitted_plan},
         std::pair<const char*, const RunPlan*>{"the truth's own modes (unknowable)", &truth_own}}) {
-    shaper["rows"].push_back({label, number(first_frequency(*plan)),
-                              plan->shaper().active() ? number(plan->shaper().frequency_hz)
-                                                      : ordered_json(nullptr),
-                              number(1e3 * residual_on_truth(*plan))});
+    shaper["rows"].push_back(
+        {label, number(first_frequency(*plan)),
+         plan->shaper().active() ? number(plan->shaper().frequency_hz) : ordered_json(nullptr),
+         number(1e3 * residual_on_truth(*plan))});
   }
   return {parameters, shaper};
 }

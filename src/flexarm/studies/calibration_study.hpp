@@ -13,6 +13,7 @@ namespace flexarm {
 
 /// The study's tables (study.json "tables"); the experiment's files (measured.csv, fit.json,
 /// fitted.yaml, the fitted run) in FOLDER/experiment/.
-nlohmann::ordered_json calibrationStudy(const StudySpec& study, const std::filesystem::path& folder);
+nlohmann::ordered_json calibrationStudy(const StudySpec& study,
+                                        const std::filesystem::path& folder);
 
 }  // namespace flexarm

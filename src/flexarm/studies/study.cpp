@@ -111,10 +111,10 @@ CalibrationSpec readCalibration(const io::YamlReader& reader, const YAML::Node& 
 StudySpec loadStudy(const fs::path& file) {
   const io::YamlReader reader(file.string());
   const YAML::Node root = io::loadYamlFile(file);
-  reader.allowOnly(root, "",
-                   {"name", "title", "text", "kind", "runs", "columns", "scenario", "payloads",
-                    "points", "step", "modal_tables", "frequencies", "frequency_fits",
-                    "experiment"});
+  reader.allowOnly(
+      root, "",
+      {"name", "title", "text", "kind", "runs", "columns", "scenario", "payloads", "points", "step",
+       "modal_tables", "frequencies", "frequency_fits", "experiment"});
   StudySpec study;
   study.file = file;
   study.name = reader.text(root["name"], "name");

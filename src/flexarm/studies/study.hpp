@@ -71,13 +71,13 @@ struct FrequencyFitSpec {
   std::vector<double> payloads;         // the rows fitted, by payload (kg); empty: every row
 };
 struct ExperimentSpec {
-  std::filesystem::path scenario;        // the experiment as the user describes it
-  std::vector<ScenarioOverride> truth;   // the arm on the bench: what differs from the scenario
-  std::vector<std::string> columns;      // the sensors: timeseries.csv columns
-  int every = 1;                         // a reading every so many output rows
-  double noise = 0.01;                   // Gaussian, this share of each column's RMS
+  std::filesystem::path scenario;       // the experiment as the user describes it
+  std::vector<ScenarioOverride> truth;  // the arm on the bench: what differs from the scenario
+  std::vector<std::string> columns;     // the sensors: timeseries.csv columns
+  int every = 1;                        // a reading every so many output rows
+  double noise = 0.01;                  // Gaussian, this share of each column's RMS
   std::uint64_t seed = 1;
-  std::vector<std::string> parameters;   // the keys fitted
+  std::vector<std::string> parameters;  // the keys fitted
 };
 struct CalibrationSpec {
   std::filesystem::path scenario;     // the arm and law the frequencies were measured under

@@ -87,6 +87,45 @@ TEST_F(FitCommand, FitsTheArmBackAndWritesFitJsonAndARunnableFittedYaml) {
       << result.out;
 }
 
+// The paper's Table 1 (0 g rows) by the two links' moduli: every row's measured and fitted value in
+// fit.json, and the moduli reported inseparable (four frequencies of one arm in four
+// configurations nearly fix one combination of the two).
+TEST_F(FitCommand, FitsNaturalFrequenciesAndListsEachRow) {
+  const auto frequencies = scratch() / "table1_0g.csv";
+  {
+    std::ofstream out(frequencies);
+    std::stringstream table(testing::readText(source("scenarios/studies/table1_frequencies.csv")));
+    std::string line;
+    int kept = 0;
+    while (std::getline(table, line)) {
+      const bool header = line.rfind("label,", 0) == 0;
+      const bool zero_grams = line.find(",0.0,1,") != std::string::npos;
+      if (header || zero_grams) {
+        out << line << "\n";
+        kept += zero_grams ? 1 : 0;
+      }
+    }
+    ASSERT_EQ(kept, 4);
+  }
+  const auto out = scratch() / "table1";
+  const auto result =
+      flexarm("fit '" + source("scenarios/semicircle_flexible.yaml").string() +
+              "' --frequencies '" + frequencies.string() +
+              "' --parameters 'arm.links[0].youngs_modulus,arm.links[1].youngs_modulus' -o '" +
+              out.string() + "'");
+  ASSERT_EQ(result.status, 0) << result.err << result.out;
+  const auto fit = nlohmann::json::parse(testing::readText(out / "fit.json"));
+  ASSERT_EQ(fit["frequencies"].size(), 4U);
+  for (const auto& row : fit["frequencies"]) {
+    // Within 0.2 Hz of the paper's: a stiffer arm meets the level and the path's trend at 0 g.
+    EXPECT_NEAR(row["model_hz"].get<double>(), row["measured_hz"].get<double>(), 0.2) << row;
+  }
+  EXPECT_TRUE(fit["residual_rms"]["frequency_hz"].is_number());
+  EXPECT_FALSE(fit["unidentified"].empty());
+  EXPECT_TRUE(std::filesystem::exists(out / "fitted.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(out / "timeseries.csv"));  // no time series was fitted
+}
+
 TEST_F(FitCommand, BadDataExitsOneWithOneLineAndWritesNothing) {
   const auto scenario = writeScenario("nominal.yaml", 3.78, 0.0);
   const auto data = scratch() / "bad.csv";

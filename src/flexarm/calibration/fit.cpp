@@ -20,6 +20,7 @@
 #include "flexarm/control/controller.hpp"
 #include "flexarm/modal/modal.hpp"
 #include "flexarm/pipeline/derive.hpp"
+#include "flexarm/pipeline/json_number.hpp"
 #include "flexarm/pipeline/plan.hpp"
 #include "flexarm/pipeline/run.hpp"
 #include "flexarm/trajectory/kinematics.hpp"
@@ -535,8 +536,7 @@ class Problem {
           moved[s].push_back(text_.load(shifted));
         }
       }
-      for (std::size_t f = 0; f < frequencies_->size(); ++f) {
-        const MeasuredFrequency& measured = (*frequencies_)[f];
+      for (const MeasuredFrequency& measured : *frequencies_) {
         const double value = naturalFrequency(scenario, measured);
         ++runs_;
         if (!std::isfinite(value)) {
@@ -876,7 +876,7 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
   bool singular = false;
   if (f > 0) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(information);
-    const Eigen::VectorXd values = eigen.eigenvalues();
+    const Eigen::VectorXd& values = eigen.eigenvalues();
     singular = !(values(0) > 1e-12 * values(f - 1)) || !(values(f - 1) > 0.0);
     Eigen::VectorXd inverse = values;
     for (Eigen::Index k = 0; k < f; ++k) {
@@ -961,7 +961,7 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
   if (singular) {
     // Each direction without information: a combination the data do not determine at all.
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(logInformation(free));
-    const Eigen::VectorXd values = eigen.eigenvalues();
+    const Eigen::VectorXd& values = eigen.eigenvalues();
     for (Eigen::Index k = 0; k < values.size(); ++k) {
       if (values(k) > 1e-10 * values(values.size() - 1)) {
         continue;
@@ -1088,9 +1088,7 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
 
 std::string fitJson(const FitReport& report, const std::string& scenario_source,
                     const std::string& data_source) {
-  const auto number = [](double value) -> nlohmann::ordered_json {
-    return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
-  };
+  const auto number = numberOrNull;
   nlohmann::ordered_json out;
   out["scenario"] = scenario_source;
   if (!data_source.empty()) {

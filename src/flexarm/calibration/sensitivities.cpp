@@ -318,8 +318,8 @@ Result runWithSensitivities(const ScenarioText& text,
       moved[k] = runs.recorders[k]->finish(outcome);
     }
     result.sensitivity_keys.push_back(keys[p]);
-    result.sensitivities.push_back(weights[0] * (moved[0].values - result.values) +
-                                   weights[1] * (moved[1].values - result.values));
+    result.sensitivities.emplace_back(weights[0] * (moved[0].values - result.values) +
+                                      weights[1] * (moved[1].values - result.values));
   }
   result.summary.compute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

@@ -6,6 +6,7 @@
 
 #include "flexarm/common/format.hpp"
 #include "flexarm/io/csv.hpp"
+#include "flexarm/pipeline/json_number.hpp"
 
 namespace flexarm {
 namespace {
@@ -41,10 +42,6 @@ bool ran(const Summary& summary) {
   return summary.rows > 0;
 }
 
-// NaN dumps as null (not measured), never 0.
-ordered_json numberOrNull(double value) {
-  return std::isfinite(value) ? ordered_json(value) : ordered_json(nullptr);
-}
 
 ordered_json shaperJson(const ShaperFigures& shaper) {
   ordered_json out;

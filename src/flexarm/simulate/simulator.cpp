@@ -988,6 +988,7 @@ SimulationOutcome simulateWithSensitivities(const Model& model, Controller* cont
   }
   SensitivitySet set(parameters, prescribed, 2 * system->size());
   std::vector<double> scales;
+  scales.reserve(parameters.size());
   for (const SensitivityParameter& parameter : parameters) {
     scales.push_back(parameter.scale);
   }

@@ -14,6 +14,7 @@
 #include "flexarm/io/atomic_file.hpp"
 #include "flexarm/io/csv.hpp"
 #include "flexarm/pipeline/derive.hpp"
+#include "flexarm/pipeline/json_number.hpp"
 #include "flexarm/pipeline/plan.hpp"
 #include "flexarm/pipeline/run.hpp"
 
@@ -23,9 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-ordered_json number(double value) {
-  return std::isfinite(value) ? ordered_json(value) : ordered_json(nullptr);
-}
+ordered_json number(double value) { return numberOrNull(value); }
 
 // Gaussian draws from a seeded 64-bit Mersenne twister by Box–Muller: the same numbers on every
 // platform (the standard library's distributions are not specified to the bit).

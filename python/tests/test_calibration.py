@@ -80,3 +80,37 @@ def test_fit_refuses_bad_data():
                ["arm.links[0].flexural_rigidity"])
     with pytest.raises(fa.InputError, match="elbow: expected a column of the run's timeseries"):
         fa.fit(ARM, {"t": [0.0, 0.1], "elbow": [0.0, 0.0]}, ["arm.links[0].flexural_rigidity"])
+
+
+SAMPLED_ARM = ARM.replace("hub_inertia: 0.002", "hub_inertia: 0.05").replace(
+    "hub_inertia: 0.001", "hub_inertia: 0.02").replace(
+    "control: {kp: [60, 40], kd: [4, 2]}", "control: {kp: [60, 40], kd: [1, 0.5], sample_rate: 1000}")
+PRESCRIBED_ARM = SAMPLED_ARM.replace(
+    "control: {kp: [60, 40], kd: [1, 0.5], sample_rate: 1000}", "control: {type: prescribed}")
+
+
+@pytest.mark.parametrize("scenario, key, value", [
+    (SAMPLED_ARM, "arm.payload.mass", 0.1),
+    (SAMPLED_ARM, "control.kp[0]", 60.0),
+    (PRESCRIBED_ARM, "arm.links[0].flexural_rigidity", 3.78),
+])
+def test_sensitivities_of_sampled_and_prescribed_arms(scenario, key, value):
+    """A zero-order-hold controller (each perturbed arm samples its own moved state) and joints
+    prescribed (only the modal coordinates integrate): the sensitivities against
+    Richardson-extrapolated differences of whole runs at rtol 1e-12."""
+    assert "sample_rate: 1000" in SAMPLED_ARM and "type: prescribed" in PRESCRIBED_ARM
+    result = fa.run(scenario, overrides={"simulation.rtol": 1e-10, "simulation.atol": 1e-12},
+                    sensitivities=[key])
+    tight = {"simulation.rtol": 1e-12, "simulation.atol": 1e-14}
+    step = 1e-3 * value
+
+    def run(offset):
+        return fa.run(scenario, overrides={**tight, key: value + offset})
+
+    far, near = (run(step), run(-step)), (run(step / 2), run(-step / 2))
+    for column in ("tip_deflection_1", "torque_1", "x", "dd_2_1"):
+        coarse = (far[0][column] - far[1][column]) / (2 * step)
+        fine = (near[0][column] - near[1][column]) / step
+        difference = (4 * fine - coarse) / 3
+        error = np.max(np.abs(result.sensitivity(key, column) - difference))
+        assert error <= 1e-4 * np.max(np.abs(difference)), (column, error)

@@ -372,6 +372,7 @@ struct Group {
   std::vector<Eigen::Index> entries;  // positions in the residual vector
   double sigma = 1.0;
   bool estimated = true;
+  double floor = 0.0;  // the least an estimated sigma may fall to (set at the first estimate)
 };
 
 // The problem: residuals (model - measured), unweighted, and their Jacobian in the parameters'
@@ -770,6 +771,11 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
     for (Group& group : groups) {
       if (group.estimated) {
         group.sigma = std::max(groupSpread(group, residual, mask).first, 1e-300);
+        // Data that the model meets exactly (a fit to the model's own output) must not drive the
+        // estimated noise to zero and the weights past overflow: it stops 1e-12 below the first.
+        if (group.floor == 0.0) {
+          group.floor = 1e-12 * group.sigma;
+        }
       }
     }
     for (int round = 0; round < 6 && iterations < options.max_iterations; ++round) {
@@ -844,7 +850,7 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
         }
         const auto [rms, n] = groupSpread(group, residual, mask);
         const double sigma = rms * std::sqrt(n / std::max(n * (1.0 - share), 1.0));
-        const double updated = std::max(sigma, 1e-12 * std::max(1e-300, group.sigma));
+        const double updated = std::max(sigma, group.floor);
         settled = settled && std::abs(updated - group.sigma) <= 0.02 * group.sigma;
         group.sigma = updated;
       }

@@ -85,10 +85,13 @@
   api.run = function run(yaml, options) {
     const [source, pairs] = scenarioOptions(options);
     const out = unwrap(nativeModule().run(requireText(yaml, 'scenario'), source, pairs));
-    // out.columnMajor views the module's memory until the next run: copied here in one block,
-    // into one array that the columns are views of.
+    // out.columnMajor views the module's memory until the next run: copied here in one block
+    // (TypedArray.prototype.set), into one array that the columns are views of. For study 2's
+    // 145 000 numbers this takes some 3 ms in Chromium, the same with ArrayBuffer.slice: the
+    // fresh 1.2 MB the result owns most likely, not the copy (0.14 ms in Node).
     const rows = out.rows;
-    const values = out.columnMajor.slice();
+    const values = new Float64Array(out.columnMajor.length);
+    values.set(out.columnMajor);
     const columns = {};
     out.header.forEach((name, c) => {
       columns[name] = values.subarray(c * rows, (c + 1) * rows);

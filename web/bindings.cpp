@@ -156,7 +156,7 @@ const ScenarioText& scenarioText(const std::string& text, const std::string& sou
 
 /// `flexarm run`: the summary.json text, timeseries.csv's header and its values, column after
 /// column, as a view of the module's memory (`columnMajor`), valid until the next run: api.js
-/// copies it at once with one TypedArray slice (a block copy; a strided copy in JavaScript, row
+/// copies it at once with one TypedArray set (a block copy; a strided copy in JavaScript, row
 /// after row, took some 3 ms of the page's 18 for study 2's 5001 rows of 29 columns).
 val run(const std::string& text, const std::string& source, const val& overrides) {
   return guarded([&] {

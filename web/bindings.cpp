@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "flexarm/common/error.hpp"
+#include "flexarm/common/format.hpp"
 #include "flexarm/common/version.hpp"
 #include "flexarm/control/controller.hpp"
 #include "flexarm/dynamics/dynamics.hpp"
@@ -124,10 +125,9 @@ nlohmann::ordered_json treeJson(const YAML::Node& node) {
       if (text == "true" || text == "false") {
         return text == "true";
       }
-      char* end = nullptr;
-      const double number = std::strtod(text.c_str(), &end);
-      if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(number)) {
-        return number;
+      const std::optional<double> number = parseNumber(text);
+      if (number && std::isfinite(*number)) {
+        return *number;
       }
       return text;
     }

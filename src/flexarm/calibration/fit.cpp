@@ -109,18 +109,14 @@ double numberCell(const std::string& cell, const std::string& source, int line,
                      what + ", got " +
                      (cell.empty() ? std::string("an empty cell") : "'" + cell + "'"));
   };
-  if (cell.empty()) {
+  const std::optional<double> value = parseNumber(cell);
+  if (!value) {
     return fail("a number");
   }
-  char* end = nullptr;
-  const double value = std::strtod(cell.c_str(), &end);
-  if (end != cell.c_str() + cell.size()) {
-    return fail("a number");
-  }
-  if (!std::isfinite(value)) {
+  if (!std::isfinite(*value)) {
     return fail("a finite number");
   }
-  return value;
+  return *value;
 }
 
 }  // namespace
@@ -379,20 +375,15 @@ struct Group {
 // own units, at a vector of parameter values.
 class Problem {
  public:
-  Problem(const ScenarioText& text, const std::vector<ScenarioOverride>& overrides,
+  Problem(const ScenarioText& text, std::vector<ScenarioOverride> overrides,
           const MeasuredSeries* series, const std::vector<MeasuredFrequency>* frequencies,
-          std::vector<DifferentiableKey> keys)
+          std::vector<DifferentiableKey> keys, const RunPlan* experiment)
       : text_(text),
-        overrides_(overrides),
+        overrides_(std::move(overrides)),
         series_(series),
         frequencies_(frequencies),
         keys_(std::move(keys)),
-        experiment_(series != nullptr ? std::make_unique<RunPlan>(text.load(overrides)) : nullptr) {
-  }
-
-  /// The experiment as the user's scenario describes it: the command and law the measured arm
-  /// received (null without a time series).
-  [[nodiscard]] const RunPlan* experiment() const { return experiment_.get(); }
+        experiment_(experiment) {}
 
   [[nodiscard]] std::vector<ScenarioOverride> overridesAt(const Eigen::VectorXd& x) const {
     std::vector<ScenarioOverride> all = overrides_;
@@ -486,7 +477,7 @@ class Problem {
         // A stage of the horizon continuation: simulate only as far as its data (and two rows).
         run_at.push_back({"simulation.duration", formatShortest(horizon_ + 2.0 * output_step_)});
       }
-      Result run = runWithSensitivities(text_, run_at, names, experiment_.get());
+      Result run = runWithSensitivities(text_, run_at, names, experiment_);
       ++runs_;
       if (!run.summary.complete) {
         why = run.summary.message;
@@ -520,15 +511,10 @@ class Problem {
       std::vector<std::array<double, 2>> offsets;
       std::vector<double> steps;
       for (Eigen::Index j = 0; j < p; ++j) {
-        DifferentiableKey key = keys_[static_cast<std::size_t>(j)];
-        key.value = x(j);
-        const double h = kSensitivityRelativeStep * key.typical;
-        std::array<double, 2> c{1.0, -1.0};
-        if (!key.admits(x(j) - h)) {
-          c = {1.0, 2.0};
-        } else if (!key.admits(x(j) + h)) {
-          c = {-1.0, -2.0};
-        }
+        const DifferentiableKey& key = keys_[static_cast<std::size_t>(j)];
+        const DifferenceStep difference = differenceStep(key, x(j));
+        const double h = difference.step;
+        const std::array<double, 2> c = difference.offsets;
         offsets.push_back(c);
         steps.push_back(h);
         for (std::size_t s = 0; s < 2; ++s) {
@@ -588,7 +574,9 @@ class Problem {
   const MeasuredSeries* series_;
   const std::vector<MeasuredFrequency>* frequencies_;
   std::vector<DifferentiableKey> keys_;
-  std::unique_ptr<RunPlan> experiment_;
+  // The experiment as the user's scenario describes it: the command and law the measured arm
+  // received (needed with a time series).
+  const RunPlan* experiment_;
   TimeIndex times_;
   std::vector<Eigen::Index> columns_;
   Eigen::Index size_ = 0;
@@ -622,8 +610,7 @@ std::pair<double, double> groupSpread(const Group& group, const Eigen::VectorXd&
 
 // The lowest oscillatory frequency of the arm at its start (Hz): the closed loop's under its law,
 // else the held arm's; 0 for an arm without one.
-double lowestFrequency(const Scenario& scenario) {
-  const RunPlan plan(scenario);
+double lowestFrequency(const RunPlan& plan) {
   if (plan.start().analysed() && !plan.start().modes.modes.empty()) {
     return plan.start().modes.modes.front().frequency_hz;
   }
@@ -702,7 +689,14 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
         {"simulation.atol",
          formatShortest(nominal.simulation.atol * kFitMaxRtol / nominal.simulation.rtol)});
   }
-  Problem problem(text, fit_overrides, series, frequencies, keys);
+  // The experiment's plan, once: its command and law are what every trial arm of a time series
+  // receives, its start's modes set the first horizon and the frequencies reported.
+  std::optional<RunPlan> experiment;
+  if (series != nullptr || (nominal.control && nominal.control->law != ControlLaw::kPrescribed)) {
+    experiment.emplace(text.load(fit_overrides));
+  }
+  Problem problem(text, fit_overrides, series, frequencies, keys,
+                  series != nullptr ? &*experiment : nullptr);
   std::vector<Group> groups;
   problem.prepare(x, groups);
   if (problem.size() < p) {
@@ -743,7 +737,7 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
   const Eigen::VectorXd times = problem.times();
   if (times.size() > 0) {
     const double span = times(times.size() - 1);
-    const double lowest = lowestFrequency(nominal);
+    const double lowest = lowestFrequency(*experiment);
     // Enough data for the parameters from the first span on.
     const double least = times(std::min<Eigen::Index>(times.size() - 1, 4 * p));
     double horizon = lowest > 0.0 ? std::max(1.0 / lowest, least) : span;
@@ -1057,7 +1051,7 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
       return k.kind != ParameterKind::kArm;
     });
     if (holds_law) {
-      const RunPlan plan(fitted, *problem.experiment(), HeldInputs::kCommandAndController);
+      const RunPlan plan(fitted, *experiment, HeldInputs::kCommandAndController);
       RunRecorder recorder(plan.description(), RowStorage::kKeep);
       report.fitted_run = recorder.finish(plan.simulate(recorder));
     } else {
@@ -1065,25 +1059,13 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
     }
   }
   if (nominal.control && nominal.control->law != ControlLaw::kPrescribed) {
-    const auto first = [](const Scenario& scenario) {
-      const RunPlan plan(scenario);
-      const ModalAnalysis& modes = plan.start().modes;
-      const std::vector<std::size_t> links = modes.linkModes();
-      return links.empty() ? kNaN : modes.modes[links.front()].frequency_hz;
-    };
-    report.nominal_first_frequency_hz = first(nominal);
-    report.fitted_first_frequency_hz = first(fitted);
+    const RunPlan fitted_plan(fitted);
+    report.nominal_first_frequency_hz = firstLinkModeHz(*experiment);
+    report.fitted_first_frequency_hz = firstLinkModeHz(fitted_plan);
     if (nominal.shaper.active() && nominal.trajectory) {
-      const RunPlan nominal_plan(nominal);
-      const RunPlan fitted_plan(fitted);
-      const RunPlan held(fitted, nominal_plan, HeldInputs::kCommandAndController);
-      const auto residual_of = [](const RunPlan& plan) {
-        RunRecorder recorder(plan.description(), RowStorage::kFiguresOnly);
-        const Result run = recorder.finish(plan.simulate(recorder));
-        return run.summary.residual.measured ? run.summary.residual.max_tip_distance : kNaN;
-      };
-      report.residual_nominal_shaper = residual_of(held);
-      report.residual_fitted_shaper = residual_of(fitted_plan);
+      const RunPlan held(fitted, *experiment, HeldInputs::kCommandAndController);
+      report.residual_nominal_shaper = residualTipMotion(held);
+      report.residual_fitted_shaper = residualTipMotion(fitted_plan);
     }
   }
   report.runs = problem.runs();

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -213,21 +214,34 @@ struct PerturbedRuns {
   std::array<std::unique_ptr<RunRecorder>, 2> recorders;
 };
 
+}  // namespace
+
 // Central differences, or one-sided (second order) where p - h would leave the physical range
 // (a zero mass or damping: the loader refuses a negative one).
-void chooseStep(PerturbedRuns& runs) {
-  const DifferentiableKey& key = runs.key;
-  runs.step = kSensitivityRelativeStep * key.typical;
-  const double p = key.value;
-  const double h = runs.step;
-  if (!key.admits(p - h)) {
-    runs.offsets = {1.0, 2.0};
-  } else if (!key.admits(p + h)) {
-    runs.offsets = {-1.0, -2.0};
+DifferenceStep differenceStep(const DifferentiableKey& key, double value) {
+  DifferenceStep difference;
+  difference.step = kSensitivityRelativeStep * key.typical;
+  if (!key.admits(value - difference.step)) {
+    difference.offsets = {1.0, 2.0};
+  } else if (!key.admits(value + difference.step)) {
+    difference.offsets = {-1.0, -2.0};
   }
+  return difference;
 }
 
-}  // namespace
+double firstLinkModeHz(const RunPlan& plan) {
+  const ModalAnalysis& modes = plan.start().modes;
+  const std::vector<std::size_t> links = modes.linkModes();
+  return links.empty() ? std::numeric_limits<double>::quiet_NaN()
+                       : modes.modes[links.front()].frequency_hz;
+}
+
+double residualTipMotion(const RunPlan& plan) {
+  RunRecorder recorder(plan.description(), RowStorage::kFiguresOnly);
+  const Result run = recorder.finish(plan.simulate(recorder));
+  return run.summary.residual.measured ? run.summary.residual.max_tip_distance
+                                       : std::numeric_limits<double>::quiet_NaN();
+}
 
 Result runWithSensitivities(const ScenarioText& text,
                             const std::vector<ScenarioOverride>& overrides,
@@ -247,7 +261,9 @@ Result runWithSensitivities(const ScenarioText& text,
       refuse(text, keys[p], "given twice");
     }
     perturbed[p].key = differentiableKey(text, overrides, scenario, keys[p]);
-    chooseStep(perturbed[p]);
+    const DifferenceStep difference = differenceStep(perturbed[p].key, perturbed[p].key.value);
+    perturbed[p].step = difference.step;
+    perturbed[p].offsets = difference.offsets;
   }
   // The nominal run: the scenario's own, or the arm at these values under the experiment's inputs
   // as far as the keys leave them (a shaper's key changes the command, a gain the law).

@@ -47,14 +47,11 @@ std::map<std::string, double> parseSigma(const std::vector<std::string>& given) 
     if (equals == std::string::npos || equals == 0) {
       throw UsageError("--sigma " + entry + ": expected COLUMN=VALUE");
     }
-    const std::string value = entry.substr(equals + 1);
-    char* end = nullptr;
-    const double number = std::strtod(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size() || !(number > 0.0) ||
-        !std::isfinite(number)) {
+    const std::optional<double> number = parseNumber(entry.substr(equals + 1));
+    if (!number || !(*number > 0.0) || !std::isfinite(*number)) {
       throw UsageError("--sigma " + entry + ": expected a standard deviation > 0 after '='");
     }
-    sigma[entry.substr(0, equals)] = number;
+    sigma[entry.substr(0, equals)] = *number;
   }
   return sigma;
 }

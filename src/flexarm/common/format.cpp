@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #if defined(__EMSCRIPTEN__)
 // Emscripten's libc++ has no std::to_chars(double): the same text from Dragonbox's digits.
@@ -38,6 +39,18 @@ std::string formatSignificant(double value, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
   return buffer;
+}
+
+std::optional<double> parseNumber(const std::string& text) {
+  if (text.empty()) {
+    return std::nullopt;
+  }
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) {
+    return std::nullopt;
+  }
+  return value;
 }
 
 }  // namespace flexarm

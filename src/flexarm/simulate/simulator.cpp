@@ -178,6 +178,17 @@ class ClosedLoop final : public System {
   bool zero_order_hold_;
 };
 
+// The indices in q of every link's modal coordinates d_ij, base to tip.
+std::vector<int> elasticCoordinates(const Model& model) {
+  std::vector<int> elastic;
+  for (const LinkModel& link : model.links()) {
+    for (int j = 1; j <= link.modes; ++j) {
+      elastic.push_back(link.coordinate_offset + j);
+    }
+  }
+  return elastic;
+}
+
 // The arm whose joints follow a command exactly: x = the modal coordinates d, q = [theta(t), d].
 // The elastic rows of M q'' + h + g + K q + D q' = Q (no generalised force on them) give
 //   M_dd d'' = -r_d,  r = ID(q, v, [theta''(t), 0]) = M [theta''; 0] + h + g + K q + D q',
@@ -188,19 +199,14 @@ class PrescribedJoints final : public System {
       : System(m, m.coordinateCount() - m.linkCount()),
         motion_(motion),
         workspace_(m),
+        elastic_(elasticCoordinates(m)),
         angles_(Eigen::VectorXd::Zero(m.linkCount())),
         rates_(Eigen::VectorXd::Zero(m.linkCount())),
         joint_accelerations_(Eigen::VectorXd::Zero(m.linkCount())),
         accelerations_(Eigen::VectorXd::Zero(m.coordinateCount())),
         elastic_mass_(Eigen::MatrixXd::Zero(size(), size())),
         elastic_forces_(Eigen::VectorXd::Zero(size())),
-        factor_(Eigen::MatrixXd::Identity(size(), size())) {
-    for (const LinkModel& link : m.links()) {
-      for (int j = 1; j <= link.modes; ++j) {
-        elastic_.push_back(link.coordinate_offset + j);
-      }
-    }
-  }
+        factor_(Eigen::MatrixXd::Identity(size(), size())) {}
 
   void derivative(double t, const double* y, double* ydot) override {
     solveElastic(t, y);
@@ -321,12 +327,7 @@ Eigen::VectorXd integratedStart(const Model& model, bool prescribed, const Eigen
     y << q0, v0;
     return y;
   }
-  std::vector<Eigen::Index> elastic;
-  for (const LinkModel& link : model.links()) {
-    for (int j = 1; j <= link.modes; ++j) {
-      elastic.push_back(link.coordinate_offset + j);
-    }
-  }
+  const std::vector<int> elastic = elasticCoordinates(model);
   const auto m = static_cast<Eigen::Index>(elastic.size());
   Eigen::VectorXd y(2 * m);
   for (Eigen::Index k = 0; k < m; ++k) {
@@ -643,7 +644,7 @@ class Integrator {
   }
 
   // CVodeReInit zeroes CVODE's counters, so they are added up segment by segment.
-  void addStatistics(SimulationOutcome& outcome) const {
+  void addStatistics(SimulationOutcome& outcome, bool sensitivities) const {
     long value = 0;
     check(CVodeGetNumSteps(memory_, &value), "CVodeGetNumSteps");
     outcome.steps += value;
@@ -651,7 +652,8 @@ class Integrator {
     outcome.rhs_evaluations += value;
     check(CVodeGetNumJacEvals(memory_, &value), "CVodeGetNumJacEvals");
     outcome.jacobian_evaluations += value;
-    if (CVodeGetSensNumRhsEvals(memory_, &value) == CV_SUCCESS) {  // fails without sensitivities
+    if (sensitivities) {
+      check(CVodeGetSensNumRhsEvals(memory_, &value), "CVodeGetSensNumRhsEvals");
       outcome.sensitivity_evaluations += value;
     }
   }
@@ -868,7 +870,7 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
       ++next_restart;
       // Restart: the command (or the held torque) is discontinuous here, and BDF's history across
       // a discontinuity would cost accuracy and steps.
-      integrator.addStatistics(outcome);
+      integrator.addStatistics(outcome, parameters > 0);
       check(CVodeReInit(memory, t, integrator.state()), "CVodeReInit");
       if (parameters > 0) {
         check(CVodeSensReInit(memory, CV_STAGGERED, s), "CVodeSensReInit");
@@ -878,7 +880,7 @@ SimulationOutcome integrate(const Model& model, System& system, const Eigen::Vec
   }
   outcome.time_reached = t;
   outcome.complete = row >= rows;
-  integrator.addStatistics(outcome);
+  integrator.addStatistics(outcome, parameters > 0);
   if (system.failure) {
     std::rethrow_exception(system.failure);
   }

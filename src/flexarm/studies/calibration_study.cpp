@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "flexarm/calibration/fit.hpp"
+#include "flexarm/calibration/sensitivity_runs.hpp"
 #include "flexarm/common/error.hpp"
 #include "flexarm/common/format.hpp"
 #include "flexarm/common/read_file.hpp"
@@ -24,7 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-ordered_json number(double value) { return numberOrNull(value); }
+ordered_json number(double value) {
+  return numberOrNull(value);
+}
 
 // Gaussian draws from a seeded 64-bit Mersenne twister by Box–Muller: the same numbers on every
 // platform (the standard library's distributions are not specified to the bit).
@@ -228,21 +231,11 @@ ordered_json experimentTables(const ExperimentSpec& spec, const fs::path& folder
   // shaped (as run), the one the fitted model shapes (fitted.yaml), and the one the truth's own
   // modes would give.
   const auto residual_on_truth = [&](const RunPlan& plan) {
-    const RunPlan on_truth(truth, plan, HeldInputs::kCommandAndController);
-    RunRecorder figures(on_truth.description(), RowStorage::kFiguresOnly);
-    const Result run = figures.finish(on_truth.simulate(figures));
-    return run.summary.residual.measured ? run.summary.residual.max_tip_distance
-                                         : std::numeric_limits<double>::quiet_NaN();
+    return residualTipMotion(RunPlan(truth, plan, HeldInputs::kCommandAndController));
   };
   const Scenario fitted = parseScenario(report.fitted_yaml, "fitted.yaml");
   const RunPlan fitted_plan(fitted);
   const RunPlan truth_own(truth);
-  const auto first_frequency = [](const RunPlan& plan) {
-    const ModalAnalysis& modes = plan.start().modes;
-    const std::vector<std::size_t> links = modes.linkModes();
-    return links.empty() ? std::numeric_limits<double>::quiet_NaN()
-                         : modes.modes[links.front()].frequency_hz;
-  };
   ordered_json shaper;
   shaper["title"] = "The calibrated arm and its shaper";
   shaper["columns"] = {"model", "first closed-loop link mode at the start [Hz]",
@@ -256,7 +249,7 @@ ordered_json experimentTables(const ExperimentSpec& spec, const fs::path& folder
                                                &fitted_plan},
         std::pair<const char*, const RunPlan*>{"the truth's own modes (unknowable)", &truth_own}}) {
     shaper["rows"].push_back(
-        {label, number(first_frequency(*plan)),
+        {label, number(firstLinkModeHz(*plan)),
          plan->shaper().active() ? number(plan->shaper().frequency_hz) : ordered_json(nullptr),
          number(1e3 * residual_on_truth(*plan))});
   }

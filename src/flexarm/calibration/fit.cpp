@@ -874,13 +874,19 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
   }
   Eigen::MatrixXd covariance = Eigen::MatrixXd::Constant(p, p, kNaN);
   bool singular = false;
+  // The directions (scaled units, over the free parameters) without information.
+  std::vector<Eigen::VectorXd> null_directions;
   if (f > 0) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(information);
     const Eigen::VectorXd& values = eigen.eigenvalues();
     singular = !(values(0) > 1e-12 * values(f - 1)) || !(values(f - 1) > 0.0);
     Eigen::VectorXd inverse = values;
     for (Eigen::Index k = 0; k < f; ++k) {
-      inverse(k) = values(k) > 1e-12 * values(f - 1) ? 1.0 / values(k) : kNaN;
+      const bool informed = values(k) > 1e-12 * values(f - 1);
+      inverse(k) = informed ? 1.0 / values(k) : kNaN;
+      if (!informed) {
+        null_directions.emplace_back(eigen.eigenvectors().col(k));
+      }
     }
     const Eigen::MatrixXd free_covariance =
         singular ? Eigen::MatrixXd::Constant(f, f, kNaN)
@@ -958,22 +964,20 @@ FitReport fitScenario(const ScenarioText& text, const std::vector<ScenarioOverri
     }
     return text.str();
   };
-  if (singular) {
-    // Each direction without information: a combination the data do not determine at all.
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(logInformation(free));
-    const Eigen::VectorXd& values = eigen.eigenvalues();
-    for (Eigen::Index k = 0; k < values.size(); ++k) {
-      if (values(k) > 1e-10 * values(values.size() - 1)) {
-        continue;
-      }
-      IdentifiedCombination combination;
-      combination.relative_std = kNaN;
-      combination.correlation = kNaN;
-      combination.text = "the data do not determine " +
-                         product(free, eigen.eigenvectors().col(k), combination) +
-                         " at all (the information matrix is singular in that direction)";
-      report.unidentified.push_back(combination);
+  // Each direction without information (the same test that left the covariance undetermined): a
+  // combination the data do not determine at all, in the logarithms of the parameters
+  // (d ln p = dz scale / p).
+  for (const Eigen::VectorXd& direction : null_directions) {
+    Eigen::VectorXd in_logarithms = direction;
+    for (Eigen::Index a = 0; a < in_logarithms.size(); ++a) {
+      in_logarithms(a) /= logarithmic(free[static_cast<std::size_t>(a)]);
     }
+    IdentifiedCombination combination;
+    combination.relative_std = kNaN;
+    combination.correlation = kNaN;
+    combination.text = "the data do not determine " + product(free, in_logarithms, combination) +
+                       " at all (the information matrix is singular in that direction)";
+    report.unidentified.push_back(combination);
   }
   for (const std::vector<Eigen::Index>& set : sets) {
     // A correlated pair: the product of powers the data determine (the information's stiff

@@ -125,6 +125,11 @@ ordered_json frequencyTables(const CalibrationSpec& spec, const fs::path& folder
     for (const IdentifiedCombination& combination : report.unidentified) {
       separable += (separable.empty() ? "" : "; ") + combination.text;
     }
+    for (const FittedParameter& parameter : report.parameters) {
+      if (parameter.at_bound) {
+        separable += (separable.empty() ? "" : "; ") + parameter.key + " held at its bound";
+      }
+    }
     fits_table["rows"].push_back(
         {fit.label,
          fit.payloads.empty() ? std::string("all ") + std::to_string(rows.size())

@@ -70,14 +70,22 @@ def _yaml_value(value: Any) -> str:
     return json.dumps(value)
 
 
-def _scenario_text(scenario: str | os.PathLike) -> tuple:
-    """(text, source) of a scenario given as a path or as YAML text."""
+def _scenario_path(scenario: str | os.PathLike) -> Optional[str]:
+    """The file a scenario argument names, or None when it is YAML text: a path-like, a string
+    that cannot be YAML of a scenario (no line break, no colon), or an existing file."""
     if isinstance(scenario, os.PathLike) or (isinstance(scenario, str) and
                                              "\n" not in scenario and ":" not in scenario):
-        path = os.fspath(scenario)
-        return _flexarm._read_text_file(path, "scenario file"), path
+        return os.fspath(scenario)
     if isinstance(scenario, str) and os.path.isfile(scenario):
-        return _flexarm._read_text_file(scenario, "scenario file"), scenario
+        return scenario
+    return None
+
+
+def _scenario_text(scenario: str | os.PathLike) -> tuple:
+    """(text, source) of a scenario given as a path or as YAML text."""
+    path = _scenario_path(scenario)
+    if path is not None:
+        return _flexarm._read_text_file(path, "scenario file"), path
     return scenario, "<text>"
 
 
@@ -108,11 +116,9 @@ def run(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]] = No
         if output_dir is not None:
             result.save(output_dir)
         return _checked(result, raise_on_failure)
-    if isinstance(scenario, os.PathLike) or (isinstance(scenario, str) and
-                                             "\n" not in scenario and ":" not in scenario):
-        native = _flexarm._run_scenario_file(os.fspath(scenario), pairs)
-    elif isinstance(scenario, str) and os.path.isfile(scenario):
-        native = _flexarm._run_scenario_file(scenario, pairs)
+    path = _scenario_path(scenario)
+    if path is not None:
+        native = _flexarm._run_scenario_file(path, pairs)
     else:
         native = _flexarm._run_scenario_text(scenario, "<text>", pairs)
     result = Result(native)

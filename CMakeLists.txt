@@ -60,7 +60,7 @@ endfunction()
 
 # Concerns in dependency order; each folder must exist.
 set(FLEXARM_CONCERNS common model dynamics outputs modal shaping trajectory control command simulate io
-                     pipeline calibration studies sweep)
+                     pipeline calibration optimize studies sweep)
 foreach(concern ${FLEXARM_CONCERNS})
   add_subdirectory(src/flexarm/${concern})
 endforeach()
@@ -139,7 +139,7 @@ set(FLEXARM_PUBLIC_HEADERS
     simulate/simulator.hpp simulate/settings.hpp
     io/scenario.hpp io/overrides.hpp
     pipeline/run.hpp pipeline/result.hpp pipeline/figures.hpp
-    calibration/sensitivities.hpp calibration/fit.hpp)
+    calibration/sensitivities.hpp calibration/fit.hpp optimize/timing_problem.hpp)
 foreach(header ${FLEXARM_PUBLIC_HEADERS})
   get_filename_component(folder ${header} DIRECTORY)
   install(FILES src/flexarm/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flexarm/${folder})

@@ -16,8 +16,9 @@ set(FLEXARM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/flexarm)
 # Several translation units so that an edit recompiles only part of the Eigen-heavy bindings.
 # NO_EXTRAS: no link-time optimisation (it doubles the link time for nothing measurable here).
 pybind11_add_module(_flexarm NO_EXTRAS src/module.cpp src/bind_arm.cpp src/bind_motion.cpp
-                    src/bind_result.cpp src/bind_control.cpp src/bind_sweep.cpp)
-target_link_libraries(_flexarm PRIVATE flexarm_sweep flexarm_calibration flexarm_pipeline flexarm_modal flexarm_shaping
+                    src/bind_result.cpp src/bind_control.cpp src/bind_sweep.cpp
+                    src/bind_optimize.cpp)
+target_link_libraries(_flexarm PRIVATE flexarm_sweep flexarm_calibration flexarm_optimize flexarm_pipeline flexarm_modal flexarm_shaping
                       flexarm_trajectory flexarm_warnings)
 set_target_properties(_flexarm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLEXARM_PYTHON_PACKAGE_DIR})
 

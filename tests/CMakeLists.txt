@@ -30,7 +30,7 @@ add_library(flexarm_exact_frame STATIC support/exact_frame.cpp)
 target_link_libraries(flexarm_exact_frame PUBLIC flexarm_model PRIVATE flexarm_warnings)
 target_include_directories(flexarm_exact_frame PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 
-foreach(concern common model dynamics outputs modal shaping trajectory control command simulate io pipeline calibration
+foreach(concern common model dynamics outputs modal shaping trajectory control command simulate io pipeline calibration optimize
                 sweep studies cli)
   add_subdirectory(${concern})
 endforeach()

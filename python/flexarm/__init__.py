@@ -21,6 +21,8 @@ Main entry points:
   :func:`tracking_error`, :func:`error_to_path`, :func:`residual_motion`, :func:`settling_time`.
 - :func:`fit`: calibrates a scenario's physical parameters to measured data (a time series,
   natural frequencies) on the run's exact sensitivities (``run(..., sensitivities=[...])``).
+- :func:`optimize`: the shortest timing of a scenario's path under torque, deflection and
+  residual-vibration limits across a band of first-mode frequencies (``flexarm optimize``).
 - :func:`closed_loop_modes`: the modes of the arm linearised at a configuration.
 - :func:`design_shaper`, :func:`residual_vibration`, :func:`sensitivity_curve`,
   :func:`insensitivity_band`.
@@ -104,6 +106,7 @@ from ._api import (  # noqa: F401
 )
 from ._result import Result  # noqa: F401
 from ._fit import Fit, fit  # noqa: F401  (calibration to measured data)
+from ._optimize import Optimization, optimize  # noqa: F401  (the shortest still motion)
 from .metrics import (  # noqa: F401  (figures of merit of any Result)
     error_to_path,
     peak_tip_deflection,
@@ -121,7 +124,7 @@ __all__ = [
     "FlexarmWarning", "InputError", "SimulationError", "LinkParameters", "Model", "PathInverseKinematics", "Result",
     "RigidArm", "Scenario", "Shaper", "Trajectory", "clamped_frequencies", "closed_loop_modes",
     "convolve", "coordinates_from_timeseries", "data_dir", "design_multi_mode", "design_shaper",
-    "elastic_forces", "energies", "energy_history", "Fit", "fit", "forward_dynamics", "gravity_forces",
+    "elastic_forces", "energies", "energy_history", "Fit", "fit", "Optimization", "optimize", "forward_dynamics", "gravity_forces",
     "insensitivity_band", "inverse_dynamics", "load_scenario", "mass_matrix", "outputs",
     "parse_scenario",
     "read_timeseries", "residual_vibration", "rotating_modes", "run", "sensitivity_curve", "shape_samples",

@@ -70,6 +70,15 @@ def _yaml_value(value: Any) -> str:
     return json.dumps(value)
 
 
+def _write_texts(folder: str, texts: Mapping[str, str]) -> None:
+    """Writes each FOLDER/NAME whole or not at all (through a hidden partial file)."""
+    for name, text in texts.items():
+        temporary = os.path.join(folder, f".{name}.partial")
+        with open(temporary, "w", encoding="utf-8") as out:
+            out.write(text)
+        os.replace(temporary, os.path.join(folder, name))
+
+
 def _scenario_path(scenario: str | os.PathLike) -> Optional[str]:
     """The file a scenario argument names, or None when it is YAML text: a path-like, a string
     that cannot be YAML of a scenario (no line break, no colon), or an existing file."""

@@ -10,7 +10,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence
 import numpy as np
 
 from . import _flexarm
-from ._api import _scenario_text, _yaml_value
+from ._api import _scenario_text, _write_texts, _yaml_value
 from ._result import Result
 
 
@@ -58,12 +58,8 @@ class Fit:
         os.makedirs(folder, exist_ok=True)
         if self.result is not None:
             self.result.save(folder)
-        for name, text in (("fitted.yaml", self.scenario),
-                           ("fit.json", json.dumps(self.report, indent=2) + "\n")):
-            temporary = os.path.join(folder, f".{name}.partial")
-            with open(temporary, "w", encoding="utf-8") as out:
-                out.write(text)
-            os.replace(temporary, os.path.join(folder, name))
+        _write_texts(folder, {"fitted.yaml": self.scenario,
+                              "fit.json": json.dumps(self.report, indent=2) + "\n"})
 
     def __repr__(self) -> str:
         parts = ", ".join(f"{key} = {self.values[key]:.6g} +- {self.std[key]:.2g}"

@@ -39,6 +39,8 @@ py::array rowsView(const py::object& owner) {
   return view;
 }
 
+}  // namespace
+
 std::vector<ScenarioOverride> overridesFrom(
     const std::vector<std::pair<std::string, std::string>>& given) {
   std::vector<ScenarioOverride> overrides;
@@ -48,8 +50,6 @@ std::vector<ScenarioOverride> overridesFrom(
   }
   return overrides;
 }
-
-}  // namespace
 
 void bindResult(py::module_& m) {
   py::class_<Result>(m, "NativeResult",

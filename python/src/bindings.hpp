@@ -5,8 +5,11 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "flexarm/dynamics/workspace.hpp"
+#include "flexarm/io/overrides.hpp"
 #include "flexarm/model/model.hpp"
 
 namespace flexarm::python {
@@ -53,5 +56,11 @@ void bindResult(pybind11::module_& module);
 void bindControl(pybind11::module_& module);
 /// Sweeps driven from Python: flexarm.SweepPlan (bind_sweep.cpp).
 void bindSweep(pybind11::module_& module);
+/// The optimised timing's problem, for python/flexarm/_optimize.py (bind_optimize.cpp).
+void bindOptimize(pybind11::module_& module);
+
+/// (key, value) pairs from Python as scenario overrides.
+std::vector<ScenarioOverride> overridesFrom(
+    const std::vector<std::pair<std::string, std::string>>& given);
 
 }  // namespace flexarm::python

@@ -21,4 +21,5 @@ PYBIND11_MODULE(_flexarm, module) {
   flexarm::python::bindResult(module);
   flexarm::python::bindControl(module);
   flexarm::python::bindSweep(module);
+  flexarm::python::bindOptimize(module);
 }

@@ -191,7 +191,65 @@ TEST(SegmentTiming, TimeAtDistanceInvertsTheLaw) {
   }
 }
 
+// The spline law: its speed is a cubic B-spline of the given values; σ is its integral in closed
+// form (a quartic B-spline). Checked against quadrature of the speed and finite differences.
+TEST(SegmentTiming, SplineGoesRestToRestAndItsSpeedIntegratesToTheLength) {
+  const double length = 0.41;
+  const double duration = 2.3;
+  for (const std::vector<double>& values :
+       {std::vector<double>{1.0}, std::vector<double>{0.2, 1.7, 0.9, 0.0, 2.5, 0.4},
+        std::vector<double>{3.0, 0.0, 0.0, 1.0}}) {
+    const SegmentTiming timing(TimingLaw::kSpline, duration, length, 0.5, values);
+    EXPECT_EQ(timing.at(0.0).distance, 0.0);
+    EXPECT_NEAR(timing.at(duration * (1 - 1e-15)).distance, length, 1e-14);
+    EXPECT_EQ(timing.at(duration).distance, length);
+    // Rest with zero acceleration at both ends: s̈ continuous, so no jumps to step across.
+    EXPECT_LT(timing.at(1e-9).speed, 1e-12);
+    EXPECT_LT(std::abs(timing.at(1e-9).acceleration), 1e-6);
+    EXPECT_LT(std::abs(timing.at(duration - 1e-9).acceleration), 1e-6);
+    EXPECT_TRUE(timing.accelerationDiscontinuities().empty());
+    // Composite Simpson's rule on the speed alone (exact for the cubic pieces, which it does not
+    // straddle: 240 panels per span boundary at multiples of duration / spans).
+    const int panels = 240 * static_cast<int>(values.size() + 1);
+    double integral = 0.0;
+    for (int k = 0; k < panels; ++k) {
+      const double a = duration * k / panels;
+      const double b = duration * (k + 1) / panels;
+      integral += (b - a) / 6 *
+                  (timing.at(a).speed + 4 * timing.at(0.5 * (a + b)).speed + timing.at(b).speed);
+    }
+    EXPECT_NEAR(integral, length, 1e-13);
+    double previous = 0.0;
+    const double h = 1e-6;
+    for (int j = 1; j < 500; ++j) {
+      const double t = duration * j / 500.0 + 1.7e-4;
+      const ArcLengthSample sample = timing.at(t);
+      EXPECT_GE(sample.distance, previous);
+      previous = sample.distance;
+      EXPECT_GE(sample.speed, 0.0);
+      EXPECT_LE(sample.speed, timing.peakSpeed() * (1 + 1e-3));
+      if (t + h < duration) {
+        EXPECT_NEAR(sample.speed, (timing.at(t + h).distance - timing.at(t - h).distance) / (2 * h),
+                    1e-8);
+        EXPECT_NEAR(sample.acceleration,
+                    (timing.at(t + h).speed - timing.at(t - h).speed) / (2 * h), 1e-6);
+      }
+    }
+    EXPECT_NEAR(timing.timeAtDistance(timing.at(0.7).distance), 0.7, 1e-12);
+  }
+  // Values mirrored about the middle give a law symmetric about mid-duration.
+  const SegmentTiming symmetric(TimingLaw::kSpline, duration, length, 0.5, {0.5, 2.0, 0.5});
+  EXPECT_NEAR(symmetric.at(0.5 * duration).distance, 0.5 * length, 1e-15);
+  EXPECT_NEAR(symmetric.at(0.3).distance + symmetric.at(duration - 0.3).distance, length, 1e-15);
+}
+
 TEST(SegmentTiming, RejectsBadParameters) {
+  EXPECT_THROW(SegmentTiming(TimingLaw::kSpline, 1.0, 1.0, 0.5, {}), std::invalid_argument);
+  EXPECT_THROW(SegmentTiming(TimingLaw::kSpline, 1.0, 1.0, 0.5, {0.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(SegmentTiming(TimingLaw::kSpline, 1.0, 1.0, 0.5, {1.0, -0.1}),
+               std::invalid_argument);
+  EXPECT_THROW(SegmentTiming(TimingLaw::kSpline, 1.0, 1.0, 0.5, {1.0, std::nan("")}),
+               std::invalid_argument);
   EXPECT_THROW(SegmentTiming(TimingLaw::kBangBang, 0.0, 1.0), std::invalid_argument);
   EXPECT_THROW(SegmentTiming(TimingLaw::kQuintic, 1.0, 0.0), std::invalid_argument);
   EXPECT_THROW(SegmentTiming(TimingLaw::kTrapezoidal, 1.0, 1.0, 0.6), std::invalid_argument);

@@ -229,13 +229,6 @@ DifferenceStep differenceStep(const DifferentiableKey& key, double value) {
   return difference;
 }
 
-double firstLinkModeHz(const RunPlan& plan) {
-  const ModalAnalysis& modes = plan.start().modes;
-  const std::vector<std::size_t> links = modes.linkModes();
-  return links.empty() ? std::numeric_limits<double>::quiet_NaN()
-                       : modes.modes[links.front()].frequency_hz;
-}
-
 double residualTipMotion(const RunPlan& plan) {
   RunRecorder recorder(plan.description(), RowStorage::kFiguresOnly);
   const Result run = recorder.finish(plan.simulate(recorder));

@@ -29,9 +29,6 @@ struct DifferenceStep {
 };
 DifferenceStep differenceStep(const DifferentiableKey& key, double value);
 
-/// The first closed-loop link mode of a plan's start (Hz); NaN without one.
-double firstLinkModeHz(const RunPlan& plan);
-
 /// The residual tip motion a plan's run leaves once its command rests (m); NaN when not measured.
 double residualTipMotion(const RunPlan& plan);
 

@@ -16,5 +16,6 @@ void registerReproduceCommand(CLI::App& app);
 void registerSweepCommand(CLI::App& app);
 void registerOutputsCommand(CLI::App& app);
 void registerFitCommand(CLI::App& app);
+void registerOptimizeCommand(CLI::App& app);
 
 }  // namespace flexarm::cli

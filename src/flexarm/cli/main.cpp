@@ -21,6 +21,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape)
     flexarm::cli::registerSweepCommand(app);
     flexarm::cli::registerOutputsCommand(app);
     flexarm::cli::registerFitCommand(app);
+    flexarm::cli::registerOptimizeCommand(app);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

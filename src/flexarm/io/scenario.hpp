@@ -70,6 +70,18 @@ struct MetricsSettings {
 /// anything is allocated.
 inline constexpr double kMaxOutputRows = 1e8;
 
+/// The `optimize:` block: what `flexarm optimize` asks of the shortest motion along the scenario's
+/// path (docs/shaping.md, "Optimised timing"). `flexarm run` ignores it.
+struct OptimizeSettings {
+  double max_residual = 0.0;    ///< m, the tip's largest distance from the end point once at rest
+  double frequency_band = 0.1;  ///< the residual bound holds for first modes within ±this share
+  int band_points = 3;          ///< arms checked across the band (odd, ≥ 3: the ends and nominal)
+  Eigen::VectorXd max_torque;   ///< N m, per joint, over the whole run
+  std::optional<double> max_error_to_path;  ///< m, the tip's distance from the path while moving
+  Eigen::VectorXd max_tip_deflection;       ///< m, per link; empty for none
+  int speed_values = 6;                     ///< control values of each segment's spline timing law
+};
+
 struct Scenario {
   std::string source;  // the file it came from, for messages
   ArmParameters arm;
@@ -79,6 +91,7 @@ struct Scenario {
   std::optional<trajectory::TrajectorySpec> trajectory;  // absent: PD holds the initial angles
   ShaperSettings shaper;
   MetricsSettings metrics;
+  std::optional<OptimizeSettings> optimize;
   /// The model the loader built to check `arm` (a run reuses it while `arm` is unchanged).
   std::shared_ptr<const Model> checked_model;
   /// The joint reference the loader built to check the trajectory (reach, singularities), kept so

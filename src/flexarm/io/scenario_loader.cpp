@@ -396,13 +396,15 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
   segment.type = parseName(trajectory::kSegmentTypeNames, type, where + ".type");
   switch (segment.type) {
     case trajectory::SegmentType::kLine:
-      reader.allowOnly(node, key, {"type", "to", "duration", "timing", "acceleration_fraction"});
+      reader.allowOnly(
+          node, key,
+          {"type", "to", "duration", "timing", "acceleration_fraction", "speed_profile"});
       segment.to = readPoint(reader, node["to"], key + ".to");
       break;
     case trajectory::SegmentType::kArc: {
-      reader.allowOnly(
-          node, key,
-          {"type", "center", "sweep_deg", "sweep", "duration", "timing", "acceleration_fraction"});
+      reader.allowOnly(node, key,
+                       {"type", "center", "sweep_deg", "sweep", "duration", "timing",
+                        "acceleration_fraction", "speed_profile"});
       segment.center = readPoint(reader, node["center"], key + ".center");
       if (node["sweep"] && node["sweep_deg"]) {
         reader.fail(key + ".sweep", "either sweep or sweep_deg, not both");
@@ -413,9 +415,9 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
       break;
     }
     case trajectory::SegmentType::kBspline: {
-      reader.allowOnly(
-          node, key,
-          {"type", "degree", "control_points", "duration", "timing", "acceleration_fraction"});
+      reader.allowOnly(node, key,
+                       {"type", "degree", "control_points", "duration", "timing",
+                        "acceleration_fraction", "speed_profile"});
       if (node["degree"]) {
         segment.degree = reader.integer(node["degree"], key + ".degree", 1, 15);
       }
@@ -433,8 +435,9 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
       break;
     }
     case trajectory::SegmentType::kJoint: {
-      reader.allowOnly(node, key,
-                       {"type", "to", "to_deg", "duration", "timing", "acceleration_fraction"});
+      reader.allowOnly(
+          node, key,
+          {"type", "to", "to_deg", "duration", "timing", "acceleration_fraction", "speed_profile"});
       std::optional<Eigen::VectorXd> target = readAngles(reader, node, key, "to", joints);
       if (!target) {
         reader.fail(key + ".to", "the hub angles to move to, one per joint (or to_deg)",
@@ -462,6 +465,10 @@ trajectory::SegmentSpec readSegment(const YamlReader& reader, const YAML::Node& 
   if (node["acceleration_fraction"]) {
     segment.acceleration_fraction =
         reader.positive(node["acceleration_fraction"], key + ".acceleration_fraction");
+  }
+  if (node["speed_profile"]) {
+    segment.speed_profile = reader.numberList(node["speed_profile"], key + ".speed_profile", 1,
+                                              trajectory::kMaxSpeedProfileValues);
   }
   return segment;
 }
@@ -933,6 +940,80 @@ const std::string& ScenarioText::source() const {
 
 namespace {
 
+// Per joint or per link: one number for all, or a list of `count`.
+Eigen::VectorXd readPerItem(const YamlReader& reader, const YAML::Node& node,
+                            const std::string& key, std::size_t count, const char* items) {
+  std::vector<double> values;
+  if (node.IsScalar()) {
+    values.assign(count, reader.positive(node, key));
+  } else {
+    if (!node.IsSequence() || node.size() != count) {
+      reader.fail(
+          key,
+          "one positive number, or a list of " + std::to_string(count) + " (one per " + items + ")",
+          node);
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      values.push_back(reader.positive(node[k], key + "[" + std::to_string(k) + "]"));
+    }
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(count));
+}
+
+OptimizeSettings readOptimize(const YamlReader& reader, const YAML::Node& node,
+                              const Scenario& scenario) {
+  reader.requireMap(node, "optimize");
+  if (!scenario.trajectory) {
+    reader.fail("optimize", "a trajectory whose timing to optimise");
+  }
+  reader.allowOnly(node, "optimize",
+                   {"objective", "max_residual", "frequency_band", "band_points", "max_torque",
+                    "max_error_to_path", "max_tip_deflection", "speed_values"});
+  OptimizeSettings settings;
+  if (node["objective"] && reader.text(node["objective"], "optimize.objective") != "time") {
+    reader.fail("optimize.objective", "time (the shortest motion)", node["objective"]);
+  }
+  if (!node["max_residual"]) {
+    reader.fail("optimize.max_residual",
+                "expected the largest tip motion once the command rests, in m (the bound to meet)");
+  }
+  settings.max_residual = reader.positive(node["max_residual"], "optimize.max_residual");
+  if (node["frequency_band"]) {
+    settings.frequency_band = reader.nonNegative(node["frequency_band"], "optimize.frequency_band");
+    if (!(settings.frequency_band < 0.5)) {
+      reader.fail("optimize.frequency_band", "a share of the first frequency below 0.5",
+                  node["frequency_band"]);
+    }
+  }
+  if (node["band_points"]) {
+    settings.band_points = reader.integer(node["band_points"], "optimize.band_points", 3, 15);
+    if (settings.band_points % 2 == 0) {
+      reader.fail("optimize.band_points", "an odd number (the nominal arm in the middle)",
+                  node["band_points"]);
+    }
+  }
+  const std::size_t joints = scenario.arm.links.size();
+  if (!node["max_torque"]) {
+    reader.fail("optimize.max_torque",
+                "expected the largest torque each joint may give, in N m (without it the shortest "
+                "motion has no bound)");
+  }
+  settings.max_torque =
+      readPerItem(reader, node["max_torque"], "optimize.max_torque", joints, "joint");
+  if (node["max_error_to_path"]) {
+    settings.max_error_to_path =
+        reader.positive(node["max_error_to_path"], "optimize.max_error_to_path");
+  }
+  if (node["max_tip_deflection"]) {
+    settings.max_tip_deflection = readPerItem(reader, node["max_tip_deflection"],
+                                              "optimize.max_tip_deflection", joints, "link");
+  }
+  if (node["speed_values"]) {
+    settings.speed_values = reader.integer(node["speed_values"], "optimize.speed_values", 1, 20);
+  }
+  return settings;
+}
+
 Scenario readScenario(YAML::Node root, const std::string& source,
                       const std::vector<ScenarioOverride>& overrides,
                       const CheckedTrajectory* checked) {
@@ -945,7 +1026,8 @@ Scenario readScenario(YAML::Node root, const std::string& source,
       reader.fail("(top level)", "a map with arm, initial, control and simulation", root);
     }
     reader.allowOnly(
-        root, "", {"arm", "initial", "control", "simulation", "trajectory", "shaper", "metrics"});
+        root, "",
+        {"arm", "initial", "control", "simulation", "trajectory", "shaper", "metrics", "optimize"});
     Scenario scenario;
     scenario.source = source;
     scenario.arm = readArm(reader, root["arm"]);
@@ -986,6 +1068,9 @@ Scenario readScenario(YAML::Node root, const std::string& source,
                     "a frequency and damping in numbers: auto follows the closed-loop mode, which "
                     "needs control.kp and control.kd");
       }
+    }
+    if (const YAML::Node optimize = root["optimize"]) {
+      scenario.optimize = readOptimize(reader, optimize, scenario);
     }
     // The model's own validation (it names the same key paths); the model is kept for the run.
     try {

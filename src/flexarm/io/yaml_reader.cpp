@@ -195,4 +195,17 @@ std::vector<double> YamlReader::numbers(const YAML::Node& node, const std::strin
   return values;
 }
 
+std::vector<double> YamlReader::numberList(const YAML::Node& node, const std::string& key,
+                                           std::size_t fewest, std::size_t most) const {
+  if (!node.IsDefined() || !node.IsSequence() || node.size() < fewest || node.size() > most) {
+    fail(key, "a list of " + std::to_string(fewest) + " to " + std::to_string(most) + " numbers",
+         node);
+  }
+  std::vector<double> values;
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    values.push_back(number(node[k], key + "[" + std::to_string(k) + "]"));
+  }
+  return values;
+}
+
 }  // namespace flexarm::io

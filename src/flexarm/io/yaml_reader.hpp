@@ -36,6 +36,9 @@ class YamlReader {
   [[nodiscard]] std::string text(const YAML::Node& node, const std::string& key) const;
   [[nodiscard]] std::vector<double> numbers(const YAML::Node& node, const std::string& key,
                                             std::size_t expected_size) const;
+  /// A list of between `fewest` and `most` numbers.
+  [[nodiscard]] std::vector<double> numberList(const YAML::Node& node, const std::string& key,
+                                               std::size_t fewest, std::size_t most) const;
   /// A word of `table` (the enum's names, common/names.hpp), or fail listing them.
   template <class Enum, std::size_t Count>
   [[nodiscard]] Enum choice(const YAML::Node& node, const std::string& key,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -400,6 +401,13 @@ RunDescription RunPlan::description() const {
     run.commanded_link_rates = commandedLinkRates(*command_, settings_.duration);
   }
   return run;
+}
+
+double firstLinkModeHz(const RunPlan& plan) {
+  const ModalAnalysis& modes = plan.start().modes;
+  const std::vector<std::size_t> links = modes.linkModes();
+  return links.empty() ? std::numeric_limits<double>::quiet_NaN()
+                       : modes.modes[links.front()].frequency_hz;
 }
 
 }  // namespace flexarm

@@ -117,4 +117,7 @@ class RunPlan {
   Eigen::VectorXd torque_limit_;                 // control.torque_limit; empty for none
 };
 
+/// The first closed-loop link mode of a plan's start (Hz); NaN without one (no feedback law).
+double firstLinkModeHz(const RunPlan& plan);
+
 }  // namespace flexarm

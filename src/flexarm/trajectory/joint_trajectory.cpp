@@ -60,17 +60,10 @@ JointTrajectory::JointTrajectory(Eigen::VectorXd start, const std::vector<Segmen
                          ": a joint move starts at rest, but the spin-up before it ends "
                          "turning");
       }
-      if (spec.timing == TimingLaw::kTrapezoidal &&
-          !(spec.acceleration_fraction > 0.0 && spec.acceleration_fraction <= 0.5)) {
-        throw InputError(key +
-                         ".acceleration_fraction: expected a fraction of the duration in (0, "
-                         "0.5], got " +
-                         formatNumber(spec.acceleration_fraction));
-      }
       segment.change = spec.joint_target - angles;
       segment.end_rate = Eigen::VectorXd::Zero(joints);
       // The timing law of a unit length: the fraction of the move done, and its rates.
-      segment.timing = SegmentTiming(spec.timing, spec.duration, 1.0, spec.acceleration_fraction);
+      segment.timing = segmentTiming(spec, 1.0, key);
       for (const double local : segment.timing.accelerationDiscontinuities()) {
         breakpoints_.push_back(segment.begin + local);
       }

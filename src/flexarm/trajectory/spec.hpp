@@ -29,10 +29,17 @@ inline constexpr NameTable<SegmentType, 5> kSegmentTypeNames{{{SegmentType::kLin
 }
 
 /// How the arc length along a segment advances with time, rest to rest (docs/trajectory.md).
-enum class TimingLaw { kBangBang, kTrapezoidal, kQuintic };
-inline constexpr NameTable<TimingLaw, 3> kTimingLawNames{{{TimingLaw::kBangBang, "bang_bang"},
+/// `spline`: the speed is a cubic B-spline given by its control values
+/// (SegmentSpec::speed_profile), the law `flexarm optimize` writes.
+enum class TimingLaw { kBangBang, kTrapezoidal, kQuintic, kSpline };
+inline constexpr NameTable<TimingLaw, 4> kTimingLawNames{{{TimingLaw::kBangBang, "bang_bang"},
                                                           {TimingLaw::kTrapezoidal, "trapezoidal"},
-                                                          {TimingLaw::kQuintic, "quintic"}}};
+                                                          {TimingLaw::kQuintic, "quintic"},
+                                                          {TimingLaw::kSpline, "spline"}}};
+
+/// The most control values a spline timing law takes (its speed's B-spline has as many, plus two
+/// zeros at each end).
+inline constexpr int kMaxSpeedProfileValues = 200;
 
 /// Which of the two mirror-image branches of the rigid inverse kinematics to follow. `up`: the
 /// elbow lies on the counter-clockwise side of the line from the base to the tip (θ2 < 0 for two
@@ -73,6 +80,10 @@ struct SegmentSpec {
   /// trapezoidal only: the fraction of `duration` spent accelerating, in (0, 0.5]; the same
   /// fraction decelerates. 0.5 is bang-bang.
   double acceleration_fraction = kDefaultTrapezoidalAccelerationFraction;
+  /// spline only: the speed's control values, relative (≥ 0, not all 0): the interior
+  /// coefficients of a clamped uniform cubic B-spline whose first two and last two are 0, so that
+  /// the segment starts and ends at rest with zero acceleration. Scaled so that σ(1) = 1.
+  std::vector<double> speed_profile;
 };
 
 /// The `trajectory:` block of a scenario.

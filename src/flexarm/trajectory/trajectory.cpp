@@ -92,25 +92,6 @@ Path buildPath(const SegmentSpec& spec, const Eigen::Vector2d& start, const std:
                    "mixed in one trajectory)");
 }
 
-SegmentTiming buildTiming(const SegmentSpec& spec, double length, const std::string& key) {
-  if (!(std::isfinite(spec.duration) && spec.duration > 0.0)) {
-    throw InputError(key + ".duration: expected a positive duration in s, got " +
-                     formatNumber(spec.duration));
-  }
-  if (spec.timing == TimingLaw::kTrapezoidal &&
-      !(spec.acceleration_fraction > 0.0 && spec.acceleration_fraction <= 0.5)) {
-    throw InputError(key +
-                     ".acceleration_fraction: expected a fraction of the duration in (0, "
-                     "0.5], got " +
-                     formatNumber(spec.acceleration_fraction));
-  }
-  try {
-    return {spec.timing, spec.duration, length, spec.acceleration_fraction};
-  } catch (const std::invalid_argument& error) {
-    throw InputError(key + ": " + error.what());
-  }
-}
-
 // Sorts and drops times that repeat to round-off.
 void sortUnique(std::vector<double>& times) {
   std::sort(times.begin(), times.end());
@@ -138,7 +119,7 @@ Trajectory::Trajectory(const TrajectorySpec& spec, std::string key_path)
     const SegmentSpec& segment_spec = spec.segments[k];
     const std::string key = segmentKey(k);
     Path path = buildPath(segment_spec, segment_start, key);
-    SegmentTiming timing = buildTiming(segment_spec, pathLength(path), key);
+    SegmentTiming timing = segmentTiming(segment_spec, pathLength(path), key);
     segment_start = pathEnd(path);
     segments_.push_back({std::move(path), timing, {}});
   }

@@ -1,0 +1,13 @@
+# expect: optimize.band_points: expected an odd number (the nominal arm in the middle), got '4'
+arm:
+  links:
+    - {length: 0.5, mass_per_length: 0.4, flexural_rigidity: 3.8, modes: 2}
+control: {kp: [50], kd: [2]}
+trajectory:
+  start_theta: [0.0]
+  segments:
+    - {type: joint, to: [1.0], duration: 1.0}
+optimize:
+  max_residual: 1.0e-3
+  max_torque: 1.0
+  band_points: 4

@@ -163,15 +163,20 @@ def optimize(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]]
     # fresh Hessian, until a run ends converged without shortening the best motion, or the
     # iterations or the time run out.
     start, iterations, runs, messages = x0, 0, 0, []
+    last, solution = x0, None
     while iterations < max_iterations and time.perf_counter() - begin < _TIME_BUDGET:
         shortest = evaluations.best_time
-        solution = minimize(
-            lambda x: float(np.sum(x[:segments])), start, jac=lambda x: objective_gradient,
-            method="SLSQP",
-            bounds=list(zip(problem.lower_bounds, problem.upper_bounds)),
-            constraints=[{"type": "ineq", "fun": evaluations.constraints,
-                          "jac": evaluations.jacobian}] + equalities,
-            options={"maxiter": int(max_iterations - iterations), "ftol": _FTOL})
+        try:
+            solution = minimize(
+                lambda x: float(np.sum(x[:segments])), start, jac=lambda x: objective_gradient,
+                method="SLSQP",
+                bounds=list(zip(problem.lower_bounds, problem.upper_bounds)),
+                constraints=[{"type": "ineq", "fun": evaluations.constraints,
+                              "jac": evaluations.jacobian}] + equalities,
+                options={"maxiter": int(max_iterations - iterations), "ftol": _FTOL})
+        except ValueError as error:  # SciPy's own failure far outside the bounds: a stalled run
+            messages.append(f"SLSQP stopped: {error}")
+            break
         runs += 1
         iterations += int(solution.nit)
         messages.append(str(solution.message))
@@ -194,7 +199,8 @@ def optimize(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]]
     solver = {"method": "SLSQP (SciPy), forward-difference Jacobian of the simulated constraints",
               "answer": ("SLSQP's last iterate" if x is not evaluations.best_point else
                          "the shortest candidate that met every bound"),
-              "success": bool(solution.success), "message": "; ".join(messages),
+              "success": bool(solution is not None and solution.success),
+              "message": "; ".join(messages),
               "runs": runs, "iterations": iterations, "evaluations": evaluations.count,
               "jacobians": len(evaluations.jacobians_done), "variables": int(x.size),
               "constraints": int(constraints.size), "seconds": seconds,

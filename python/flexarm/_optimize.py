@@ -23,7 +23,7 @@ from ._result import Result
 
 # SLSQP's stopping tolerance on the motion time (s) and its iteration limit.
 _FTOL = 1e-6
-_MAX_ITERATIONS = 80
+_MAX_ITERATIONS = 50
 # Wall time after which no new SLSQP run starts, s.
 _TIME_BUDGET = 40.0
 # A limit counts as met at the optimum when its constraint (1 - value / bound, the bound held
@@ -216,6 +216,7 @@ def main(argv: Optional[list] = None) -> int:
     parser.add_argument("-o", "--output", required=True)
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     parser.add_argument("-q", "--quiet", action="store_true")
+    parser.add_argument("--no-figure", action="store_true")
     arguments = parser.parse_args(argv)
     try:
         import scipy  # noqa: F401
@@ -236,6 +237,12 @@ def main(argv: Optional[list] = None) -> int:
     except (ValueError, OSError) as error:  # flexarm.InputError is a ValueError
         print(f"flexarm: {error}", file=sys.stderr)
         return 1
+    if not arguments.no_figure:
+        try:
+            from .figures.optimize import optimize_figure
+            optimize_figure(arguments.output)
+        except Exception as error:  # noqa: BLE001 (the results are written; the figure is extra)
+            print(f"flexarm: warning: optimize.svg not drawn: {error}", file=sys.stderr)
     if not arguments.quiet:
         report = found.report
         baseline = report["baseline"]
@@ -247,7 +254,7 @@ def main(argv: Optional[list] = None) -> int:
             state = "active" if entry["active"] else "inactive"
             print(f"  {name}: {entry['value']} (bound {entry['bound']}, {state})")
         print(f"  outputs: {os.path.join(arguments.output, 'optimized.yaml')}, optimize.json, "
-              "timeseries.csv, summary.json")
+              "timeseries.csv, summary.json" + ("" if arguments.no_figure else ", optimize.svg"))
     return 0
 
 

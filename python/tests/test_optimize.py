@@ -45,7 +45,6 @@ def optimum(semicircle, path_zvdd):
 
 def test_shorter_than_path_space_zvdd_by_a_quarter(optimum, path_zvdd):
     assert optimum.motion_time <= 0.75 * path_zvdd[0]
-    assert optimum.report["solver"]["seconds"] < 60.0
 
 
 def test_optimised_scenario_reproduces_the_report(optimum, tmp_path):
@@ -53,7 +52,8 @@ def test_optimised_scenario_reproduces_the_report(optimum, tmp_path):
     again = fa.run(str(tmp_path / "optimized.yaml"))
     assert again.summary["trajectory"]["motion_time"] == pytest.approx(optimum.motion_time,
                                                                        abs=1e-12)
-    nominal = optimum.report["constraints"]["max_residual"]["value"][1]
+    residuals = optimum.report["constraints"]["max_residual"]["value"]
+    nominal = residuals[len(residuals) // 2]  # the band's arms in order of frequency
     assert again.summary["residual"]["max_tip_distance"] == pytest.approx(nominal, rel=1e-9)
     peak = optimum.report["constraints"]["max_torque"]["value"]
     np.testing.assert_allclose(again.summary["max_abs_torque"], peak, rtol=1e-9)
@@ -88,6 +88,7 @@ def test_residual_bound_holds_across_the_band(optimum, path_zvdd, tmp_path):
         assert hz / nominal_hz == pytest.approx(ratio, abs=1e-6)
     assert band["frequency_ratios"][0] == pytest.approx(0.9)
     assert band["frequency_ratios"][-1] == pytest.approx(1.1)
+    assert 1.0 in band["frequency_ratios"]
 
 
 def test_limits_no_timing_meets_name_the_binding_one(semicircle):

@@ -34,7 +34,7 @@ const std::string kLimits = "optimize: {max_residual: 2.0e-3, max_torque: 2.0, s
 
 TEST(TimingProblem, BandArmsHaveTheFirstModesTheyClaim) {
   const TimingProblem problem(kArm + kLimits, "arm.yaml", {});
-  ASSERT_EQ(problem.bandRatios().size(), 3U);
+  ASSERT_EQ(problem.bandRatios().size(), 5U);  // the default: -10, -5, 0, +5, +10 %
   const auto mode = [](double factor) {
     const ScenarioText text(kArm, "arm.yaml");
     const RunPlan plan(
@@ -42,11 +42,12 @@ TEST(TimingProblem, BandArmsHaveTheFirstModesTheyClaim) {
     return firstLinkModeHz(plan);
   };
   const double nominal = mode(1.0);
-  for (std::size_t b = 0; b < 3; ++b) {
+  for (std::size_t b = 0; b < 5; ++b) {
     EXPECT_NEAR(mode(problem.stiffnessFactors()[b]) / nominal, problem.bandRatios()[b], 1e-6);
   }
   EXPECT_NEAR(problem.bandRatios().front(), 0.9, 1e-15);
   EXPECT_NEAR(problem.bandRatios().back(), 1.1, 1e-15);
+  EXPECT_NEAR(problem.bandRatios()[1], 0.95, 1e-15);
 }
 
 TEST(TimingProblem, ForwardDifferencesAgreeWithCentralDifferences) {

@@ -25,6 +25,7 @@ from .beyond import beyond_figures
 from .bsplines import bsplines_figures, tightest_bend
 from .controllers import controllers_figures
 from .fit import calibration_figures, fit_figure
+from .optimize import optimize_figure, optimized_figures
 from .draw import (FigureRecord, coinciding_runs, early_divergence, motion_end, run_colour,
                    run_dash_override, run_style, run_style_override, run_styles)
 from .free_fall import energy_error, free_fall_figures, run_velocities
@@ -54,6 +55,7 @@ STUDY_FIGURES: Dict[str, Callable[[Study, str], List[FigureRecord]]] = {
     "controllers": controllers_figures,
     "beyond": beyond_figures,
     "calibration": calibration_figures,
+    "optimized": optimized_figures,
 }
 
 

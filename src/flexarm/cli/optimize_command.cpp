@@ -23,6 +23,7 @@ struct OptimizeCommandOptions {
   std::string output;
   std::vector<std::string> set;
   bool quiet = false;
+  bool no_figure = false;
 };
 
 }  // namespace
@@ -38,6 +39,7 @@ void registerOptimizeCommand(CLI::App& app) {
       ->required();
   command->add_option("--set", options->set, "Override a scenario key, KEY=VALUE (repeatable)");
   command->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
+  command->add_flag("--no-figure", options->no_figure, "Do not draw DIR/optimize.svg");
   command->callback([options]() {
     // Bad input is reported here, in one line, before any optimisation starts.
     std::vector<ScenarioOverride> overrides;
@@ -62,6 +64,9 @@ void registerOptimizeCommand(CLI::App& app) {
     }
     if (options->quiet) {
       arguments.emplace_back("-q");
+    }
+    if (options->no_figure) {
+      arguments.emplace_back("--no-figure");
     }
     const std::string failed = runPythonModule("flexarm._optimize_command", arguments);
     if (failed.rfind("failed:", 0) == 0) {

@@ -65,6 +65,21 @@ void registerReproduceCommand(CLI::App& app) {
         throw UsageError(message);
       }
     }
+    // Optimize studies' cases are solved as `flexarm optimize` solves a scenario.
+    options->optimizer = [](const fs::path& scenario,
+                            const std::vector<ScenarioOverride>& overrides,
+                            const fs::path& folder) {
+      std::vector<std::string> arguments{scenario.string(), "-o", folder.string(), "-q",
+                                         "--no-figure"};
+      for (const ScenarioOverride& override : overrides) {
+        arguments.emplace_back("--set");
+        arguments.push_back(override.key + "=" + override.value);
+      }
+      const std::string failed = runPythonModule("flexarm._optimize_command", arguments);
+      if (!failed.empty()) {
+        throw InputError(scenario.string() + ": flexarm optimize " + failed);
+      }
+    };
     std::cout << "flexarm reproduce: studies from "
               << (options->data / "scenarios" / "studies").string() << "\n";
     const ReproduceResult result = reproduce(*options, std::cout);

@@ -70,16 +70,25 @@ struct MetricsSettings {
 /// anything is allocated.
 inline constexpr double kMaxOutputRows = 1e8;
 
+/// The speed values `optimize.speed_values` gives all segments together when it is not set: each
+/// gets max(4, this / segments).
+inline constexpr int kAutomaticSpeedValues = 12;
+
 /// The `optimize:` block: what `flexarm optimize` asks of the shortest motion along the scenario's
 /// path (docs/shaping.md, "Optimised timing"). `flexarm run` ignores it.
 struct OptimizeSettings {
-  double max_residual = 0.0;    ///< m, the tip's largest distance from the end point once at rest
+  double max_residual = 0.0;  ///< m, the tip's largest distance from the end point once at rest
+  /// `max_residual: baseline`: the bound is what the scenario's ZVDD-shaped command leaves on the
+  /// nominal arm (TimingProblem measures it).
+  bool residual_of_baseline = false;
   double frequency_band = 0.1;  ///< the residual bound holds for first modes within ±this share
-  int band_points = 3;          ///< arms checked across the band (odd, ≥ 3: the ends and nominal)
-  Eigen::VectorXd max_torque;   ///< N m, per joint, over the whole run
+  int band_points = 5;  ///< arms checked across the band (odd, ≥ 3: the ends, nominal, between)
+  Eigen::VectorXd max_torque;               ///< N m, per joint, over the whole run
   std::optional<double> max_error_to_path;  ///< m, the tip's distance from the path while moving
   Eigen::VectorXd max_tip_deflection;       ///< m, per link; empty for none
-  int speed_values = 6;                     ///< control values of each segment's spline timing law
+  /// Control values of each segment's spline timing law; 0: kAutomaticSpeedValues shared among
+  /// the segments (at least 4 each).
+  int speed_values = 0;
 };
 
 struct Scenario {

@@ -975,9 +975,15 @@ OptimizeSettings readOptimize(const YamlReader& reader, const YAML::Node& node,
   }
   if (!node["max_residual"]) {
     reader.fail("optimize.max_residual",
-                "expected the largest tip motion once the command rests, in m (the bound to meet)");
+                "expected the largest tip motion once the command rests, in m, or baseline (what "
+                "the ZVDD-shaped command leaves)");
   }
-  settings.max_residual = reader.positive(node["max_residual"], "optimize.max_residual");
+  const YAML::Node residual = node["max_residual"];
+  if (residual.IsScalar() && residual.Scalar() == "baseline") {
+    settings.residual_of_baseline = true;
+  } else {
+    settings.max_residual = reader.positive(residual, "optimize.max_residual");
+  }
   if (node["frequency_band"]) {
     settings.frequency_band = reader.nonNegative(node["frequency_band"], "optimize.frequency_band");
     if (!(settings.frequency_band < 0.5)) {

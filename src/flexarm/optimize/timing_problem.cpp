@@ -355,7 +355,11 @@ TimingProblem::TimingProblem(const std::string& text, const std::string& source,
                      ": optimize.max_error_to_path: the trajectory is joint moves, which have no "
                      "path to keep to");
   }
-  s.values = s.limits.speed_values;
+  // Enough values to shape one segment's speed freely (a shaper's staircase of ramps), not so
+  // many that the Jacobian of a many-segment path costs minutes.
+  s.values = s.limits.speed_values > 0
+                 ? s.limits.speed_values
+                 : std::max(4, kAutomaticSpeedValues / static_cast<int>(s.segments));
   s.output_step = scenario.simulation.output_step;
   s.rtol = std::min(kOptimizeRtol, scenario.simulation.rtol);
   s.atol = std::min(kOptimizeAtol, scenario.simulation.atol);
@@ -398,6 +402,15 @@ TimingProblem::TimingProblem(const std::string& text, const std::string& source,
                                      : kSettlingTime;
   s.window = std::max(scenario_window, 2.0 / s.nominal_first_mode_hz);
 
+  if (s.limits.residual_of_baseline) {
+    // What the baseline leaves on the nominal arm over the same window.
+    s.limits.max_residual = s.figuresOf(zvdd, {1.0}, 0).residual.front();
+    if (!(s.limits.max_residual > 0.0)) {
+      throw InputError(source +
+                       ": optimize.max_residual: baseline: the ZVDD-shaped command's residual "
+                       "could not be measured (its run does not complete)");
+    }
+  }
   const int points = s.limits.band_points;
   for (int p = 0; p < points; ++p) {
     const double ratio = 1.0 + s.limits.frequency_band * (2.0 * p / (points - 1) - 1.0);
@@ -549,6 +562,8 @@ std::string TimingProblem::reportJson(const Eigen::VectorXd& x, const std::strin
   ordered_json report;
   report["scenario"] = s.source;
   report["motion_time"] = numberOrNull(optimum.motion_time);
+  report["max_residual"] = s.limits.max_residual;
+  report["max_residual_from"] = s.limits.residual_of_baseline ? "baseline" : "scenario";
   report["complete"] = optimum.complete;
   report["segments"] = ordered_json::array();
   for (std::size_t k = 0; k < s.segments; ++k) {

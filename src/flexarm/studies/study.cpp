@@ -1,5 +1,6 @@
 #include "flexarm/studies/study.hpp"
 #include "flexarm/studies/calibration_study.hpp"
+#include "flexarm/studies/optimize_study.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -114,7 +115,7 @@ StudySpec loadStudy(const fs::path& file) {
   reader.allowOnly(
       root, "",
       {"name", "title", "text", "kind", "runs", "columns", "scenario", "payloads", "points", "step",
-       "modal_tables", "frequencies", "frequency_fits", "experiment"});
+       "modal_tables", "frequencies", "frequency_fits", "experiment", "cases"});
   StudySpec study;
   study.file = file;
   study.name = reader.text(root["name"], "name");
@@ -164,8 +165,17 @@ StudySpec loadStudy(const fs::path& file) {
     }
   } else if (study.kind == "calibration") {
     study.calibration = readCalibration(reader, root, folder);
+  } else if (study.kind == "optimize") {
+    const YAML::Node cases = root["cases"];
+    if (!cases.IsDefined() || !cases.IsSequence() || cases.size() == 0) {
+      reader.fail("cases", "a list of scenarios to optimise", cases);
+    }
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      study.optimize_cases.push_back(
+          readRun(reader, cases[k], "cases[" + std::to_string(k) + "]", folder));
+    }
   } else {
-    reader.fail("kind", "runs, frequencies or calibration", root["kind"]);
+    reader.fail("kind", "runs, frequencies, calibration or optimize", root["kind"]);
   }
   if (const YAML::Node tables = root["modal_tables"]) {
     if (!tables.IsSequence()) {
@@ -511,11 +521,16 @@ ReproduceResult reproduce(const ReproduceOptions& options, std::ostream& log) {
     out["kind"] = study.kind;
     out["runs"] = ordered_json::array();
     out["tables"] = ordered_json::array();
-    if (study.kind == "frequencies" || study.kind == "calibration") {
+    if (study.kind == "frequencies" || study.kind == "calibration" || study.kind == "optimize") {
       try {
-        out["tables"] = study.kind == "frequencies"
-                            ? frequencyStudy(study, options.output / study.name)
-                            : calibrationStudy(study, options.output / study.name);
+        const fs::path folder = options.output / study.name;
+        if (study.kind == "frequencies") {
+          out["tables"] = frequencyStudy(study, folder);
+        } else if (study.kind == "calibration") {
+          out["tables"] = calibrationStudy(study, folder);
+        } else {
+          out["tables"] = optimizeStudy(study, folder, options.optimizer);
+        }
         log << "  " << study.name << ": ok\n";
       } catch (const std::exception& error) {
         ++result.failed;

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -101,6 +102,9 @@ struct StudySpec {
   double step = 0.01;  // s, along the path
   // Calibration studies.
   CalibrationSpec calibration;
+  // Optimised-command studies (`kind: optimize`): each case a scenario whose optimize block (set
+  // by `set`) flexarm optimize solves, beside the shapers (optimize_study.hpp).
+  std::vector<StudyRun> optimize_cases;
   // Any study may add tables of frequencies after its own.
   std::vector<ModalTable> modal_tables;
 };
@@ -117,6 +121,13 @@ struct ReproduceOptions {
   std::filesystem::path data;
   unsigned threads = 0;           // 0: all cores
   std::vector<std::string> only;  // study names; empty: all
+  /// How an optimize study's case is solved: `flexarm optimize SCENARIO -o FOLDER` with the
+  /// overrides, which writes FOLDER/optimize.json (the optimiser is the Python package's; the
+  /// command line gives it). Throws on failure. Empty: optimize studies fail, saying why.
+  std::function<void(const std::filesystem::path& scenario,
+                     const std::vector<ScenarioOverride>& overrides,
+                     const std::filesystem::path& folder)>
+      optimizer;
 };
 
 struct ReproduceResult {

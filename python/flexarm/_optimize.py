@@ -13,6 +13,7 @@ import json
 import os
 import sys
 import time
+import warnings
 from typing import Any, Dict, Mapping, Optional
 
 import numpy as np
@@ -167,13 +168,18 @@ def optimize(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]]
     while iterations < max_iterations and time.perf_counter() - begin < _TIME_BUDGET:
         shortest = evaluations.best_time
         try:
-            solution = minimize(
-                lambda x: float(np.sum(x[:segments])), start, jac=lambda x: objective_gradient,
-                method="SLSQP",
-                bounds=list(zip(problem.lower_bounds, problem.upper_bounds)),
-                constraints=[{"type": "ineq", "fun": evaluations.constraints,
-                              "jac": evaluations.jacobian}] + equalities,
-                options={"maxiter": int(max_iterations - iterations), "ftol": _FTOL})
+            with warnings.catch_warnings():
+                # SLSQP steps past a bound and clips back to it (the bounds hold every candidate
+                # run); SciPy says so each time.
+                warnings.filterwarnings("ignore", "Values in x were outside bounds",
+                                        RuntimeWarning)
+                solution = minimize(
+                    lambda x: float(np.sum(x[:segments])), start, jac=lambda x: objective_gradient,
+                    method="SLSQP",
+                    bounds=list(zip(problem.lower_bounds, problem.upper_bounds)),
+                    constraints=[{"type": "ineq", "fun": evaluations.constraints,
+                                  "jac": evaluations.jacobian}] + equalities,
+                    options={"maxiter": int(max_iterations - iterations), "ftol": _FTOL})
         except ValueError as error:  # SciPy's own failure far outside the bounds: a stalled run
             messages.append(f"SLSQP stopped: {error}")
             break

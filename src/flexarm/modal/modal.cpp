@@ -27,17 +27,6 @@ void requireHubAngles(const Model& model, Eigen::Index size, const char* entry) 
   }
 }
 
-// The elastic coordinates d_i_j, in the order of q.
-std::vector<int> elasticCoordinates(const Model& model) {
-  std::vector<int> elastic;
-  for (const LinkModel& link : model.links()) {
-    for (int j = 1; j <= link.modes; ++j) {
-      elastic.push_back(link.coordinate_offset + j);
-    }
-  }
-  return elastic;
-}
-
 // The configuration with hub angles `hub_angles` and the elastic coordinates `elastic` at `d`
 // (undeformed when d is empty).
 VectorXd configurationAt(const Model& model, const VectorXd& hub_angles,
@@ -348,7 +337,7 @@ ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
     throw InputError(
         "a steady rotation has no equilibrium under gravity (arm.gravity: expected 0)");
   }
-  const std::vector<int> elastic = elasticCoordinates(model);
+  const std::vector<int>& elastic = model.elasticIndices();
   const auto count = static_cast<Eigen::Index>(elastic.size());
   const VectorXd angles = hub_angles;
   if (count == 0) {
@@ -405,7 +394,7 @@ ModalAnalysis rotatingModes(const Model& model, Workspace& ws,
 Eigen::VectorXd clampedFrequencies(const Model& model, Workspace& ws,
                                    const Eigen::Ref<const Eigen::VectorXd>& hub_angles) {
   requireHubAngles(model, hub_angles.size(), "clampedFrequencies");
-  const std::vector<int> elastic = elasticCoordinates(model);
+  const std::vector<int>& elastic = model.elasticIndices();
   const auto count = static_cast<Eigen::Index>(elastic.size());
   if (count == 0) {
     return {};  // rigid links: nothing to vibrate

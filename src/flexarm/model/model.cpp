@@ -315,6 +315,9 @@ Model Model::build(const ArmParameters& parameters) {
   for (std::size_t i = 0; i < parameters.links.size(); ++i) {
     model.links_.push_back(buildLink(parameters, i, offset));
     model.joint_indices_.push_back(offset);
+    for (int j = 1; j <= parameters.links[i].modes; ++j) {
+      model.elastic_indices_.push_back(offset + j);
+    }
     offset += 1 + parameters.links[i].modes;
   }
   model.coordinate_count_ = offset;

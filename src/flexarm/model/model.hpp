@@ -153,6 +153,8 @@ class Model {
   [[nodiscard]] const ArmParameters& parameters() const { return parameters_; }
   /// Index of theta_i in q for each link.
   [[nodiscard]] const std::vector<int>& jointIndices() const { return joint_indices_; }
+  /// Index in q of every link's modal coordinates d_i_j, base to tip (q without its thetas).
+  [[nodiscard]] const std::vector<int>& elasticIndices() const { return elastic_indices_; }
   /// The names of q's entries, as timeseries.csv's columns: theta_1, d_1_1, d_1_2, theta_2, ...
   [[nodiscard]] std::vector<std::string> coordinateNames() const;
   /// Total mass of links, tip masses and payload.
@@ -165,6 +167,7 @@ class Model {
   ArmParameters parameters_;
   std::vector<LinkModel> links_;
   std::vector<int> joint_indices_;
+  std::vector<int> elastic_indices_;
   int coordinate_count_ = 0;
 };
 

@@ -178,17 +178,6 @@ class ClosedLoop final : public System {
   bool zero_order_hold_;
 };
 
-// The indices in q of every link's modal coordinates d_ij, base to tip.
-std::vector<int> elasticCoordinates(const Model& model) {
-  std::vector<int> elastic;
-  for (const LinkModel& link : model.links()) {
-    for (int j = 1; j <= link.modes; ++j) {
-      elastic.push_back(link.coordinate_offset + j);
-    }
-  }
-  return elastic;
-}
-
 // The arm whose joints follow a command exactly: x = the modal coordinates d, q = [theta(t), d].
 // The elastic rows of M q'' + h + g + K q + D q' = Q (no generalised force on them) give
 //   M_dd d'' = -r_d,  r = ID(q, v, [theta''(t), 0]) = M [theta''; 0] + h + g + K q + D q',
@@ -199,7 +188,7 @@ class PrescribedJoints final : public System {
       : System(m, m.coordinateCount() - m.linkCount()),
         motion_(motion),
         workspace_(m),
-        elastic_(elasticCoordinates(m)),
+        elastic_(m.elasticIndices()),
         angles_(Eigen::VectorXd::Zero(m.linkCount())),
         rates_(Eigen::VectorXd::Zero(m.linkCount())),
         joint_accelerations_(Eigen::VectorXd::Zero(m.linkCount())),
@@ -327,7 +316,7 @@ Eigen::VectorXd integratedStart(const Model& model, bool prescribed, const Eigen
     y << q0, v0;
     return y;
   }
-  const std::vector<int> elastic = elasticCoordinates(model);
+  const std::vector<int>& elastic = model.elasticIndices();
   const auto m = static_cast<Eigen::Index>(elastic.size());
   Eigen::VectorXd y(2 * m);
   for (Eigen::Index k = 0; k < m; ++k) {

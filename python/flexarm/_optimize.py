@@ -73,7 +73,7 @@ class _Evaluations:
         self.problem = problem
         self.points: Dict[bytes, Any] = {}
         self.jacobians: Dict[bytes, np.ndarray] = {}
-        self.jacobians_done: set = set()
+        self.jacobian_count = 0
         self.count = 0
         # The shortest candidate seen that meets every bound of the scenario (SLSQP's iterates
         # approach the optimum from outside the feasible set; this is the answer when its last
@@ -99,7 +99,7 @@ class _Evaluations:
         if key not in self.jacobians:
             if len(self.jacobians) > 4:
                 self.jacobians.clear()
-            self.jacobians_done.add(key)
+            self.jacobian_count += 1
             self.jacobians[key] = self.problem.jacobian(np.asarray(x, dtype=float),
                                                         self.constraints(x))
         return self.jacobians[key]
@@ -160,8 +160,8 @@ def optimize(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]]
         equalities.append({"type": "eq", "fun": lambda x, m=mask: float(m @ x) - values,
                            "jac": lambda x, m=mask: m})
     # SLSQP on simulated constraints stalls now and then (a line search that finds no descent
-    # where a window's maximum switches peaks): it is restarted from where it stopped, with a
-    # fresh Hessian, until a run ends converged without shortening the best motion, or the
+    # where a window's maximum switches peaks): it is restarted, with a fresh Hessian, from the
+    # shortest candidate that met the bounds, until a run no longer shortens that motion, or the
     # iterations or the time run out.
     start, iterations, runs, messages = x0, 0, 0, []
     last, solution = x0, None
@@ -191,11 +191,8 @@ def optimize(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]]
         evaluations.constraints(last)
         if evaluations.best_time > shortest - 1e-3 * shortest:
             break  # no shorter motion found: converged, or stalled where the last run did
-        # On from the shortest motion that meets the bounds (a stalled run's last iterate is
-        # often outside them).
-        start = evaluations.best_point
-    start = last
-    x = start
+        start = evaluations.best_point  # a stalled run's last iterate is often outside them
+    x = last
     constraints = evaluations.constraints(x)
     if constraints.min() < _FEASIBLE or evaluations.best_time < float(np.sum(x[:segments])):
         if evaluations.best_point is None:
@@ -208,7 +205,7 @@ def optimize(scenario: str | os.PathLike, overrides: Optional[Mapping[str, Any]]
               "success": bool(solution is not None and solution.success),
               "message": "; ".join(messages),
               "runs": runs, "iterations": iterations, "evaluations": evaluations.count,
-              "jacobians": len(evaluations.jacobians_done), "variables": int(x.size),
+              "jacobians": evaluations.jacobian_count, "variables": int(x.size),
               "constraints": int(constraints.size), "seconds": seconds,
               "initial_motion_time": float(np.sum(x0[:segments]))}
     report = json.loads(problem.report_json(x, json.dumps(solver)))

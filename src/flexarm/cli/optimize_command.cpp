@@ -28,6 +28,18 @@ struct OptimizeCommandOptions {
 
 }  // namespace
 
+std::string runOptimizer(const std::string& scenario, const std::string& output,
+                         const std::vector<ScenarioOverride>& overrides,
+                         const std::vector<std::string>& flags) {
+  std::vector<std::string> arguments{scenario, "-o", output};
+  for (const ScenarioOverride& override : overrides) {
+    arguments.emplace_back("--set");
+    arguments.push_back(override.key + "=" + override.value);
+  }
+  arguments.insert(arguments.end(), flags.begin(), flags.end());
+  return runPythonModule("flexarm._optimize_command", arguments);
+}
+
 void registerOptimizeCommand(CLI::App& app) {
   auto* command = app.add_subcommand(
       "optimize",
@@ -57,18 +69,14 @@ void registerOptimizeCommand(CLI::App& app) {
                        ": optimize: expected an optimize block (max_residual, max_torque, ...) "
                        "saying what the motion must meet");
     }
-    std::vector<std::string> arguments{options->scenario, "-o", options->output};
-    for (const std::string& item : options->set) {
-      arguments.emplace_back("--set");
-      arguments.emplace_back(item);
-    }
+    std::vector<std::string> flags;
     if (options->quiet) {
-      arguments.emplace_back("-q");
+      flags.emplace_back("-q");
     }
     if (options->no_figure) {
-      arguments.emplace_back("--no-figure");
+      flags.emplace_back("--no-figure");
     }
-    const std::string failed = runPythonModule("flexarm._optimize_command", arguments);
+    const std::string failed = runOptimizer(options->scenario, options->output, overrides, flags);
     if (failed.rfind("failed:", 0) == 0) {
       // The optimiser printed its one line (the binding limit, say) and wrote nothing.
       std::exit(1);  // NOLINT(concurrency-mt-unsafe): the only thread, nothing left to unwind

@@ -69,13 +69,8 @@ void registerReproduceCommand(CLI::App& app) {
     options->optimizer = [](const fs::path& scenario,
                             const std::vector<ScenarioOverride>& overrides,
                             const fs::path& folder) {
-      std::vector<std::string> arguments{scenario.string(), "-o", folder.string(), "-q",
-                                         "--no-figure"};
-      for (const ScenarioOverride& override : overrides) {
-        arguments.emplace_back("--set");
-        arguments.push_back(override.key + "=" + override.value);
-      }
-      const std::string failed = runPythonModule("flexarm._optimize_command", arguments);
+      const std::string failed =
+          runOptimizer(scenario.string(), folder.string(), overrides, {"-q", "--no-figure"});
       if (!failed.empty()) {
         throw InputError(scenario.string() + ": flexarm optimize " + failed);
       }

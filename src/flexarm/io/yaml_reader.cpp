@@ -183,23 +183,16 @@ std::string YamlReader::text(const YAML::Node& node, const std::string& key) con
 
 std::vector<double> YamlReader::numbers(const YAML::Node& node, const std::string& key,
                                         std::size_t expected_size) const {
-  std::ostringstream expected;
-  expected << "a list of " << expected_size << " numbers";
-  if (!node.IsDefined() || !node.IsSequence() || node.size() != expected_size) {
-    fail(key, expected.str(), node);
-  }
-  std::vector<double> values;
-  for (std::size_t k = 0; k < node.size(); ++k) {
-    values.push_back(number(node[k], key + "[" + std::to_string(k) + "]"));
-  }
-  return values;
+  return numberList(node, key, expected_size, expected_size);
 }
 
 std::vector<double> YamlReader::numberList(const YAML::Node& node, const std::string& key,
                                            std::size_t fewest, std::size_t most) const {
   if (!node.IsDefined() || !node.IsSequence() || node.size() < fewest || node.size() > most) {
-    fail(key, "a list of " + std::to_string(fewest) + " to " + std::to_string(most) + " numbers",
-         node);
+    const std::string count = fewest == most
+                                  ? std::to_string(fewest)
+                                  : std::to_string(fewest) + " to " + std::to_string(most);
+    fail(key, "a list of " + count + " numbers", node);
   }
   std::vector<double> values;
   for (std::size_t k = 0; k < node.size(); ++k) {

@@ -77,6 +77,12 @@ double windowMaximum(const Eigen::VectorXd& f, double t0, double h, double begin
   return largest;
 }
 
+// A command's runs on the band's arms: when it rests, and each arm's run to then plus the window.
+struct CommandRuns {
+  double motion = 0.0;
+  std::vector<Result> band;
+};
+
 // What the report gives of a command: when it rests, the residual on each band arm, the
 // nominal arm's peaks.
 struct CommandFigures {
@@ -87,6 +93,30 @@ struct CommandFigures {
   std::vector<double> error_to_path;  // per segment; NaN for joint moves
   bool complete = true;
 };
+
+// A command's figures from its runs: the residual on every band arm, the nominal arm's peaks.
+CommandFigures figuresFrom(const CommandRuns& runs, std::size_t nominal_index) {
+  const std::vector<Result>& band = runs.band;
+  CommandFigures figures;
+  figures.motion_time = runs.motion;
+  for (const Result& result : band) {
+    figures.complete = figures.complete && result.summary.complete;
+    figures.residual.push_back(result.summary.residual.measured
+                                   ? result.summary.residual.max_tip_distance
+                                   : std::numeric_limits<double>::quiet_NaN());
+  }
+  const Summary& summary = band[nominal_index].summary;
+  for (Eigen::Index j = 0; j < summary.max_abs_torque.size(); ++j) {
+    figures.peak_torque.push_back(summary.max_abs_torque(j));
+  }
+  for (Eigen::Index l = 0; l < summary.max_abs_tip_deflection.size(); ++l) {
+    figures.peak_deflection.push_back(summary.max_abs_tip_deflection(l));
+  }
+  for (const SegmentTracking& tracking : summary.tracking) {
+    figures.error_to_path.push_back(tracking.max_error_to_path);
+  }
+  return figures;
+}
 
 }  // namespace
 
@@ -169,8 +199,7 @@ struct TimingProblem::State {
   }
 
   // Runs `base` (overrides of the scenario text) on the nominal arm and on each band arm, the
-  // band arms holding the nominal arm's command and law. `duration_from_motion`: first find when
-  // the command rests and run to then plus the window (for a shaped baseline).
+  // band arms holding the nominal arm's command and law.
   [[nodiscard]] std::vector<Result> runBand(const std::vector<ScenarioOverride>& base,
                                             const std::vector<double>& factors, unsigned threads,
                                             RowStorage storage) const {
@@ -190,16 +219,24 @@ struct TimingProblem::State {
     return results;
   }
 
+  // A candidate that could not be run, or whose run failed: every constraint violated.
+  [[nodiscard]] Candidate failedCandidate(double motion) const {
+    Candidate failed;
+    failed.motion_time = motion;
+    failed.constraints = Eigen::VectorXd::Constant(constraint_count, -1.0);
+    failed.complete = false;
+    return failed;
+  }
+
   [[nodiscard]] Candidate constraintsOf(const std::vector<Result>& band, double motion) const {
-    Candidate candidate;
-    candidate.motion_time = motion;
-    candidate.constraints = Eigen::VectorXd::Constant(constraint_count, -1.0);
     for (const Result& result : band) {
       if (!result.summary.complete) {
-        candidate.complete = false;
-        return candidate;
+        return failedCandidate(motion);
       }
     }
+    Candidate candidate;
+    candidate.motion_time = motion;
+    candidate.constraints.resize(constraint_count);
     const std::size_t nominal = band_ratios.size() / 2;
     const Result& run = band[nominal];
     const Eigen::VectorXd time = run.columnValues("t");
@@ -251,11 +288,9 @@ struct TimingProblem::State {
     return x.head(static_cast<Eigen::Index>(segments)).sum();
   }
 
-  // A command's figures across the band: its run on every band arm (the residual over the window
-  // once it rests), the nominal arm's peaks.
-  [[nodiscard]] CommandFigures figuresOf(const std::vector<ScenarioOverride>& command,
-                                         const std::vector<double>& factors,
-                                         std::size_t nominal_index) const {
+  // A command run on the band's arms, each from rest to the command's rest plus the window.
+  [[nodiscard]] CommandRuns runCommand(const std::vector<ScenarioOverride>& command,
+                                       const std::vector<double>& factors) const {
     // When the command rests, to run each arm to then plus the window.
     std::vector<ScenarioOverride> base = command;
     base.push_back({"simulation.rtol", numberText(rtol)});
@@ -266,26 +301,13 @@ struct TimingProblem::State {
       motion = plan.description().settle_time;
     }
     base.push_back({"simulation.duration", numberText(motion + window)});
-    const std::vector<Result> band = runBand(base, factors, 0, RowStorage::kKeep);
-    CommandFigures figures;
-    figures.motion_time = motion;
-    for (const Result& result : band) {
-      figures.complete = figures.complete && result.summary.complete;
-      figures.residual.push_back(result.summary.residual.measured
-                                     ? result.summary.residual.max_tip_distance
-                                     : std::numeric_limits<double>::quiet_NaN());
-    }
-    const Summary& summary = band[nominal_index].summary;
-    for (Eigen::Index j = 0; j < summary.max_abs_torque.size(); ++j) {
-      figures.peak_torque.push_back(summary.max_abs_torque(j));
-    }
-    for (Eigen::Index l = 0; l < summary.max_abs_tip_deflection.size(); ++l) {
-      figures.peak_deflection.push_back(summary.max_abs_tip_deflection(l));
-    }
-    for (const SegmentTracking& tracking : summary.tracking) {
-      figures.error_to_path.push_back(tracking.max_error_to_path);
-    }
-    return figures;
+    return {motion, runBand(base, factors, 0, RowStorage::kKeep)};
+  }
+
+  [[nodiscard]] CommandFigures figuresOf(const std::vector<ScenarioOverride>& command,
+                                         const std::vector<double>& factors,
+                                         std::size_t nominal_index) const {
+    return figuresFrom(runCommand(command, factors), nominal_index);
   }
 };
 
@@ -516,11 +538,7 @@ Candidate TimingProblem::evaluate(const Eigen::VectorXd& x, unsigned threads) co
     return s.constraintsOf(band, s.motionOf(x));
   } catch (const InputError&) {
     // A candidate the scenario cannot take (a spline the loader refuses): infeasible.
-    Candidate failed;
-    failed.motion_time = s.motionOf(x);
-    failed.constraints = Eigen::VectorXd::Constant(s.constraint_count, -1.0);
-    failed.complete = false;
-    return failed;
+    return s.failedCandidate(s.motionOf(x));
   }
 }
 
@@ -556,8 +574,11 @@ Result TimingProblem::run(const Eigen::VectorXd& x) const {
 std::string TimingProblem::reportJson(const Eigen::VectorXd& x, const std::string& solver) const {
   const State& s = *state_;
   const std::size_t nominal = s.band_ratios.size() / 2;
-  const Candidate candidate = evaluate(x);
-  const CommandFigures optimum = s.figuresOf(s.candidateOverrides(x), s.band_factors, nominal);
+  // One set of runs for the optimum's figures and for its constraints' margins (the runs
+  // evaluate(x) makes: the candidate already rests at ΣT and runs to it plus the window).
+  const CommandRuns runs = s.runCommand(s.candidateOverrides(x), s.band_factors);
+  const CommandFigures optimum = figuresFrom(runs, nominal);
+  const Candidate candidate = s.constraintsOf(runs.band, s.motionOf(x));
 
   ordered_json report;
   report["scenario"] = s.source;
@@ -582,64 +603,37 @@ std::string TimingProblem::reportJson(const Eigen::VectorXd& x, const std::strin
                     {"stiffness_factors", s.band_factors},
                     {"residual_window_s", s.window}};
 
-  // Each limit at the optimum: its largest value (over the windows, and the band for the
-  // residual), and whether it binds (within 1 % of its bound).
+  // Each limit at the optimum: its largest value (over the windows; per band arm, joint, link or
+  // segment) against its bound (one for all, or one each), whether one binds (within 1 % of its
+  // bound) and whether all are met.
   ordered_json constraints = ordered_json::object();
-  const auto entry = [](const char* unit, double bound, const std::vector<double>& value) {
-    ordered_json item;
-    item["unit"] = unit;
-    item["bound"] = bound;
-    item["value"] = value;
+  const auto entry = [](const char* unit, const ordered_json& bound,
+                        const std::vector<double>& value) {
     bool active = false;
     bool met = true;
-    for (const double v : value) {
-      active = active || v >= 0.99 * bound;
-      met = met && v <= bound;
+    for (std::size_t k = 0; k < value.size(); ++k) {
+      const double limit = bound.is_array() ? bound[k].get<double>() : bound.get<double>();
+      active = active || value[k] >= 0.99 * limit;
+      met = met && value[k] <= limit;
     }
-    item["active"] = active;
-    item["met"] = met;
-    return item;
+    return ordered_json{
+        {"unit", unit}, {"bound", bound}, {"value", value}, {"active", active}, {"met", met}};
+  };
+  const auto each = [](const Eigen::VectorXd& bounds) {
+    return ordered_json(std::vector<double>(bounds.data(), bounds.data() + bounds.size()));
   };
   constraints["max_residual"] = entry("m", s.limits.max_residual, optimum.residual);
-  std::vector<double> torque_bounds(s.limits.max_torque.data(),
-                                    s.limits.max_torque.data() + s.limits.max_torque.size());
-  ordered_json torque = entry("N m", 0.0, optimum.peak_torque);
-  torque["bound"] = torque_bounds;
-  bool torque_active = false;
-  bool torque_met = true;
-  for (std::size_t j = 0; j < optimum.peak_torque.size(); ++j) {
-    torque_active = torque_active || optimum.peak_torque[j] >= 0.99 * torque_bounds[j];
-    torque_met = torque_met && optimum.peak_torque[j] <= torque_bounds[j];
-  }
-  torque["active"] = torque_active;
-  torque["met"] = torque_met;
-  constraints["max_torque"] = torque;
+  constraints["max_torque"] = entry("N m", each(s.limits.max_torque), optimum.peak_torque);
   if (s.limits.max_tip_deflection.size() > 0) {
-    ordered_json deflection = entry("m", 0.0, optimum.peak_deflection);
-    std::vector<double> bounds(
-        s.limits.max_tip_deflection.data(),
-        s.limits.max_tip_deflection.data() + s.limits.max_tip_deflection.size());
-    bool active = false;
-    bool met = true;
-    for (std::size_t l = 0; l < bounds.size(); ++l) {
-      active = active || optimum.peak_deflection[l] >= 0.99 * bounds[l];
-      met = met && optimum.peak_deflection[l] <= bounds[l];
-    }
-    deflection["bound"] = bounds;
-    deflection["active"] = active;
-    deflection["met"] = met;
-    constraints["max_tip_deflection"] = deflection;
+    constraints["max_tip_deflection"] =
+        entry("m", each(s.limits.max_tip_deflection), optimum.peak_deflection);
   }
   if (s.limits.max_error_to_path) {
     constraints["max_error_to_path"] =
         entry("m", *s.limits.max_error_to_path, optimum.error_to_path);
   }
   report["constraints"] = constraints;
-  double smallest = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < candidate.constraints.size(); ++i) {
-    smallest = std::min(smallest, candidate.constraints(i));
-  }
-  report["smallest_constraint_margin"] = numberOrNull(smallest);
+  report["smallest_constraint_margin"] = numberOrNull(candidate.constraints.minCoeff());
 
   // The baselines: the scenario's command unshaped and shaped, on the same band.
   std::vector<ScenarioOverride> unshaped = s.overrides;

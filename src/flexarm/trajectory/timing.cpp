@@ -51,7 +51,8 @@ NormalisedSample quintic(double tau) {
 // breakpoints, d_0 = 0 and d_j = d_{j−1} + c_{j−1} (t_{j+3} − t_{j−1}) / 4 (de Boor, "A Practical
 // Guide to Splines", ch. X); d is divided by its last value so that σ(1) = 1. The curve's x
 // coordinate carries σ (BSplineCurve is planar; y stays 0).
-std::shared_ptr<const BSplineCurve> splineProfile(const std::vector<double>& speed_profile) {
+// Throws std::invalid_argument unless the values are a speed profile a spline law takes.
+void checkSpeedProfile(const std::vector<double>& speed_profile) {
   if (speed_profile.empty() ||
       speed_profile.size() > static_cast<std::size_t>(kMaxSpeedProfileValues)) {
     throw std::invalid_argument("the speed profile needs between 1 and " +
@@ -67,6 +68,10 @@ std::shared_ptr<const BSplineCurve> splineProfile(const std::vector<double>& spe
   if (!(largest > 0.0)) {
     throw std::invalid_argument("the speed profile's values must not all be 0");
   }
+}
+
+std::shared_ptr<const BSplineCurve> splineProfile(const std::vector<double>& speed_profile) {
+  checkSpeedProfile(speed_profile);
   std::vector<double> coefficients{0.0, 0.0};
   coefficients.insert(coefficients.end(), speed_profile.begin(), speed_profile.end());
   coefficients.insert(coefficients.end(), {0.0, 0.0});
@@ -234,7 +239,7 @@ SegmentTiming segmentTiming(const SegmentSpec& spec, double length, const std::s
   }
   if (spec.timing == TimingLaw::kSpline) {
     try {
-      splineProfile(spec.speed_profile);
+      checkSpeedProfile(spec.speed_profile);
     } catch (const std::invalid_argument& error) {
       throw InputError(key + ".speed_profile: expected the timing law's relative speeds (" +
                        error.what() + ")");

@@ -84,8 +84,9 @@ def optimized_figures(study, folder: str) -> List[FigureRecord]:
     return [save(fig, folder, study.name, f"{study.name}_band", "Residual across the band",
                  "Each command's residual tip motion once it rests, on arms whose first "
                  "closed-loop mode is 0.7 to 1.3 times the nominal one, each given the command "
-                 "designed on the nominal arm; shaded: the ±10 % band the optimised timing is "
-                 "held to, dashed: its bound. Motion times in the legends.")]
+                 "designed on the nominal arm; the shapers act in path space on the tip paths "
+                 "and in joint space on the joint move; shaded: the ±10 % band the optimised "
+                 "timing is held to, dashed: its bound. Motion times in the legends.")]
 
 
 def main(argv=None) -> int:
